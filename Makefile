@@ -1,0 +1,32 @@
+# hrc_tree: make setup | build | lint | test | demo | clean
+# Works from anywhere (make -C <repo> ...); everything lands in build/.
+ROOT := $(patsubst %/,%,$(dir $(abspath $(lastword $(MAKEFILE_LIST)))))
+ENV := tools/with-env
+SHELL := /bin/bash
+.SHELLFLAGS := -euo pipefail -c
+
+.PHONY: demo test setup build lint clean
+
+setup:
+	cd $(ROOT) && tools/setup.sh
+
+build: setup
+	cd $(ROOT) && tools/build.sh
+
+# Linted through build/ws/src/hrc_tree so the directory has the package's name.
+lint: build
+	cd $(ROOT) && $(ENV) catkin_lint -W2 --strict build/ws/src/hrc_tree
+
+test: lint
+	cd $(ROOT) && HYPOTHESIS_PROFILE=ci $(ENV) python -m pytest test/unit -q
+	cd $(ROOT) && rc=0 && for t in test/*.test; do \
+	  [[ -e "$$t" ]] || continue; \
+	  echo "hrc_tree test: rostest $$t"; \
+	  $(ENV) rostest "$$t" || { echo "hrc_tree test: FAILED $$t" >&2; rc=1; }; \
+	done && exit $$rc
+
+demo: build
+	cd $(ROOT) && tools/hrc dry-run config/tea_table.yaml --human-script config/scenarios/paper.yaml
+
+clean:
+	rm -rf $(ROOT)/build $(ROOT)/.hypothesis $(ROOT)/.pytest_cache

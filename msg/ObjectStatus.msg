@@ -1,0 +1,7 @@
+# Status of one object, published on /hrc/objects/<object>/status.
+Header header
+string object       # object name
+float64 sim_score   # similarity score of the human's motion towards this object
+float64 chance      # estimated chance that the human is going for this object
+bool started        # someone started working on the object
+bool done           # the object's subtask is finished

@@ -1,0 +1,1 @@
+"""hrc_tree: human-robot collaborative hierarchical task execution (activation spreading)."""
