@@ -12,27 +12,29 @@ noetic=/opt/ros/noetic/setup.bash
 
 die() { echo "hrc_tree setup: $*" >&2; exit 1; }
 
-hash="$(cat "$root/requirements.txt" "$root/tools/debian-packages.txt" "$root/tools/setup.sh" \
+hash="$(cat "$root/requirements.txt" "$root/tools/debian-packages.txt" "$root/tools/noetic-packages.txt" \
+  "$root/tools/setup.sh" \
   | sha256sum | cut -d' ' -f1)"
 if [[ -f "$stamp" && "$(cat "$stamp")" == "$hash" && -x "$venv/bin/python" ]]; then
   exit 0
 fi
 
-install_debian_packages() {
+# apt-installs the packages of list file $1 that dpkg does not know as installed.
+install_packages() {
   local p missing=()
   while read -r p; do
     [[ -z "$p" ]] && continue
     if [[ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)" != "install ok installed" ]]; then
       missing+=("$p")
     fi
-  done < <(sed 's/#.*//; s/[[:space:]]//g' "$root/tools/debian-packages.txt")
+  done < <(sed 's/#.*//; s/[[:space:]]//g' "$1")
   ((${#missing[@]})) || return 0
   local sudo=()
   if ((EUID != 0)); then
     command -v sudo >/dev/null || die "not root and no sudo; install: ${missing[*]}"
     sudo=(sudo)
   fi
-  echo "hrc_tree setup: installing Debian packages: ${missing[*]}"
+  echo "hrc_tree setup: installing system packages: ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
   "${sudo[@]}" apt-get update -q || die "apt-get update failed"
   "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}" \
@@ -40,9 +42,10 @@ install_debian_packages() {
 }
 
 if [[ -f "$noetic" ]]; then
-  echo "hrc_tree setup: ROS Noetic at /opt/ros/noetic; no system packages installed"
+  echo "hrc_tree setup: ROS Noetic at /opt/ros/noetic: only what it lacks (tools/noetic-packages.txt)"
+  install_packages "$root/tools/noetic-packages.txt"
 elif command -v dpkg-query >/dev/null && command -v apt-get >/dev/null; then
-  install_debian_packages
+  install_packages "$root/tools/debian-packages.txt"
 else
   die "neither /opt/ros/noetic nor apt-get found: unsupported system"
 fi

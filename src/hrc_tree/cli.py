@@ -2,13 +2,14 @@
 
 import argparse
 import json
+import logging
 import os
 import sys
 from typing import Any, Dict, List, Optional, Sequence
 
-from hrc_tree import dryrun
+from hrc_tree import dryrun, unr
 from hrc_tree.engine import HUMAN
-from hrc_tree.tree import Tree, TreeError, load_tree
+from hrc_tree.tree import Tree, TreeError, read_yaml, tree_from_data
 
 
 def _prog_error(message: str) -> int:
@@ -25,17 +26,26 @@ def _default_config() -> str:
     return ""
 
 
-def _load(tree_path: str, objects: Optional[str], unr_agents: Optional[str]) -> Tree:
-    from hrc_tree import tree as tree_module
-    data = tree_module.read_yaml(tree_path)
+def parse_agent_names(text: str) -> Dict[int, str]:
+    """'0=human,1=robot' -> {0: 'human', 1: 'robot'} (UNR robot digit to agent name)."""
+    names: Dict[int, str] = {}
+    for part in text.split(","):
+        digit, _, name = part.strip().partition("=")
+        if not digit.isdigit() or not name:
+            raise ValueError("--unr-agents: %r is not DIGIT=NAME (e.g. 0=human,1=robot)" % part)
+        names[int(digit)] = name
+    return names
+
+
+def load_task(tree_path: str, objects: Optional[str] = None, unr_agents: Optional[str] = None) -> Tree:
+    """A task file in either format; for the UNR format, the first agent's tree with `objects`' poses."""
+    data = read_yaml(tree_path)
     if isinstance(data, dict) and "NodeList" in data:
-        from hrc_tree import unr
-        names = unr.parse_agent_names(unr_agents) if unr_agents else None
-        trees = unr.load_unr(tree_path, agent_names=names, objects_path=objects)
-        return next(iter(trees.values()))
-    if objects:
-        raise TreeError(tree_path, "", "--objects is only for trees in the UNR format (this file has its own)")
-    return load_tree(tree_path)
+        names = parse_agent_names(unr_agents) if unr_agents else None
+        return next(iter(unr.load_unr(tree_path, agent_names=names, objects_path=objects).values()))
+    if objects or unr_agents:
+        raise ValueError("--objects and --unr-agents are only for trees in the UNR format")
+    return tree_from_data(data, tree_path)
 
 
 def dry_run_main(argv: Sequence[str]) -> int:
@@ -60,7 +70,7 @@ def dry_run_main(argv: Sequence[str]) -> int:
     parser.add_argument("--json", action="store_true", help="one JSON object per line instead of text")
     args = parser.parse_args(argv)
     try:
-        tree = _load(args.tree, args.objects, args.unr_agents)
+        tree = load_task(args.tree, args.objects, args.unr_agents)
         agents = dryrun.parse_agents(args.agents)
         config_path = args.config or _default_config()
         config = dryrun.load_config(config_path) if config_path else dryrun.DryRunConfig()
@@ -125,6 +135,7 @@ COMMANDS = {"dry-run": dry_run_main}
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Dispatch `python -m hrc_tree COMMAND …`."""
+    logging.basicConfig(level=logging.WARNING, format="hrc_tree: warning: %(message)s")
     argv = list(sys.argv[1:] if argv is None else argv)
     if not argv or argv[0] in ("-h", "--help") or argv[0] not in COMMANDS:
         print("usage: python -m hrc_tree {%s} …" % ",".join(COMMANDS), file=sys.stderr)

@@ -10,15 +10,14 @@ ROS. The run records every state change, issue and answer, and checks the task's
 import math
 import random
 from dataclasses import dataclass, field, replace
-from typing import Any, Dict, List, Optional, Sequence, Set, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from hrc_tree import dialogue
 from hrc_tree.engine import (CANCEL, DONE, HOLD, HUMAN, RESUME, ROBOT, START, WORKING, Command,
                              Controller, EngineParams, ExecResult, Issue, ObjectObservation,
                              Resolution)
-from hrc_tree.tree import OR, Node, Point, Tree, TreeError, available_leaves, read_yaml
+from hrc_tree.tree import OR, Node, Point, Tree, TreeError, available_leaves, order_met, read_yaml
 
-Vec = Tuple[float, float, float]
 
 
 # --------------------------------------------------------------------------- configuration
@@ -28,8 +27,8 @@ Vec = Tuple[float, float, float]
 class ArmConfig:
     """A simulated robot arm."""
 
-    home: Vec = (-0.45, 0.0, 0.25)   # end-effector rest position (table frame)
-    base: Vec = (-0.75, 0.0, 0.0)    # where reach is measured from
+    home: Point = (-0.45, 0.0, 0.25)   # end-effector rest position (table frame)
+    base: Point = (-0.75, 0.0, 0.0)    # where reach is measured from
     reach: float = 1.1               # m; objects farther from the base are unreachable
     speed: float = 0.25              # m/s of the end effector
     grasp_time: float = 1.0
@@ -40,7 +39,7 @@ class ArmConfig:
 class PersonConfig:
     """A simulated person and an ideal intention tracker."""
 
-    home: Vec = (0.55, 0.0, 0.15)
+    home: Point = (0.55, 0.0, 0.15)
     reach_time: float = 1.2
     grasp_time: float = 0.5
     carry_time: float = 1.5
@@ -196,7 +195,7 @@ def _dist(a: Sequence[float], b: Sequence[float]) -> float:
     return math.sqrt(sum((x - y) ** 2 for x, y in zip(a, b)))
 
 
-def _lerp(a: Sequence[float], b: Sequence[float], s: float) -> Vec:
+def _lerp(a: Sequence[float], b: Sequence[float], s: float) -> Point:
     s = min(1.0, max(0.0, s))
     return (a[0] + (b[0] - a[0]) * s, a[1] + (b[1] - a[1]) * s, a[2] + (b[2] - a[2]) * s)
 
@@ -206,7 +205,7 @@ class World:
 
     def __init__(self, tree: Tree) -> None:
         self.tree = tree
-        self.position: Dict[str, Vec] = {name: spec.start for name, spec in tree.objects.items()}
+        self.position: Dict[str, Point] = {name: spec.start for name, spec in tree.objects.items()}
         self.holder: Dict[str, str] = {}
         self.placed_by: Dict[str, str] = {}       # leaf -> agent
         self.placed_at: Dict[str, float] = {}
@@ -247,7 +246,7 @@ class World:
         self.placed_by[leaf.name] = agent
         self.placed_at[leaf.name] = t
 
-    def put_down(self, leaf: Node, at: Vec) -> None:
+    def put_down(self, leaf: Node, at: Point) -> None:
         """Let go of the object where it is."""
         self.holder.pop(leaf.object, None)
         self.position[leaf.object] = (at[0], at[1], 0.0)
@@ -256,16 +255,16 @@ class World:
 class SimArm:
     """A robot's arm: pick-and-place phases timed from distances; honours hold and cancel."""
 
-    def __init__(self, agent: str, config: ArmConfig, world: World, home: Vec) -> None:
+    def __init__(self, agent: str, config: ArmConfig, world: World, home: Point) -> None:
         self.agent = agent
         self.config = config
         self.world = world
         self.home = home
-        self.position: Vec = home
+        self.position: Point = home
         self.leaf: Optional[Node] = None
         self.phase = "idle"
-        self.phase_from: Vec = home
-        self.phase_to: Vec = home
+        self.phase_from: Point = home
+        self.phase_to: Point = home
         self.phase_time = 0.0
         self.elapsed = 0.0
         self.held = False
@@ -301,7 +300,7 @@ class SimArm:
         elif command.action == RESUME:
             self.held = False
 
-    def _go(self, phase: str, target: Vec, duration: Optional[float] = None) -> None:
+    def _go(self, phase: str, target: Point, duration: Optional[float] = None) -> None:
         self.phase, self.phase_from, self.phase_to, self.elapsed = phase, self.position, target, 0.0
         self.phase_time = duration if duration is not None else _dist(self.position, target) / self.config.speed
 
@@ -354,12 +353,12 @@ class SimPerson:
         self.steps = list(steps) if steps is not None else None
         self.rng = rng
         self.robots = robots
-        self.position: Vec = config.home
+        self.position: Point = config.home
         self.target: Optional[Node] = None
         self.step: Optional[Step] = None
         self.phase = "idle"
-        self.phase_from: Vec = config.home
-        self.phase_to: Vec = config.home
+        self.phase_from: Point = config.home
+        self.phase_to: Point = config.home
         self.phase_time = 0.0
         self.elapsed = 0.0
         self.wait_until = 0.0
@@ -422,7 +421,7 @@ class SimPerson:
 
     # ------------------------------------------------------------- motion
 
-    def _go(self, phase: str, target: Vec, duration: float) -> None:
+    def _go(self, phase: str, target: Point, duration: float) -> None:
         self.phase, self.phase_from, self.phase_to = phase, self.position, target
         self.phase_time, self.elapsed = duration, 0.0
 
@@ -648,8 +647,8 @@ def run(tree: Tree, agents: Sequence[AgentSpec], config: Optional[DryRunConfig] 
             for command in result.commands:
                 events.append({"type": "command", "t": t, "agent": controller.agent,
                                "action": command.action, "node": command.leaf})
-                if command.action == START and not world.allows(command.leaf):
-                    world.violations.append("%.2f s: %s started %s, which the task did not allow yet"
+                if command.action == START and not order_met(tree, command.leaf, set(world.placed_by)):
+                    world.violations.append("%.2f s: %s started %s before the THEN order allowed it"
                                             % (t, controller.agent, command.leaf))
             for issue in result.issues:
                 issues += 1

@@ -335,3 +335,25 @@ def available_leaves(tree: Tree, done: Set[str]) -> List[Node]:
         else:
             stack.extend(reversed(node.children))
     return out
+
+
+def order_met(tree: Tree, leaf: str, done: Set[str]) -> bool:
+    """Is every earlier sibling of each THEN above `leaf` done, given the names of the leaves done?
+    (An OR counts as done when any child is.) The ordering rule of the task, alone: whether an OR
+    alternative may still be taken is a separate rule."""
+    def finished(node: Node) -> bool:
+        if node.is_leaf:
+            return node.name in done
+        if node.kind == OR:
+            return any(finished(c) for c in node.children)
+        return all(finished(c) for c in node.children)
+    child = tree.node(leaf)
+    for ancestor in tree.ancestors(child):
+        if ancestor.kind == THEN:
+            for sibling in ancestor.children:
+                if sibling is child:
+                    break
+                if not finished(sibling):
+                    return False
+        child = ancestor
+    return True

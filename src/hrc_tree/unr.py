@@ -481,8 +481,9 @@ def _row_of_objects(leaves: List[_Entry], source: str) -> Dict[str, ObjectSpec]:
         y = 0.0 if len(names) == 1 else -0.25 + 0.5 * i / (len(names) - 1)
         objects[name] = ObjectSpec(name, (-0.15, y, 0.0), (0.15, y, 0.0))
     LOG.warning("%s: the UNR format carries no object poses, so these are made up (%s in a row across "
-                "the table); give the real ones with objects_path= (a YAML file with an 'objects:' mapping, "
-                "as in config/tea_table.yaml) or objects=", source, ", ".join(names))
+                "the table); give the real ones in a YAML file with an 'objects:' mapping, as in "
+                "config/tea_table.yaml (command line: --objects FILE; Python: objects_path=FILE)",
+                source, ", ".join(names))
     return objects
 
 

@@ -9,11 +9,11 @@ one child); two robots are never WORKING on the same leaf beyond one tick; DONE 
 import itertools
 from typing import Any, Dict, List, Set, Tuple
 
-from hypothesis import given, strategies as st
+from hypothesis import given, note, strategies as st
 
 from hrc_tree import dryrun
 from hrc_tree.engine import DONE, HUMAN, ROBOT, WORKING
-from hrc_tree.tree import AND, LEAF, OR, THEN, Node, ObjectSpec, Tree, available_leaves, build_tree
+from hrc_tree.tree import AND, LEAF, OR, THEN, Node, ObjectSpec, Tree, build_tree, order_met
 
 MAX_DEPTH = 4
 
@@ -97,6 +97,8 @@ def _leaves(node: Node) -> List[Node]:
 @given(tree=task_trees(), agents=teams(), config=timings(), seed=st.integers(0, 2 ** 16))
 def test_random_teams_finish_every_task_by_its_rules(tree, agents, config, seed):
     config = dryrun.replace(config, max_time=bound(tree, config))
+    note("shape=%r" % (tree.shape(),))
+    note("objects=%r" % ({k: (v.start, v.goal) for k, v in tree.objects.items()},))
     events = dryrun.run(tree, agents, config, random_human=True, seed=seed)
     summary = events[-1]
     assert summary["violations"] == []
@@ -120,11 +122,10 @@ def test_random_teams_finish_every_task_by_its_rules(tree, agents, config, seed)
             assert e["old"] != DONE, "%s's %s left DONE at %.2f" % (e["agent"], e["node"], t)
             working[(e["agent"], e["node"])] = e["state"] == WORKING
             if e["state"] == WORKING:
-                # its prerequisites were done (it may itself be done in this very tick)
-                done_before = {leaf for when, leaf in placed if when <= t} - {e["node"]}
-                allowed = {n.name for n in available_leaves(tree, done_before)}
-                assert e["node"] in allowed, "%s WORKING on %s at %.2f before the order allowed it" % (
-                    e["agent"], e["node"], t)
+                done_by_then = {leaf for when, leaf in placed if when <= t}
+                assert order_met(tree, e["node"], done_by_then), \
+                    "%s WORKING on %s at %.2f before every earlier sibling of a THEN above it was done" % (
+                        e["agent"], e["node"], t)
         robots_on: Dict[str, int] = {}
         for (agent, leaf), on in working.items():
             if on and kinds[agent] == ROBOT:

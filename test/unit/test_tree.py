@@ -6,7 +6,7 @@ import pytest
 import yaml
 
 from conftest import config_path
-from hrc_tree.tree import (AND, LEAF, OR, THEN, TreeError, available_leaves, build_tree, load_tree,
+from hrc_tree.tree import (AND, LEAF, OR, THEN, TreeError, available_leaves, build_tree, load_tree, order_met,
                            tree_from_data)
 
 GOOD = {
@@ -114,3 +114,13 @@ def test_available_leaves_follow_then_and_or_and_commit_an_or_on_progress():
     assert names(["b1", "b2"]) == ["c", "d"]
     assert names(["a", "c"]) == ["d"]
     assert names(["a", "c", "d"]) == []
+
+
+def test_order_met_checks_the_earlier_siblings_of_every_then_above():
+    tree = build_tree((THEN, "r", [(AND, "a", [(LEAF, "a1"), (LEAF, "a2")]),
+                                   (THEN, "b", [(OR, "o", [(LEAF, "x"), (LEAF, "y")]), (LEAF, "b2")])]))
+    assert order_met(tree, "a2", set())
+    assert not order_met(tree, "x", {"a1"})
+    assert order_met(tree, "x", {"a1", "a2"})
+    assert not order_met(tree, "b2", {"a1", "a2"})
+    assert order_met(tree, "b2", {"a1", "a2", "y"})          # an OR is done by any child
