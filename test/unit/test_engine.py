@@ -365,6 +365,13 @@ def collide(obj="cup"):
     return r, h, team, out
 
 
+def answer(out, winner: str, words: str, *controllers: Controller) -> None:
+    """Deliver the Resolution of the robot's first Issue in `out` to `controllers`."""
+    issue = out["robot"].issues[0]
+    for c in controllers:
+        c.on_resolution(Resolution(issue.id, issue.node, winner, words))
+
+
 def test_a_collision_with_the_human_raises_one_issue_and_holds_the_arm():
     r, h, team, out = collide()
     assert [(i.node, i.other_node, i.agents) for i in out["robot"].issues] == [("cup", "cup", ("robot", "human"))]
@@ -376,10 +383,7 @@ def test_a_collision_with_the_human_raises_one_issue_and_holds_the_arm():
 
 def test_yes_the_robot_resumes_and_the_human_model_goes_back_to_active():
     r, h, team, out = collide()
-    issue = out["robot"].issues[0]
-    answer = Resolution(issue.id, "cup", "robot", "yes")
-    r.on_resolution(answer)
-    h.on_resolution(answer)
+    answer(out, "robot", "yes", r, h)
     out = team.step()
     assert Command(RESUME, "cup", "cup") in out["robot"].commands
     assert out["human"].status.state_of("cup") == ACTIVE
@@ -395,10 +399,7 @@ def test_yes_the_robot_resumes_and_the_human_model_goes_back_to_active():
 
 def test_no_the_robot_cancels_goes_active_and_takes_the_next_leaf():
     r, h, team, out = collide()
-    issue = out["robot"].issues[0]
-    answer = Resolution(issue.id, "cup", "human", "no")
-    r.on_resolution(answer)
-    h.on_resolution(answer)
+    answer(out, "human", "no", r, h)
     out = team.step()
     assert Command(CANCEL, "cup", "cup") in out["robot"].commands
     assert out["robot"].status.state_of("cup") == ACTIVE
@@ -411,8 +412,7 @@ def test_no_the_robot_cancels_goes_active_and_takes_the_next_leaf():
 
 def test_the_robot_stays_off_a_yielded_leaf_for_a_while_after_the_human_stops():
     r, h, team, out = collide()
-    issue = out["robot"].issues[0]
-    r.on_resolution(Resolution(issue.id, "cup", "human", "no"))
+    answer(out, "human", "no", r)
     r.on_exec_result(ExecResult("teapot", True))
     team.step(int(20 / 0.05))                                # the person works on it for 20 s
     see(h, "cup", started=False)                             # then wanders off
