@@ -517,13 +517,17 @@ class Controller:
 
     def _update_levels(self, spread: List[float]) -> None:
         """A level follows what the parent spreads, and decays by the falloff when not refreshed."""
+        if self._level == spread:
+            return                         # settled: every level is what its parent spreads
         falloff = self.params.falloff
         self._level = [value if value > old * falloff else old * falloff
                        for value, old in zip(spread, self._level)]
 
     def _compute_potentials(self, eligible: List[bool], peer_working: Dict[int, List[_Peer]],
                             now: float) -> None:
-        potential, best, names = self._potential, self._best, self._names
+        n = len(self._names)
+        potential, best, names = [0.0] * n, [""] * n, self._names
+        self._potential, self._best = potential, best   # fresh lists: published statuses keep theirs
         nodes = self.tree.nodes
         total = 0.0
         if self.kind == HUMAN:
@@ -669,7 +673,7 @@ class Controller:
                            for i in range(len(states)) if old[i] != states[i]]
         self._states = states
         out.status = TreeStatus(self.agent, self.kind, self.index, self.tick_count, now, self._names,
-                                states, self._level, list(self._potential), list(self._best),
+                                states, self._level, self._potential, self._best,
                                 self._kinds, self._objects)
 
     # ------------------------------------------------------------------ introspection
