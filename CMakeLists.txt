@@ -32,11 +32,12 @@ catkin_package(CATKIN_DEPENDS
   std_srvs
 )
 
-# Executables in scripts/: list each one explicitly (catkin_lint cannot see
-# through file(GLOB) and fails on an executable that is not installed), e.g.
-#   catkin_install_python(PROGRAMS scripts/task_tree
-#     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# scripts/ holds only .gitkeep for now, so there is no install line yet.
+# Executables in scripts/: each one listed (catkin_lint cannot see through file(GLOB)).
+catkin_install_python(PROGRAMS
+  scripts/fake_arm
+  scripts/human_script
+  scripts/task_tree
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY config launch
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}

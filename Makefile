@@ -1,5 +1,5 @@
 # hrc_tree: make setup | build | lint | test | demo | clean
-# Works from anywhere (make -C <repo> ...); everything lands in build/.
+# Works from anywhere (make -C <repo> ...); everything lands in build/ (venv, catkin workspace, outputs).
 ROOT := $(patsubst %/,%,$(dir $(abspath $(lastword $(MAKEFILE_LIST)))))
 ENV := tools/with-env
 SHELL := /bin/bash

@@ -29,9 +29,12 @@
   <exec_depend>actionlib</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>rosnode</test_depend>
   <test_depend>python3-pytest</test_depend>
 </package>

@@ -3,6 +3,6 @@ from setuptools import setup
 from catkin_pkg.python_setup import generate_distutils_setup
 
 setup(**generate_distutils_setup(
-    packages=['hrc_tree'],
+    packages=['hrc_tree', 'hrc_tree.ros'],
     package_dir={'': 'src'},
 ))

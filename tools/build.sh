@@ -10,9 +10,20 @@ py="$root/build/venv/bin/python"
 die() { echo "hrc_tree build: $*" >&2; exit 1; }
 
 [[ -x "$py" ]] || die "no venv at build/venv: run tools/setup.sh (make setup) first"
-mkdir -p "$ws/src"
-# Relative link, so the workspace survives moving the repository.
-[[ -L "$ws/src/hrc_tree" ]] || ln -s ../../.. "$ws/src/hrc_tree"
+# The package directory is a real directory of links to the repository's top-level entries
+# (not one link to the repository, which holds the workspace: rosrun and roslaunch search a
+# package's directory recursively, and would loop).
+pkg="$ws/src/hrc_tree"
+[[ -L "$pkg" ]] && rm "$pkg"
+mkdir -p "$pkg"
+for entry in "$root"/*; do
+  name="$(basename "$entry")"
+  [[ "$name" == build ]] && continue
+  [[ "$(readlink "$pkg/$name" 2>/dev/null)" == "$entry" ]] || ln -sfn "$entry" "$pkg/$name"
+done
+for link in "$pkg"/*; do                     # entries removed from the repository
+  [[ -L "$link" && ! -e "$link" ]] && rm "$link"
+done
 
 if [[ -f /opt/ros/noetic/setup.bash ]]; then
   set +u

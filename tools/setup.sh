@@ -2,12 +2,12 @@
 # hrc_tree setup: system packages, then a venv at build/venv with requirements.txt.
 # Debian: apt-installs the missing packages of tools/debian-packages.txt.
 # Ubuntu + ROS Noetic (/opt/ros/noetic): installs nothing system-wide.
-# A second run with nothing changed is a no-op (stamp: build/.setup.stamp).
+# A second run with nothing changed is a no-op (stamp: build/setup.stamp).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 venv="$root/build/venv"
-stamp="$root/build/.setup.stamp"
+stamp="$root/build/setup.stamp"
 noetic=/opt/ros/noetic/setup.bash
 
 die() { echo "hrc_tree setup: $*" >&2; exit 1; }

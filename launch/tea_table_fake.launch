@@ -1,0 +1,51 @@
+<launch>
+  <!-- The paper's tea-table run over ROS without a simulator: the robot's tree and the human-model
+       tree, a stand-in arm (fake_arm) and a simulated person (human_script). Both trees start
+       when they come up. Works from any directory: roslaunch hrc_tree tea_table_fake.launch -->
+  <arg name="tree" default="$(find hrc_tree)/config/tea_table.yaml"/>
+  <arg name="scenario" default="$(find hrc_tree)/config/scenarios/paper.yaml"/>
+  <arg name="random" default="false"/>
+  <arg name="seed" default="0"/>
+  <arg name="rate" default="20"/>
+  <arg name="config" default="$(find hrc_tree)/config/dry_run.yaml"/>
+  <arg name="record" default="false"/>
+  <!-- record:=true writes every /hrc/* topic to $(arg bag).bag (replaced on each run); for the
+       timing diagram: rosrun hrc_tree timeline $(arg bag).bag -->
+  <arg name="bag" default="$(env HOME)/.ros/hrc_tree_tea_table"/>
+
+  <node pkg="hrc_tree" type="fake_arm" name="fake_arm" output="screen">
+    <param name="tree" value="$(arg tree)"/>
+    <param name="config" value="$(arg config)"/>
+  </node>
+
+  <node pkg="hrc_tree" type="task_tree" name="robot_tree" output="screen">
+    <param name="agent" value="robot"/>
+    <param name="kind" value="robot"/>
+    <param name="index" value="0"/>
+    <param name="peers" value="human"/>
+    <param name="tree" value="$(arg tree)"/>
+    <param name="rate" value="$(arg rate)"/>
+    <param name="ee_frames" value="right_gripper"/>
+    <param name="autostart" value="true"/>
+  </node>
+
+  <node pkg="hrc_tree" type="task_tree" name="human_tree" output="screen">
+    <param name="agent" value="human"/>
+    <param name="kind" value="human"/>
+    <param name="index" value="1"/>
+    <param name="peers" value="robot"/>
+    <param name="tree" value="$(arg tree)"/>
+    <param name="rate" value="$(arg rate)"/>
+    <param name="autostart" value="true"/>
+  </node>
+
+  <node pkg="hrc_tree" type="human_script" name="human_script" output="screen">
+    <param name="tree" value="$(arg tree)"/>
+    <param name="scenario" value="$(arg scenario)"/>
+    <param name="random" value="$(arg random)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="config" value="$(arg config)"/>
+  </node>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="-O $(arg bag).bag -e '/hrc/.*'"/>
+</launch>

@@ -1,0 +1,1 @@
+"""Thin rospy nodes wiring the core to topics, services and actions; the only package that imports rospy."""

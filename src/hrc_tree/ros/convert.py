@@ -1,0 +1,93 @@
+"""Conversions between the core's plain types and the package's ROS messages, with validation."""
+
+import math
+from typing import Any, Callable, List, Optional
+
+import rospy
+
+from hrc_tree import engine
+from hrc_tree.msg import Issue, NodeStatus, ObjectStatus, Resolution, TreeStatus
+
+
+def tree_status_msg(status: engine.TreeStatus, stamp: rospy.Time) -> TreeStatus:
+    """The engine's status of one tick as a hrc_tree/TreeStatus."""
+    msg = TreeStatus(agent=status.agent, kind=status.kind, index=status.index, tick=status.tick)
+    msg.header.stamp = stamp
+    msg.nodes = [NodeStatus(name=n.name, kind=n.kind, state=n.state, activation_level=n.activation_level,
+                            activation_potential=n.activation_potential, object=n.object, best_leaf=n.best_leaf)
+                 for n in status.nodes()]
+    return msg
+
+
+def tree_status_from_msg(msg: TreeStatus) -> engine.TreeStatus:
+    """A peer's hrc_tree/TreeStatus for the engine (the engine checks names, states and values)."""
+    nodes = msg.nodes
+    return engine.TreeStatus(msg.agent, msg.kind, msg.index, msg.tick, msg.header.stamp.to_sec(),
+                             [n.name for n in nodes], [n.state for n in nodes],
+                             [n.activation_level for n in nodes], [n.activation_potential for n in nodes],
+                             [n.best_leaf for n in nodes], [n.kind for n in nodes], [n.object for n in nodes])
+
+
+def observation_from_msg(msg: ObjectStatus) -> Optional[engine.ObjectObservation]:
+    """An ObjectStatus for the human model, or None when its numbers are not finite."""
+    if not (math.isfinite(msg.chance) and math.isfinite(msg.sim_score)):
+        return None
+    return engine.ObjectObservation(msg.object, msg.chance, msg.started, msg.done, msg.sim_score)
+
+
+def issue_msg(issue: engine.Issue, stamp: rospy.Time) -> Issue:
+    """An engine Issue as a hrc_tree/Issue."""
+    msg = Issue(id=issue.id, node=issue.node, object=issue.object, other_node=issue.other_node,
+                other_object=issue.other_object, agents=list(issue.agents), kind=issue.kind)
+    msg.header.stamp = stamp
+    return msg
+
+
+def issue_from_msg(msg: Issue) -> engine.Issue:
+    """A hrc_tree/Issue as the engine's Issue."""
+    return engine.Issue(msg.id, msg.node, msg.object, msg.other_node, msg.other_object, tuple(msg.agents), msg.kind)
+
+
+def resolution_msg(resolution: engine.Resolution, obj: str, stamp: rospy.Time) -> Resolution:
+    """An engine Resolution as a hrc_tree/Resolution."""
+    msg = Resolution(issue_id=resolution.issue_id, node=resolution.node, object=obj,
+                     winner=resolution.winner, heard=resolution.heard)
+    msg.header.stamp = stamp
+    return msg
+
+
+def resolution_from_msg(msg: Resolution) -> engine.Resolution:
+    """A hrc_tree/Resolution for the engine."""
+    return engine.Resolution(msg.issue_id, msg.node, msg.winner, msg.heard)
+
+
+def timer_callback(callback: Callable[[Any], None]) -> Callable[[Any], None]:
+    """Wrap a rospy.Timer callback: a publish racing the node's shutdown ends quietly."""
+    def run(event: Any) -> None:
+        if rospy.is_shutdown():
+            return
+        try:
+            callback(event)
+        except rospy.ROSException:
+            if not (rospy.is_shutdown() or rospy.core.is_shutdown_requested()):
+                raise
+    return run
+
+
+class LogOnce:
+    """Logs a warning the first time a cause is seen, then counts it quietly."""
+
+    def __init__(self) -> None:
+        self.counts = {}  # type: dict
+
+    def warn(self, cause: str, text: str) -> None:
+        """Warn about `text`, once per `cause`."""
+        count = self.counts.get(cause, 0)
+        self.counts[cause] = count + 1
+        if count == 0:
+            rospy.logwarn("%s (logged once; later ones are dropped quietly)", text)
+
+
+def names(items: List[str]) -> str:
+    """A readable list for logs."""
+    return ", ".join(items) if items else "none"

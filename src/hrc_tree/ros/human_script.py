@@ -1,0 +1,151 @@
+"""`human_script` node: a simulated person for the fake graph (no camera, no simulator).
+
+Plays a human script of the dry run (config/scenarios/*.yaml) or a random policy, watching the
+robots as a person would (what they placed, what they are going for: their tree statuses), and
+publishes what an ideal intention tracker would see on /hrc/objects/<object>/status every tick.
+It answers each Issue addressed to it after the time speaking takes, by publishing the
+Resolution itself and the lines on /hrc/dialogue (until the dialogue node takes that over).
+
+Parameters: ~agent (human), ~robots ([robot]), ~tree (default config/tea_table.yaml), ~scenario
+(default config/scenarios/paper.yaml; empty with ~random), ~random (false), ~seed (0), ~config
+(default config/dry_run.yaml: `person:` and `talk:`), ~rate (20 Hz).
+"""
+
+import queue
+import random
+import sys
+from typing import Any, Dict, List, Optional, Tuple
+
+import rospy
+from std_msgs.msg import String
+
+from hrc_tree import dryrun
+from hrc_tree.engine import DONE, WORKING, Resolution
+from hrc_tree.msg import Issue, ObjectPoses, ObjectStatus, Resolution as ResolutionMsg, TreeStatus
+from hrc_tree.ros import convert
+from hrc_tree.ros.task_tree import list_param, package_file
+from hrc_tree.tree import Node, TreeError, load_tree
+
+
+class RobotView:
+    """What the person sees of one robot: the leaf it is going for (duck-types dryrun.SimArm)."""
+
+    def __init__(self) -> None:
+        self.leaf: Optional[Node] = None
+
+
+class HumanScript:
+    """A dryrun.SimPerson and dryrun.SimTalk driven by ROS topics."""
+
+    def __init__(self) -> None:
+        self.agent = rospy.get_param("~agent", "human")
+        self.tree = load_tree(rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml"))
+        config = dryrun.load_config(rospy.get_param("~config", "") or package_file("config", "dry_run.yaml"))
+        steps = None
+        rng = None
+        if rospy.get_param("~random", False):
+            rng = random.Random(int(rospy.get_param("~seed", 0)))
+        else:
+            script = rospy.get_param("~scenario", "") or package_file("config", "scenarios", "paper.yaml")
+            steps, person = dryrun.load_script(script, self.tree)
+            if person:
+                config = dryrun.with_person(config, person, script)
+        self.world = dryrun.World(self.tree)
+        self.robots = {name: RobotView() for name in list_param("~robots", ["robot"])}
+        self.person = dryrun.SimPerson(self.agent, config.person, self.world, steps, rng, list(self.robots.values()))
+        self.talk = dryrun.SimTalk(config.talk)
+        self.asked: Dict[str, str] = {}                 # issue id -> object
+        self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
+        self.status_pubs = {obj: rospy.Publisher("/hrc/objects/%s/status" % obj, ObjectStatus, queue_size=10)
+                            for obj in sorted(self.tree.objects)}
+        self.resolution_pub = rospy.Publisher("/hrc/resolution", ResolutionMsg, queue_size=10)
+        self.dialogue_pub = rospy.Publisher("/hrc/dialogue", String, queue_size=20)
+        for name in self.robots:
+            rospy.Subscriber("/hrc/%s/tree_status" % name, TreeStatus,
+                             lambda msg: self.inbox.put(("robot", msg)), queue_size=10)
+        rospy.Subscriber("/hrc/issue", Issue, lambda msg: self.inbox.put(("issue", msg)), queue_size=10)
+        rospy.Subscriber("/hrc/resolution", ResolutionMsg, lambda msg: self.inbox.put(("resolution", msg)),
+                         queue_size=10)
+        rospy.Subscriber("/hrc/object_poses", ObjectPoses, lambda msg: self.inbox.put(("poses", msg)),
+                         queue_size=10)
+        self.log = convert.LogOnce()
+        self.last = rospy.get_time()
+        self.timer = rospy.Timer(rospy.Duration(1.0 / float(rospy.get_param("~rate", 20.0))),
+                                 convert.timer_callback(self._update))
+        rospy.loginfo("human_script: %s as %s, watching %s", "a random person" if rng else "the script",
+                      self.agent, convert.names(list(self.robots)))
+
+    def _update(self, _event: Any) -> None:
+        now = rospy.get_time()
+        self._drain(now)
+        self.person.update(max(0.0, now - self.last), now)
+        self.last = now
+        self.person.observations(now)
+        stamp = rospy.Time.from_sec(now)
+        for obj, obs in self.person.reported.items():   # every object, every tick
+            msg = ObjectStatus(object=obj, sim_score=obs.sim_score, chance=obs.chance, started=obs.started,
+                               done=obs.done)
+            msg.header.stamp = stamp
+            self.status_pubs[obj].publish(msg)
+        for event in self.talk.update(now):
+            if event["type"] in ("say", "hear"):
+                self.dialogue_pub.publish(String("%.2f %s: %s" % (now, event["agent"], event["text"])))
+            elif event["type"] == "resolution":
+                resolution = Resolution(event["issue"], event["node"], event["winner"], event["heard"])
+                self.resolution_pub.publish(convert.resolution_msg(resolution, event["object"], stamp))
+
+    def _drain(self, now: float) -> None:
+        while True:
+            try:
+                what, msg = self.inbox.get_nowait()
+            except queue.Empty:
+                return
+            if what == "robot":
+                self._see_robot(msg, now)
+            elif what == "poses":
+                for name, pose in zip(msg.names, msg.poses):
+                    if name in self.world.position and self.world.holder.get(name) != self.agent:
+                        self.world.position[name] = (pose.position.x, pose.position.y, pose.position.z)
+            elif what == "issue" and self.agent in msg.agents and msg.id not in self.asked:
+                self.asked[msg.id] = msg.object
+                self.person.listening += 1
+                self.talk.ask(convert.issue_from_msg(msg), self.person.answers_for(convert.issue_from_msg(msg)))
+            elif what == "resolution" and msg.issue_id in self.asked:
+                del self.asked[msg.issue_id]
+                self.person.listening -= 1
+                self.person.on_resolution(convert.resolution_from_msg(msg), now)
+
+    def _see_robot(self, msg: TreeStatus, now: float) -> None:
+        view = self.robots.get(msg.agent)
+        if view is None:
+            return
+        view.leaf = None
+        for node in msg.nodes:
+            leaf = self.tree.by_name.get(node.name)
+            if leaf is None or not leaf.is_leaf:
+                continue
+            if node.state == DONE and leaf.name not in self.world.placed_by:
+                self.world.place(leaf, msg.agent, now)      # a robot placed it (the person saw it)
+            elif node.state == WORKING:
+                view.leaf = leaf
+        for obj, holder in list(self.world.holder.items()):   # a robot "holds" what it goes for
+            if holder == msg.agent:
+                del self.world.holder[obj]
+        if view.leaf is not None and view.leaf.object not in self.world.holder:
+            self.world.holder[view.leaf.object] = msg.agent
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    """rosrun hrc_tree human_script"""
+    rospy.init_node("human_script", argv=argv)
+    try:
+        HumanScript()
+    except (TreeError, ValueError) as err:
+        rospy.logfatal("human_script: %s", err)
+        return 2
+    rospy.spin()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,176 @@
+#!/usr/bin/env python3
+"""rostest checks of whole scenarios, from the topics only (hrc_tree/TreeStatus, Issue, Resolution).
+
+~case picks the check: `paper` (the paper's run: allocation, answers, order, all DONE),
+`peer_lost` (the human-model tree dies mid-run: the robot finishes alone), `two_robots` (an AND of
+four leaves, two robot trees, no human: each leaf done once, ties to the lower index),
+`bad_input` (junk on the trees' topics first, then the paper's run as usual).
+~agents lists the trees to watch; ~timeout bounds the wait for every root to be DONE.
+"""
+
+import sys
+import unittest
+from typing import Dict, List, Tuple
+
+import rosnode
+import rospy
+import rostest
+from std_srvs.srv import Trigger
+
+from hrc_tree.msg import Issue, NodeStatus, ObjectStatus, Resolution, TreeStatus
+
+Transition = Tuple[float, str, str, str]   # time, node, old state, new state
+
+
+class Recorder:
+    """Every state change of every node of the watched trees, and every issue and answer."""
+
+    def __init__(self, agents: List[str]) -> None:
+        self.agents = agents
+        self.states: Dict[str, Dict[str, str]] = {a: {} for a in agents}
+        self.kinds: Dict[str, Dict[str, str]] = {a: {} for a in agents}
+        self.changes: Dict[str, List[Transition]] = {a: [] for a in agents}
+        self.root: Dict[str, str] = {}
+        self.issues: List[Issue] = []
+        self.resolutions: List[Resolution] = []
+        for agent in agents:
+            rospy.Subscriber("/hrc/%s/tree_status" % agent, TreeStatus, self._status, queue_size=50)
+        rospy.Subscriber("/hrc/issue", Issue, self.issues.append, queue_size=50)
+        rospy.Subscriber("/hrc/resolution", Resolution, self.resolutions.append, queue_size=50)
+
+    def _status(self, msg: TreeStatus) -> None:
+        t = msg.header.stamp.to_sec()
+        if t == 0.0:
+            return                      # the bad_input case's own junk: the trees always stamp
+        seen = self.states[msg.agent]
+        if msg.nodes:
+            self.root[msg.agent] = msg.nodes[0].name
+        for node in msg.nodes:
+            self.kinds[msg.agent][node.name] = node.kind
+            old = seen.get(node.name, "INACTIVE")
+            if old != node.state:
+                self.changes[msg.agent].append((t, node.name, old, node.state))
+            seen[node.name] = node.state
+
+    def finished(self, agents: List[str]) -> bool:
+        """Is the root DONE in every tree of `agents`?"""
+        return all(self.root.get(a) and self.states[a].get(self.root[a]) == "DONE" for a in agents)
+
+    def did(self, agent: str) -> List[str]:
+        """Leaves that went WORKING -> DONE in this agent's tree: the ones it executed."""
+        return [n for t, n, old, new in self.changes[agent]
+                if old == "WORKING" and new == "DONE" and self.kinds[agent][n] == "LEAF"]
+
+    def first(self, agent: str, node: str, state: str) -> float:
+        """When `node` first reached `state` in this agent's tree (inf if never)."""
+        return min([t for t, n, old, new in self.changes[agent] if n == node and new == state] or [float("inf")])
+
+
+class ScenarioCheck(unittest.TestCase):
+    """One rostest case; see the module docstring."""
+
+    def setUp(self) -> None:
+        self.agents = rospy.get_param("~agents", ["robot", "human"])
+        self.rec = Recorder(self.agents)
+        self.timeout = float(rospy.get_param("~timeout", 90.0))
+
+    def wait_done(self, agents: List[str]) -> None:
+        deadline = rospy.get_time() + self.timeout
+        while not rospy.is_shutdown() and not self.rec.finished(agents) and rospy.get_time() < deadline:
+            rospy.sleep(0.1)                                   # a test's wait, not a control path
+        self.assertTrue(self.rec.finished(agents), "roots not DONE within %.0f s: %r" % (
+            self.timeout, {a: self.rec.states[a] for a in agents}))
+        rospy.sleep(0.3)
+
+    def test_case(self) -> None:
+        getattr(self, "check_" + rospy.get_param("~case", "paper"))()
+
+    def check_paper(self) -> None:
+        rec = self.rec
+        self.wait_done(["robot", "human"])
+        self.assertEqual(sorted(rec.did("robot")), ["burger", "cup"])
+        self.assertEqual(sorted(rec.did("human")), ["apple", "teapot"])
+        self.assertEqual([(i.node, i.agents) for i in rec.issues], [("cup", ["robot", "human"]),
+                                                                     ("apple", ["robot", "human"])])
+        asked = {i.id for i in rec.issues}
+        self.assertEqual([(r.node, r.heard, r.winner) for r in rec.resolutions if r.issue_id in asked],
+                         [("cup", "yes", "robot"), ("apple", "no", "human")])
+        for agent in ("robot", "human"):
+            drinks_done = max(rec.first(agent, "cup", "DONE"), rec.first(agent, "teapot", "DONE"))
+            for food in ("apple", "burger"):
+                self.assertGreaterEqual(rec.first(agent, food, "ACTIVE"), drinks_done,
+                                        "%s's %s ACTIVE before cup and teapot were DONE" % (agent, food))
+            self.assertLess(rec.first(agent, "cup", "ACTIVE"), rec.first(agent, "apple", "ACTIVE"))
+            self.assertTrue(all(state == "DONE" for state in rec.states[agent].values()), rec.states[agent])
+        # after the "no": the robot's apple goes back to ACTIVE and it works on the burger
+        back = [t for t, n, old, new in rec.changes["robot"] if n == "apple" and old == "WORKING" and new == "ACTIVE"]
+        self.assertTrue(back and rec.first("robot", "burger", "WORKING") >= back[0])
+
+    def start_together(self, services: List[str]) -> None:
+        """Start several trees in the same tick: call their ~start services just after a tick
+        (the trees tick on multiples of 50 ms of the shared clock)."""
+        while not all(self.rec.root.get(a) for a in self.agents):
+            rospy.sleep(0.05)
+        proxies = [rospy.ServiceProxy(name, Trigger) for name in services]
+        for proxy in proxies:
+            proxy.wait_for_service(timeout=10.0)
+        while not 0.005 < rospy.get_time() % 0.05 < 0.015:
+            pass
+        for proxy in proxies:
+            proxy()
+
+    def check_bad_input(self) -> None:
+        """Malformed and foreign messages on the trees' topics, then the paper's run as usual."""
+        peer = rospy.Publisher("/hrc/human/tree_status", TreeStatus, queue_size=10)
+        robot_peer = rospy.Publisher("/hrc/robot/tree_status", TreeStatus, queue_size=10)
+        cup = rospy.Publisher("/hrc/objects/cup/status", ObjectStatus, queue_size=10)
+        answer = rospy.Publisher("/hrc/resolution", Resolution, queue_size=10)
+        nan = float("nan")
+        junk = [
+            (peer, TreeStatus(agent="human", kind="human", nodes=[NodeStatus(name="kettle", state="WORKING")])),
+            (peer, TreeStatus(agent="human", kind="human", nodes=[NodeStatus(name=n, state="BOGUS") for n in
+                                                                  ("tea_table", "drinks", "cup", "teapot", "food",
+                                                                   "apple", "burger")])),
+            (robot_peer, TreeStatus(agent="robot", kind="robot", nodes=[
+                NodeStatus(name=n, state="ACTIVE", activation_potential=nan) for n in
+                ("tea_table", "drinks", "cup", "teapot", "food", "apple", "burger")])),
+            (cup, ObjectStatus(object="cup", chance=nan, sim_score=nan)),
+            (answer, Resolution(issue_id="nobody-7", node="kettle", winner="robot")),
+        ]
+        end = rospy.get_time() + 2.0
+        while rospy.get_time() < end:
+            for pub, msg in junk:
+                pub.publish(msg)
+            rospy.sleep(0.05)
+        self.check_paper()
+
+    def check_peer_lost(self) -> None:
+        rospy.sleep(float(rospy.get_param("~kill_after", 3.0)))
+        rosnode.kill_nodes(rospy.get_param("~kill"))
+        self.wait_done(["robot"])
+        self.assertEqual(sorted(self.rec.did("robot")) + sorted(self.rec.did("human")),
+                         sorted(n for n, k in self.rec.kinds["robot"].items() if k == "LEAF"))
+        self.assertTrue(self.rec.did("robot"))
+
+    def check_two_robots(self) -> None:
+        rec = self.rec
+        self.start_together(rospy.get_param("~start"))
+        self.wait_done(self.agents)
+        done = [leaf for agent in self.agents for leaf in rec.did(agent)]
+        leaves = sorted(n for n, k in rec.kinds[self.agents[0]].items() if k == "LEAF")
+        self.assertEqual(sorted(done), leaves, "each leaf done exactly once")
+        first, second = self.agents
+        claim = {a: min((t, n) for t, n, old, new in rec.changes[a] if new == "WORKING" and rec.kinds[a][n] == "LEAF")
+                 for a in self.agents}
+        # started in the same tick with arms at the same place, both claim the same leaf at once
+        same_tick = abs(claim[first][0] - claim[second][0]) < 0.025 and claim[first][1] == claim[second][1]
+        self.assertTrue(same_tick, "no simultaneous claim: %r" % claim)
+        leaf = claim[first][1]
+        self.assertIn(leaf, rec.did(first), "the tie must go to the lower index (%s)" % first)
+        self.assertTrue([t for t, n, old, new in rec.changes[second] if n == leaf and old == "WORKING"
+                         and new == "ACTIVE"], "%s never gave %s up" % (second, leaf))
+
+
+if __name__ == "__main__":
+    rospy.init_node("scenario_check")
+    rostest.rosrun("hrc_tree", "scenario_check", ScenarioCheck, sys.argv)
