@@ -37,6 +37,8 @@ catkin_install_python(PROGRAMS
   scripts/fake_arm
   scripts/human_script
   scripts/task_tree
+  scripts/timeline
+  scripts/tree_view
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY config launch

@@ -9,9 +9,15 @@
   <arg name="rate" default="20"/>
   <arg name="config" default="$(find hrc_tree)/config/dry_run.yaml"/>
   <arg name="record" default="false"/>
-  <!-- record:=true writes every /hrc/* topic to $(arg bag).bag (replaced on each run); for the
-       timing diagram: rosrun hrc_tree timeline $(arg bag).bag -->
+  <!-- record:=true writes this graph's /hrc/* topics to <bag>.bag (replaced on each run), each from
+       its first message: listed topics are subscribed at once, whereas a regex (-e '/hrc/.*') only
+       finds a topic up to 1 s after it appears and loses the start of the run. With another tree,
+       add its /hrc/objects/<object>/status topics to record_topics.
+       Timing diagram: rosrun hrc_tree timeline <bag>.bag -->
   <arg name="bag" default="$(env HOME)/.ros/hrc_tree_tea_table"/>
+  <arg name="record_topics" default="/hrc/robot/tree_status /hrc/human/tree_status /hrc/issue /hrc/resolution
+       /hrc/dialogue /hrc/hand /hrc/object_poses /hrc/objects/cup/status /hrc/objects/teapot/status
+       /hrc/objects/apple/status /hrc/objects/burger/status"/>
 
   <node pkg="hrc_tree" type="fake_arm" name="fake_arm" output="screen">
     <param name="tree" value="$(arg tree)"/>
@@ -47,5 +53,5 @@
     <param name="config" value="$(arg config)"/>
   </node>
 
-  <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="-O $(arg bag).bag -e '/hrc/.*'"/>
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="-O $(arg bag).bag $(arg record_topics)"/>
 </launch>

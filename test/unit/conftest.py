@@ -7,7 +7,9 @@ from hypothesis import HealthCheck, settings
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SRC = os.path.join(ROOT, "src")
-if SRC not in sys.path:
+try:                        # in the catkin environment: the devel space's package (with .msg)
+    import hrc_tree  # noqa: F401
+except ImportError:         # a plain checkout: the core from src/
     sys.path.insert(0, SRC)
 
 # `make test` selects "ci" (HYPOTHESIS_PROFILE=ci): at least 2000 examples per property.

@@ -84,7 +84,8 @@ class FakeArm:
                 return
             if what == "goal":
                 self._accept()
-            elif what == "preempt" and self.goal_leaf is not None:
+            elif what == "preempt" and self.goal_leaf is not None and self.server.is_preempt_requested():
+                # (a cancel that arrives after a newer goal was accepted is for the old goal)
                 self.arm.send(Command(CANCEL, self.goal_leaf, ""))
                 if self.arm.phase != "put_down":           # nothing in the gripper: done at once
                     self._finish(self.goal_leaf, False, "cancelled")
