@@ -7,7 +7,7 @@ import os
 import sys
 from typing import Any, Dict, List, Optional, Sequence
 
-from hrc_tree import dryrun, unr
+from hrc_tree import dryrun, replay, unr
 from hrc_tree.engine import HUMAN
 from hrc_tree.tree import Tree, TreeError, read_yaml, tree_from_data
 
@@ -130,7 +130,7 @@ def format_timeline(events: List[Dict[str, Any]], tree: Tree, args: Any) -> str:
     return "\n".join(lines)
 
 
-COMMANDS = {"dry-run": dry_run_main}
+COMMANDS = {"dry-run": dry_run_main, "intention-replay": replay.main}
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:

@@ -1,6 +1,7 @@
 """The offline dry run: the paper's scenario, the command line, its errors and its JSON schema."""
 
 import json
+import os
 import subprocess
 import sys
 
@@ -135,3 +136,11 @@ def test_silence_twice_yields_to_the_human(tmp_path):
     said = [e["text"] for e in events if e["type"] == "say"]
     assert said[:2] == [said[0], said[0]] and "I will leave the cup to you" in said[2]
     assert events[-1]["executed_by"]["cup"] == "human"
+
+
+def test_the_wrapper_passes_every_option_to_the_tool():
+    wrapper = os.path.join(ROOT, "tools", "hrc")
+    if not os.path.exists(os.path.join(ROOT, "build", "ws", "devel", "setup.bash")):
+        pytest.skip("the environment is not built (make build)")
+    result = subprocess.run([wrapper, "dry-run", "--help"], capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0 and "usage: python -m hrc_tree dry-run" in result.stdout, result.stderr

@@ -1,0 +1,32 @@
+# Thresholds of the human-intention pipeline (every key optional; the defaults are these values).
+# hrc_tree.hand.load_hand_config reads `hand:`, hrc_tree.intention.load_intention_config `intention:`.
+# Table frame: origin at the centre of the table top, x towards the human, y left, z up; metres.
+
+hand:                          # skin-contour hand detection (hrc_tree.hand)
+  hsv_low: [0, 48, 80]         # OpenCV HSV (H 0-180, S and V 0-255)
+  hsv_high: [20, 255, 255]
+  ycrcb_low: null              # e.g. [0, 133, 77] with ycrcb_high [255, 173, 127]: ANDed with HSV
+  ycrcb_high: null
+  open_kernel: 5               # px, elliptic opening (removes specks); < 2: none
+  close_kernel: 9              # px, elliptic closing (fills holes); < 2: none
+  min_area: 300                # px: smaller contours are not a hand
+  depth_window: 9              # px: side of the window around the centroid for the median depth
+  workspace_min: [-0.30, -0.60, 0.015]   # the person's workspace; skin-coloured pixels outside
+  workspace_max: [1.00, 0.60, 0.50]      # it (Baxter's red arms, the table top) are not the hand
+  depth_unit: 0.001            # m per unit of a 16UC1 depth image (32FC1 is in metres)
+
+intention:                     # SimScore / Chance / Started / Done (hrc_tree.intention)
+  home_centre: [0.55, 0.0, 0.15]   # where the person's hand rests; null: no home zone
+  home_radius: 0.04            # m; an episode starts when the hand leaves the zone; 0: no zone
+  min_displacement: 0.02       # m from H0 before a frame is scored
+  margin: 4                    # Chance units (about frames) the leader must be ahead by to be Started
+  margin_s: 0.12               # if set: the margin in seconds (× frame_rate), used instead of margin
+  frame_rate: 30               # Hz of the hand positions
+  goal_tolerance: 0.03         # m: an object this close to its goal rests there (Done)
+  rule: reach                  # paper: the paper's SimScore; reach: path + reach length (see below)
+  tie_tolerance: 1.0e-9        # rule paper: SimScores this close to the highest tie
+  path_tolerance: 0.05         # m, rule reach: paths this much farther from the hand tie
+  reach_noise: 0.01            # m, rule reach: noise of the hand's distance from its rest position
+  reach_confidence: 9.0        # rule reach: minimum-jerk fits within this many noise² of the best count
+  reach_duration: [0.5, 3.0]   # s, rule reach: the shortest and the longest reach considered
+  reach_slack: 0.08            # m, rule reach: slack on the reach length (grasping beside an object)
