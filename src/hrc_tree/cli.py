@@ -3,27 +3,17 @@
 import argparse
 import json
 import logging
-import os
 import sys
 from typing import Any, Dict, List, Optional, Sequence
 
 from hrc_tree import dryrun, replay, unr
 from hrc_tree.engine import HUMAN
-from hrc_tree.tree import Tree, TreeError, read_yaml, tree_from_data
+from hrc_tree.tree import Tree, TreeError, config_file, read_yaml, tree_from_data
 
 
 def _prog_error(message: str) -> int:
     print("hrc_tree: error: %s" % message, file=sys.stderr)
     return 2
-
-
-def _default_config() -> str:
-    here = os.path.dirname(os.path.abspath(__file__))
-    for candidate in (os.path.join(here, "..", "..", "config", "dry_run.yaml"),
-                      os.path.join(here, "..", "..", "share", "hrc_tree", "config", "dry_run.yaml")):
-        if os.path.exists(candidate):
-            return os.path.normpath(candidate)
-    return ""
 
 
 def parse_agent_names(text: str) -> Dict[int, str]:
@@ -72,7 +62,7 @@ def dry_run_main(argv: Sequence[str]) -> int:
     try:
         tree = load_task(args.tree, args.objects, args.unr_agents)
         agents = dryrun.parse_agents(args.agents)
-        config_path = args.config or _default_config()
+        config_path = args.config or config_file("dry_run.yaml")
         config = dryrun.load_config(config_path) if config_path else dryrun.DryRunConfig()
         steps = None
         if args.human_script:

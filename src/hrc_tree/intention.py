@@ -32,14 +32,13 @@ Done are the same for both rules.
 """
 
 import math
-import os
 from collections import deque
 from dataclasses import dataclass, fields, replace
 from typing import Any, Callable, Deque, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
-from hrc_tree.tree import TreeError, read_yaml
+from hrc_tree.tree import TreeError, config_file, read_yaml
 
 Vec3 = Tuple[float, float, float]
 Track = Sequence[Tuple[float, np.ndarray]]   # (t, hand position) samples, oldest first
@@ -411,12 +410,7 @@ def _point(value: Any, what: str) -> Vec3:
 
 def default_config_path() -> str:
     """config/intention.yaml of the checkout or of the installed package ('' if neither)."""
-    here = os.path.dirname(os.path.abspath(__file__))
-    for candidate in (os.path.join(here, "..", "..", "config", "intention.yaml"),
-                      os.path.join(here, "..", "..", "share", "hrc_tree", "config", "intention.yaml")):
-        if os.path.exists(candidate):
-            return os.path.normpath(candidate)
-    return ""
+    return config_file("intention.yaml")
 
 
 FieldParser = Callable[[Any, str, str], Any]

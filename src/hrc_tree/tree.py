@@ -20,6 +20,7 @@ The original UNR format is read by :mod:`hrc_tree.unr`; both give a :class:`Tree
 """
 
 import math
+import os
 from dataclasses import dataclass, field
 from typing import Any, Dict, Iterator, List, Optional, Sequence, Set, Tuple
 
@@ -147,6 +148,18 @@ def load_tree(path: str) -> Tree:
         trees = unr.trees_from_data(data, path)
         return next(iter(trees.values()))
     return tree_from_data(data, path)
+
+
+def config_file(name: str) -> str:
+    """A file of the package's config/ folder: the checkout's, or the installed package's
+    (share/hrc_tree/config); '' when neither has it."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    candidates = [os.path.join(here, "..", "..", "config", name)]
+    folder = here
+    while os.path.dirname(folder) != folder:
+        folder = os.path.dirname(folder)
+        candidates.append(os.path.join(folder, "share", "hrc_tree", "config", name))
+    return next((os.path.normpath(c) for c in candidates if os.path.exists(c)), "")
 
 
 def read_yaml(path: str) -> Any:

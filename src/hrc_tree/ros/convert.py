@@ -7,6 +7,7 @@ import rospy
 
 from hrc_tree import engine
 from hrc_tree.msg import Issue, NodeStatus, ObjectStatus, Resolution, TreeStatus
+from hrc_tree.tree import TreeError
 
 
 def tree_status_msg(status: engine.TreeStatus, stamp: rospy.Time) -> TreeStatus:
@@ -72,6 +73,19 @@ def timer_callback(callback: Callable[[Any], None]) -> Callable[[Any], None]:
             if not (rospy.is_shutdown() or rospy.core.is_shutdown_requested()):
                 raise
     return run
+
+
+def run_node(name: str, make: Callable[[], Any], argv: Optional[List[str]] = None) -> int:
+    """init_node, build the node with `make`, spin; a user's mistake (bad file, parameter) is one
+    fatal log line and exit status 2, never a traceback."""
+    rospy.init_node(name, argv=argv)
+    try:
+        make()
+    except (TreeError, ValueError) as err:
+        rospy.logfatal("%s: %s", name, err)
+        return 2
+    rospy.spin()
+    return 0
 
 
 class LogOnce:

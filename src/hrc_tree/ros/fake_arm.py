@@ -26,7 +26,7 @@ from hrc_tree.engine import CANCEL, HOLD, RESUME, START, Command
 from hrc_tree.msg import ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
 from hrc_tree.ros import convert
 from hrc_tree.ros.task_tree import package_file
-from hrc_tree.tree import Point, TreeError, load_tree
+from hrc_tree.tree import Point, load_tree
 
 ARM = "right"
 
@@ -150,14 +150,7 @@ def _transform(stamp: rospy.Time, parent: str, child: str, p: Point) -> Transfor
 
 def main(argv: Optional[List[str]] = None) -> int:
     """rosrun hrc_tree fake_arm"""
-    rospy.init_node("fake_arm", argv=argv)
-    try:
-        FakeArm()
-    except (TreeError, ValueError) as err:
-        rospy.logfatal("fake_arm: %s", err)
-        return 2
-    rospy.spin()
-    return 0
+    return convert.run_node("fake_arm", FakeArm, argv)
 
 
 if __name__ == "__main__":

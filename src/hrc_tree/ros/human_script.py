@@ -24,7 +24,7 @@ from hrc_tree.engine import DONE, WORKING, Resolution
 from hrc_tree.msg import Issue, ObjectPoses, ObjectStatus, Resolution as ResolutionMsg, TreeStatus
 from hrc_tree.ros import convert
 from hrc_tree.ros.task_tree import list_param, package_file
-from hrc_tree.tree import Node, TreeError, load_tree
+from hrc_tree.tree import Node, load_tree
 
 
 class RobotView:
@@ -137,14 +137,7 @@ class HumanScript:
 
 def main(argv: Optional[List[str]] = None) -> int:
     """rosrun hrc_tree human_script"""
-    rospy.init_node("human_script", argv=argv)
-    try:
-        HumanScript()
-    except (TreeError, ValueError) as err:
-        rospy.logfatal("human_script: %s", err)
-        return 2
-    rospy.spin()
-    return 0
+    return convert.run_node("human_script", HumanScript, argv)
 
 
 if __name__ == "__main__":

@@ -35,7 +35,10 @@ Point = Tuple[float, float, float]
 
 def package_file(*parts: str) -> str:
     """A file of the installed hrc_tree package (config/…, launch/…)."""
-    return os.path.join(rospkg.RosPack().get_path("hrc_tree"), *parts)
+    try:
+        return os.path.join(rospkg.RosPack().get_path("hrc_tree"), *parts)
+    except rospkg.ResourceNotFound:
+        raise ValueError("the hrc_tree package is not on ROS_PACKAGE_PATH: give the file as a parameter") from None
 
 
 def load_agent_tree(path: str, agent: str, objects: str) -> Tree:
@@ -263,14 +266,7 @@ class TaskTreeNode:
 
 def main(argv: Optional[List[str]] = None) -> int:
     """rosrun hrc_tree task_tree [__name:=…] [_agent:=…] …"""
-    rospy.init_node("task_tree", argv=argv)
-    try:
-        TaskTreeNode()
-    except (TreeError, ValueError, rospkg.ResourceNotFound) as err:
-        rospy.logfatal("task_tree: %s", err)
-        return 2
-    rospy.spin()
-    return 0
+    return convert.run_node("task_tree", TaskTreeNode, argv)
 
 
 if __name__ == "__main__":
