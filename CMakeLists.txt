@@ -36,6 +36,7 @@ catkin_package(CATKIN_DEPENDS
 catkin_install_python(PROGRAMS
   scripts/fake_arm
   scripts/human_script
+  scripts/intention
   scripts/task_tree
   scripts/timeline
   scripts/tree_view

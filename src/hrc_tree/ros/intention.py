@@ -1,0 +1,182 @@
+"""`intention` node: the robot's view of the human's hand, from camera frames only (paper §3.3).
+
+Subscribes the Kinect-v1 topics (time-synchronised colour, registered depth and camera_info), the
+object poses and /hrc/resolution; publishes /hrc/hand (table frame), /hrc/objects/<object>/status
+for every object on every frame, and ~debug_image (the hand's contour, a red circle on the object
+once Started, as in the paper's Fig. 3). The synchroniser callback only keeps the newest frame; a
+timer processes it, so a slow frame drops frames instead of queueing them. Bad frames are logged
+once per cause and skipped.
+
+Parameters: ~tree (objects; default config/tea_table.yaml), ~config (default config/intention.yaml),
+~frame (table), ~agent (human: whose Resolutions start a new episode), ~rate (30 Hz),
+~rgb (/camera/rgb/image_color), ~depth (/camera/depth_registered/image_raw),
+~camera_info (/camera/rgb/camera_info), ~object_poses (/hrc/object_poses), ~slop (0.02 s).
+"""
+
+import sys
+import threading
+from typing import Any, List, Optional, Tuple
+
+import cv2
+import message_filters
+import numpy as np
+import rospy
+import tf2_ros
+from cv_bridge import CvBridge, CvBridgeError
+from geometry_msgs.msg import PointStamped
+from sensor_msgs.msg import CameraInfo, Image
+
+from hrc_tree import hand, intention
+from hrc_tree.msg import ObjectPoses, ObjectStatus, Resolution
+from hrc_tree.ros import convert
+from hrc_tree.ros.task_tree import package_file
+from hrc_tree.tree import config_file, load_tree
+
+Frame = Tuple[Image, Image, CameraInfo]
+
+
+def matrix(transform: Any) -> np.ndarray:
+    """geometry_msgs/Transform -> 4×4 homogeneous matrix."""
+    q, t = transform.rotation, transform.translation
+    x, y, z, w = q.x, q.y, q.z, q.w
+    m = np.eye(4)
+    m[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+    m[:3, 3] = (t.x, t.y, t.z)
+    return m
+
+
+class IntentionNode:
+    """Hand detection and the intention tracker behind the camera topics."""
+
+    def __init__(self) -> None:
+        tree = load_tree(rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml"))
+        config = rospy.get_param("~config", "") or config_file("intention.yaml")
+        self.hand_config = hand.load_hand_config(config) if config else hand.HandDetectorConfig()
+        self.tracker = intention.IntentionTracker(tree.objects, intention.load_intention_config(config)
+                                                  if config else None)
+        self.positions = {name: spec.start for name, spec in tree.objects.items()}
+        self.frame = rospy.get_param("~frame", "table")
+        self.agent = rospy.get_param("~agent", "human")
+        self.bridge = CvBridge()
+        self.log = convert.LogOnce()
+        self.buffer = tf2_ros.Buffer()
+        self.listener = tf2_ros.TransformListener(self.buffer)
+        self.lock = threading.Lock()
+        self.latest: Optional[Frame] = None
+        self.poses: Optional[ObjectPoses] = None
+        self.resolutions: List[Resolution] = []
+        self.frames = self.dropped = 0
+        self.hand_pub = rospy.Publisher("/hrc/hand", PointStamped, queue_size=10)
+        self.status_pubs = {name: rospy.Publisher("/hrc/objects/%s/status" % name, ObjectStatus, queue_size=10)
+                            for name in self.tracker.names}
+        self.debug_pub = rospy.Publisher("~debug_image", Image, queue_size=2)
+        subscribers = [message_filters.Subscriber(rospy.get_param("~rgb", "/camera/rgb/image_color"), Image),
+                       message_filters.Subscriber(rospy.get_param("~depth", "/camera/depth_registered/image_raw"),
+                                                  Image),
+                       message_filters.Subscriber(rospy.get_param("~camera_info", "/camera/rgb/camera_info"),
+                                                  CameraInfo)]
+        self.sync = message_filters.ApproximateTimeSynchronizer(subscribers, 5, float(rospy.get_param("~slop", 0.02)))
+        self.sync.registerCallback(self._frame)
+        rospy.Subscriber(rospy.get_param("~object_poses", "/hrc/object_poses"), ObjectPoses, self._poses,
+                         queue_size=5)
+        rospy.Subscriber("/hrc/resolution", Resolution, self._resolution, queue_size=10)
+        rate = float(rospy.get_param("~rate", 30.0))
+        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), convert.timer_callback(self._process))
+        rospy.loginfo("intention: watching %s for %s", ", ".join(s.name for s in subscribers),
+                      ", ".join(self.tracker.names))
+
+    # ---------------------------------------------------------------- callbacks: keep the newest only
+
+    def _frame(self, rgb: Image, depth: Image, info: CameraInfo) -> None:
+        with self.lock:
+            if self.latest is not None:
+                self.dropped += 1
+            self.latest = (rgb, depth, info)
+
+    def _poses(self, msg: ObjectPoses) -> None:
+        with self.lock:
+            self.poses = msg
+
+    def _resolution(self, msg: Resolution) -> None:
+        with self.lock:
+            self.resolutions.append(msg)
+
+    # ---------------------------------------------------------------- processing
+
+    def _process(self, _event: Any) -> None:
+        with self.lock:
+            frame, self.latest = self.latest, None
+            poses, self.poses = self.poses, None
+            resolutions, self.resolutions = self.resolutions, []
+        now = rospy.get_time()
+        if poses is not None:
+            self._update_objects(poses, now)
+        for msg in resolutions:          # the robot keeps the object: a new episode from here
+            if msg.winner != self.agent and msg.object == self.tracker.started:
+                self.tracker.new_episode(now)
+        if frame is None:
+            return
+        rgb, depth, info = frame
+        try:
+            bgr = self.bridge.imgmsg_to_cv2(rgb, "bgr8")
+            depth_image = self.bridge.imgmsg_to_cv2(depth)
+            hand.check_depth_encoding(depth.encoding, depth_image)
+            camera = hand.CameraModel.from_camera_info(info.K, info.width, info.height, self._camera_pose(info))
+            seen = hand.detect_hand(bgr, depth_image, camera, self.hand_config)
+        except (hand.FrameError, CvBridgeError, ValueError, tf2_ros.TransformException) as err:
+            cause = str(err).split(":")[0][:60]
+            self.log.warn("frame-" + cause, "intention: frame skipped: %s" % err)
+            return
+        stamp = rgb.header.stamp
+        self.frames += 1
+        views = self.tracker.update_hand(seen.position_table if seen else None, stamp.to_sec())
+        if seen is not None:
+            point = PointStamped()
+            point.header.stamp, point.header.frame_id = stamp, self.frame
+            point.point.x, point.point.y, point.point.z = seen.position_table
+            self.hand_pub.publish(point)
+        for view in views:
+            msg = ObjectStatus(object=view.object, sim_score=view.sim_score, chance=view.chance,
+                               started=view.started, done=view.done)
+            msg.header.stamp = stamp
+            self.status_pubs[view.object].publish(msg)
+        if self.debug_pub.get_num_connections():
+            self.debug_pub.publish(self._debug(bgr, seen, camera, rgb.header))
+
+    def _update_objects(self, msg: ObjectPoses, now: float) -> None:
+        positions = {name: (p.position.x, p.position.y, p.position.z) for name, p in zip(msg.names, msg.poses)
+                     if name in self.status_pubs}
+        try:
+            self.tracker.update_objects(positions, now)
+        except ValueError as err:
+            self.log.warn("poses", "intention: object poses dropped: %s" % err)
+            return
+        self.positions.update(positions)
+
+    def _camera_pose(self, info: CameraInfo) -> np.ndarray:
+        """camera_to_table from tf (latest); raises tf2_ros.TransformException when unknown."""
+        return matrix(self.buffer.lookup_transform(self.frame, info.header.frame_id, rospy.Time(0)).transform)
+
+    def _debug(self, bgr: np.ndarray, seen: Optional[hand.HandDetection], camera: hand.CameraModel,
+               header: Any) -> Image:
+        image = bgr.copy()
+        if seen is not None:
+            cv2.drawContours(image, [seen.contour], -1, (0, 255, 0), 2)
+        started = self.tracker.started
+        if started is not None:
+            u, v = camera.project(np.array([self.positions[started]]))
+            cv2.circle(image, (int(u[0]), int(v[0])), 25, (0, 0, 255), 3)
+        msg = self.bridge.cv2_to_imgmsg(image, "bgr8")
+        msg.header = header
+        return msg
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    """rosrun hrc_tree intention"""
+    return convert.run_node("intention", IntentionNode, argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
