@@ -13,6 +13,7 @@ find_package(catkin REQUIRED COMPONENTS
 catkin_python_setup()
 
 add_message_files(DIRECTORY msg FILES
+  Audio.msg
   Issue.msg
   NodeStatus.msg
   ObjectPoses.msg
@@ -34,6 +35,7 @@ catkin_package(CATKIN_DEPENDS
 
 # Executables in scripts/: each one listed (catkin_lint cannot see through file(GLOB)).
 catkin_install_python(PROGRAMS
+  scripts/dialogue
   scripts/fake_arm
   scripts/human_script
   scripts/intention

@@ -8,6 +8,9 @@
   <arg name="seed" default="0"/>
   <arg name="rate" default="20"/>
   <arg name="config" default="$(find hrc_tree)/config/dry_run.yaml"/>
+  <arg name="dialogue" default="false"/>  <!-- true: the dialogue node asks; the person answers by voice -->
+  <arg name="tts" default="none"/>
+  <arg name="asr" default="speech"/>
   <arg name="record" default="false"/>
   <!-- record:=true writes this graph's /hrc/* topics to <bag>.bag (replaced on each run), each from
        its first message: listed topics are subscribed at once, whereas a regex (-e '/hrc/.*') only
@@ -51,6 +54,13 @@
     <param name="random" value="$(arg random)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="config" value="$(arg config)"/>
+    <param name="answers" value="$(eval 'voice' if arg('dialogue') else 'resolution')"/>
+  </node>
+
+  <node if="$(arg dialogue)" pkg="hrc_tree" type="dialogue" name="dialogue" output="screen">
+    <param name="tree" value="$(arg tree)"/>
+    <param name="tts" value="$(arg tts)"/>
+    <param name="asr" value="$(arg asr)"/>
   </node>
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="-O $(arg bag).bag $(arg record_topics)"/>

@@ -1,7 +1,35 @@
-"""Collision negotiation: what the robot says, and how an answer is understood (paper §3.4)."""
+"""Collision negotiation (paper §3.4, DESIGN §6): what the robot says, how an answer is understood,
+and the `Negotiator`, a clock-driven state machine that asks one question at a time. No ROS.
+
+A node drives the Negotiator with plain calls that carry their own time stamps and carries out the
+actions that `tick(now)` returns. Nothing here blocks, sleeps or starts a thread. A sketch:
+
+    /hrc/issue            -> negotiator.on_issue(issue, now)
+    object statuses       -> negotiator.on_object_status(obj, started, done, now)
+    every loop (20 Hz):      words from the recogniser, the keyboard or /hrc/answer -> on_heard(words, now)
+                             for _ in range(tts.poll()): on_speech_done(now)
+                             for action in negotiator.tick(now):
+                                 Say     -> tts.say(action.text)
+                                 Listen  -> open / close the recogniser (recognizer.reset() on open)
+                                 Hold    -> the executor of action.agent holds / resumes leaf action.node
+                                 Resolve -> publish action.resolution on /hrc/resolution
+                                 Log     -> publish action.line on /hrc/dialogue
+
+Wording. On a collision over one leaf (issue.node == issue.other_node) the robot names the object X:
+"It appears that you are going to grab the X. Should I grab the X?". On an OR collision (the person
+is going for H = issue.other_object while the robot is on R = issue.object, two rival children of an
+OR) it names both: "It appears that you are going to grab the H. Should I grab the R instead?";
+'yes' → "Alright I will place the R.", 'no' → "Okay, then please place the H. Thank you.". The
+follow-up after a 'no' is "Should I place the X?" (OR: "Should I place the R instead?").
+"""
 
 import re
-from typing import Optional
+from collections import deque
+from dataclasses import dataclass, field, replace
+from typing import Any, Deque, Dict, List, Optional, Set, Tuple, Union
+
+from hrc_tree.engine import Issue, Resolution
+from hrc_tree.tree import TreeError, config_file, read_yaml
 
 YES = "yes"
 NO = "no"
@@ -11,21 +39,39 @@ YES_WORDS = ("yes", "yeah", "yep", "sure", "go ahead")
 NO_WORDS = ("no", "nope", "don't", "i will", "i'll do it")
 
 
-def question(obj: str) -> str:
-    """The robot's question on a collision over `obj`."""
-    return "It appears that you are going to grab the %s. Should I grab the %s?" % (obj, obj)
+# --------------------------------------------------------------------------- the lines
 
 
-def reply(answer: str, obj: str) -> str:
-    """The robot's reply once the answer is known."""
+def question(obj: str, human_obj: Optional[str] = None) -> str:
+    """The robot's question on a collision over `obj` (an OR collision: the person is on `human_obj`)."""
+    if human_obj is None or human_obj == obj:
+        return "It appears that you are going to grab the %s. Should I grab the %s?" % (obj, obj)
+    return "It appears that you are going to grab the %s. Should I grab the %s instead?" % (human_obj, obj)
+
+
+def reply(answer: str, obj: str, human_obj: Optional[str] = None) -> str:
+    """The robot's reply once the answer is known: 'yes' names the robot's object, 'no' the person's."""
     if answer == YES:
         return "Alright I will place the %s." % obj
-    return "Okay, then please place the %s. Thank you." % obj
+    return "Okay, then please place the %s. Thank you." % (human_obj or obj)
 
 
-def yield_line(obj: str) -> str:
-    """What the robot says when it got no usable answer and leaves the object to the person."""
-    return "I did not understand. I will leave the %s to you." % obj
+def yield_line(obj: str, heard: bool = True) -> str:
+    """What the robot says when it got no usable answer (`heard`: words that were neither, else silence)
+    and leaves the object to the person."""
+    if heard:
+        return "I did not understand. I will leave the %s to you." % obj
+    return "I did not hear an answer. I will leave the %s to you." % obj
+
+
+def follow_up_question(obj: str, instead: bool = False) -> str:
+    """The question after a 'no' when the person has left the object alone."""
+    return "Should I place the %s%s?" % (obj, " instead" if instead else "")
+
+
+def leave_line(obj: str) -> str:
+    """The robot's reply to a 'no' to the follow-up question."""
+    return "Okay, I will leave the %s to you." % obj
 
 
 def classify(words: str) -> Optional[str]:
@@ -37,3 +83,436 @@ def classify(words: str) -> Optional[str]:
     if said_yes == said_no:
         return None
     return YES if said_yes else NO
+
+
+# --------------------------------------------------------------------------- actions
+
+
+@dataclass(frozen=True)
+class Say:
+    """Speak a line; report its end with `Negotiator.on_speech_done`."""
+
+    text: str
+
+
+@dataclass(frozen=True)
+class Listen:
+    """Open (True) or close (False) the speech recogniser: it is closed while the robot speaks."""
+
+    on: bool
+
+
+@dataclass(frozen=True)
+class Hold:
+    """Hold (True) or release (False) `agent`'s executor on leaf `node`. A release comes only when the
+    robot keeps the leaf; after a 'no' or a yield the engine's cancel ends the held goal."""
+
+    node: str
+    on: bool
+    agent: str
+
+
+@dataclass(frozen=True)
+class Resolve:
+    """Publish this Resolution (/hrc/resolution)."""
+
+    resolution: Resolution
+
+
+@dataclass(frozen=True)
+class Log:
+    """A line said (by the robot) or heard (from the person) at time `t`, for /hrc/dialogue."""
+
+    t: float
+    speaker: str
+    text: str
+    heard: bool
+
+    @property
+    def line(self) -> str:
+        """'[12.30] robot says: ...' or '[13.10] heard from human: ...'."""
+        if self.heard:
+            return "[%.2f] heard from %s: %s" % (self.t, self.speaker, self.text)
+        return "[%.2f] %s says: %s" % (self.t, self.speaker, self.text)
+
+
+Action = Union[Say, Listen, Hold, Resolve, Log]
+
+
+# --------------------------------------------------------------------------- configuration
+
+
+@dataclass(frozen=True)
+class TTSConfig:
+    """The robot's voice (hrc_tree.speech.EspeakTTS)."""
+
+    voice: str = "en-us"
+    speed: int = 160            # words per minute
+    pitch: int = 50             # 0-99
+
+
+@dataclass(frozen=True)
+class ASRConfig:
+    """The yes/no recogniser (hrc_tree.speech.YesNoRecognizer) and its end-of-utterance detector."""
+
+    threshold_db: float = 9.0     # a 10 ms frame is speech this far above the noise estimate
+    min_level_db: float = 30.0    # ... and above this absolute level (dB re 1 LSB², 16-bit audio)
+    end_silence: float = 0.2      # s of non-speech that end an utterance
+    min_speech: float = 0.1       # s of speech below which an utterance is a click, dropped
+    max_speech: float = 5.0       # s after which an utterance is cut and decoded
+    pre_roll: float = 0.2         # s of audio kept before the onset
+    noise_floor: float = 10.0     # std dev (LSB) of the noise mixed in before decoding
+    min_coverage: float = 0.6     # share of the voiced frames the recognised words must span
+    min_score: float = -7.0       # mean acoustic score per word frame (nats, relative to the best senone)
+    yes_min_coverage: float = 0.85  # stricter for a 'yes', which takes the object from the person
+    yes_min_score: float = -5.5
+
+
+@dataclass(frozen=True)
+class DialogueConfig:
+    """Timings of the negotiation (config/dialogue.yaml), and the speech adapters' settings."""
+
+    answer_timeout: float = 5.0     # s after the question has been said before it counts as silence
+    retries: int = 1                # times the question is asked again after silence or unclear words
+    follow_up: bool = True          # after a 'no', ask "Should I place the X?" if the person leaves X
+    follow_up_timeout: float = 10.0  # s X must be left alone (not started, not done) after the 'no'
+    speech_timeout: float = 15.0    # s after which a line counts as said though the TTS never said so
+    tts: TTSConfig = field(default_factory=TTSConfig)
+    asr: ASRConfig = field(default_factory=ASRConfig)
+
+
+def config_from_data(data: Any, source: str) -> DialogueConfig:
+    """A DialogueConfig from a parsed mapping (see config/dialogue.yaml); unknown keys are errors."""
+    config = DialogueConfig()
+    if data is None:
+        return config
+    return _fill(config, data, source, "")
+
+
+def default_config_path() -> str:
+    """config/dialogue.yaml of the checkout or of the installed package ('' if neither)."""
+    return config_file("dialogue.yaml")
+
+
+def load_config(path: str) -> DialogueConfig:
+    """Load a dialogue config file; mistakes raise TreeError naming the file and the key."""
+    return config_from_data(read_yaml(path), path)
+
+
+def _fill(default: Any, data: Any, source: str, path: str) -> Any:
+    if not isinstance(data, dict):
+        raise TreeError(source, path, "expected a mapping, got %s" % type(data).__name__)
+    names = list(default.__dataclass_fields__)
+    updates = {}
+    for key, value in data.items():
+        where = "%s/%s" % (path, key) if path else str(key)
+        if key not in names:
+            raise TreeError(source, where, "unknown key (expected one of %s)" % ", ".join(names))
+        current = getattr(default, key)
+        if isinstance(current, (TTSConfig, ASRConfig)):
+            updates[key] = _fill(current, value, source, where)
+        elif isinstance(current, bool):
+            if not isinstance(value, bool):
+                raise TreeError(source, where, "expected true or false, got %r" % (value,))
+            updates[key] = value
+        elif isinstance(current, int):
+            if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+                raise TreeError(source, where, "expected a whole number >= 0, got %r" % (value,))
+            updates[key] = value
+        elif isinstance(current, str):
+            if not isinstance(value, str) or not value:
+                raise TreeError(source, where, "expected a non-empty string, got %r" % (value,))
+            updates[key] = value
+        else:
+            updates[key] = _seconds(value, source, where, signed=current < 0)
+    return replace(default, **updates)
+
+
+def _seconds(value: Any, source: str, where: str, signed: bool) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or value != value \
+            or value in (float("inf"), float("-inf")):
+        raise TreeError(source, where, "expected a finite number, got %r" % (value,))
+    if not signed and value <= 0:
+        raise TreeError(source, where, "expected a number > 0, got %r" % (value,))
+    return float(value)
+
+
+# --------------------------------------------------------------------------- the state machine
+
+
+@dataclass
+class _Question:
+    """One question to put to the person: about an Issue, or the follow-up after a 'no'."""
+
+    issue: Issue
+    follow_up: bool
+    asked: int = 0
+    phase: str = "queued"           # queued | asking (being said) | waiting (listening) | closing (replying)
+    deadline: float = 0.0           # of the answer, while waiting
+    cancelled: bool = False         # a follow-up the person made moot while it was being said
+    last_heard: str = ""
+
+    @property
+    def robot(self) -> str:
+        return self.issue.agents[0]
+
+    @property
+    def human(self) -> str:
+        return self.issue.agents[1]
+
+    @property
+    def robot_obj(self) -> str:
+        return self.issue.object
+
+    @property
+    def human_obj(self) -> str:
+        return self.issue.other_object or self.issue.object
+
+    @property
+    def rival(self) -> bool:
+        """An OR collision: the person and the robot are on different objects."""
+        return self.issue.node != self.issue.other_node and self.human_obj != self.robot_obj
+
+    def text(self) -> str:
+        if self.follow_up:
+            return follow_up_question(self.robot_obj, instead=self.rival)
+        return question(self.robot_obj, self.human_obj if self.rival else None)
+
+
+@dataclass
+class _Watch:
+    """After a 'no': the objects the person said they would do, and since when they were left alone."""
+
+    issue: Issue
+    objects: Tuple[str, ...]
+    idle_since: Optional[float]     # None while the person is on one of them
+    queued: bool = False            # the follow-up question is waiting its turn
+
+
+class Negotiator:
+    """The collision dialogue of one robot team with one person: one question at a time.
+
+    Inputs (any order, each with its time): `on_issue`, `on_heard`, `on_speech_done`,
+    `on_object_status`. They are queued; `tick(now)` consumes them in order, checks the timers at
+    `now` and returns the actions to carry out, in order.
+    """
+
+    def __init__(self, config: Optional[DialogueConfig] = None) -> None:
+        self.config = config or DialogueConfig()
+        self._inbox: List[Tuple[Any, ...]] = []
+        self._queue: Deque[_Question] = deque()
+        self._current: Optional[_Question] = None
+        self._speaking_since: Optional[float] = None
+        self._listening = False
+        self._pending: List[str] = []                    # words heard while the question was being said
+        self._seen: Set[str] = set()
+        self._watches: List[_Watch] = []
+        self._status: Dict[str, Tuple[bool, bool]] = {}   # object -> (started, done), the latest
+        self._out: List[Action] = []
+
+    # ------------------------------------------------------------------ inputs
+
+    def on_issue(self, issue: Issue, now: float) -> None:
+        """A collision to negotiate (/hrc/issue). agents[0] is the robot, agents[1] the person."""
+        if len(issue.agents) < 2:
+            raise ValueError("issue %s: agents must be (robot, human), got %r" % (issue.id, issue.agents))
+        self._inbox.append(("issue", now, issue))
+
+    def on_heard(self, words: str, now: float) -> None:
+        """Words from the person (speech recogniser, keyboard or /hrc/answer); blank words are nothing
+        heard (a recogniser's empty result) and are ignored."""
+        if words.strip():
+            self._inbox.append(("heard", now, words))
+
+    def on_speech_done(self, now: float) -> None:
+        """The TTS finished the last `Say`."""
+        self._inbox.append(("spoken", now))
+
+    def on_object_status(self, obj: str, started: bool, done: bool, now: float) -> None:
+        """The intention tracker's view of an object (/hrc/objects/<object>/status)."""
+        self._inbox.append(("object", now, obj, started, done))
+
+    # ------------------------------------------------------------------ the tick
+
+    def tick(self, now: float) -> List[Action]:
+        """Consume the inputs, run the timers at `now`, start the next question; the actions, in order."""
+        inbox, self._inbox = self._inbox, []
+        for item in inbox:
+            kind, t = item[0], item[1]
+            if kind == "issue":
+                self._take_issue(item[2])
+            elif kind == "heard":
+                self._take_words(item[2], t)
+            elif kind == "spoken":
+                self._spoken(t)
+            else:
+                self._take_status(item[2], item[3], item[4], t)
+        self._timers(now)
+        self._start_next(now)
+        out, self._out = self._out, []
+        return out
+
+    @property
+    def busy(self) -> bool:
+        """A question is open or waiting its turn."""
+        return self._current is not None or bool(self._queue)
+
+    # ------------------------------------------------------------------ handlers
+
+    def _take_issue(self, issue: Issue) -> None:
+        if issue.id in self._seen:
+            return
+        self._seen.add(issue.id)
+        self._out.append(Hold(issue.node, True, issue.agents[0]))
+        self._queue.append(_Question(issue, follow_up=False))
+
+    def _take_words(self, words: str, t: float) -> None:
+        q = self._current
+        self._out.append(Log(t, q.human if q is not None else "human", words, heard=True))
+        if q is None or q.phase == "closing" or q.cancelled:
+            return
+        if q.phase == "asking":
+            self._pending.append(words)
+        else:
+            self._answer(q, words, t)
+
+    def _spoken(self, t: float) -> None:
+        if self._speaking_since is None:
+            return
+        self._speaking_since = None
+        q = self._current
+        if q is None:
+            return
+        if q.phase == "closing" or q.cancelled:
+            self._current = None
+            return
+        q.phase, q.deadline = "waiting", t + self.config.answer_timeout
+        self._listen(True)
+        pending, self._pending = self._pending, []
+        for words in pending:
+            if self._current is q and q.phase == "waiting":
+                self._answer(q, words, t)
+
+    def _take_status(self, obj: str, started: bool, done: bool, t: float) -> None:
+        self._status[obj] = (started, done)
+        if not (started or done):
+            for w in self._watches:
+                if obj in w.objects and w.idle_since is None and not self._on_it(w.objects):
+                    w.idle_since = t        # the clock starts again from zero
+            return
+        self._watches = [w for w in self._watches if not (obj in w.objects and done)]
+        for w in self._watches:
+            if obj in w.objects:
+                w.idle_since, w.queued = None, False
+        q = self._current
+        if q is not None and q.follow_up and obj in (q.robot_obj, q.human_obj) and q.phase != "closing":
+            self._drop_follow_up(q)
+        self._queue = deque(x for x in self._queue
+                            if not (x.follow_up and obj in (x.robot_obj, x.human_obj)))
+
+    def _timers(self, now: float) -> None:
+        if self._speaking_since is not None and now - self._speaking_since >= self.config.speech_timeout:
+            self._spoken(now)
+        q = self._current
+        if q is not None and q.phase == "waiting" and now >= q.deadline:
+            self._unanswered(q, now, heard=False)
+        wait = self.config.follow_up_timeout
+        for w in self._watches:
+            if not w.queued and w.idle_since is not None and now - w.idle_since >= wait:
+                w.queued = True
+                self._queue.append(_Question(w.issue, follow_up=True))
+
+    def _start_next(self, now: float) -> None:
+        if self._current is not None or self._speaking_since is not None or not self._queue:
+            return
+        issues = [q for q in self._queue if not q.follow_up]   # a held robot comes before a follow-up
+        q = issues[0] if issues else self._queue[0]
+        self._queue.remove(q)
+        if q.follow_up:                                        # one follow-up per 'no'
+            self._watches = [w for w in self._watches if w.issue.id != q.issue.id]
+        self._current = q
+        self._ask(q, now)
+
+    # ------------------------------------------------------------------ steps of a question
+
+    def _ask(self, q: _Question, t: float) -> None:
+        q.asked += 1
+        q.phase = "asking"
+        self._pending = []
+        self._say(q, q.text(), t)
+
+    def _answer(self, q: _Question, words: str, t: float) -> None:
+        q.last_heard = words
+        answer = classify(words)
+        if answer is None:
+            self._unanswered(q, t, heard=True)
+        elif q.follow_up:
+            self._settle_follow_up(q, answer, words, t)
+        else:
+            self._settle(q, answer, words, t)
+
+    def _unanswered(self, q: _Question, t: float, heard: bool) -> None:
+        self._listen(False)
+        if q.asked <= self.config.retries:
+            self._ask(q, t)
+            return
+        q.phase = "closing"
+        if q.follow_up:
+            self._say(q, leave_line(q.human_obj), t)
+            return
+        self._resolve(q, q.human, q.last_heard)
+        self._say(q, yield_line(q.human_obj, heard=heard), t)
+
+    def _settle(self, q: _Question, answer: str, words: str, t: float) -> None:
+        self._listen(False)
+        q.phase = "closing"
+        issue = q.issue
+        if answer == YES:
+            self._resolve(q, q.robot, words)
+            self._out.append(Hold(issue.node, False, q.robot))
+            self._say(q, reply(YES, q.robot_obj), t)
+            return
+        self._resolve(q, q.human, words)
+        self._say(q, reply(NO, q.robot_obj, q.human_obj), t)
+        if self.config.follow_up:
+            objects = (q.human_obj, q.robot_obj) if q.rival else (q.human_obj,)
+            idle = None if self._on_it(objects) else t
+            self._watches.append(_Watch(issue, objects, idle))
+
+    def _settle_follow_up(self, q: _Question, answer: str, words: str, t: float) -> None:
+        self._listen(False)
+        q.phase = "closing"
+        if answer == YES:
+            self._resolve(q, q.robot, words)
+            self._say(q, reply(YES, q.robot_obj), t)
+        else:
+            self._say(q, leave_line(q.human_obj), t)
+
+    def _drop_follow_up(self, q: _Question) -> None:
+        """The person took up the object while being asked whether the robot should: drop the question."""
+        if q.phase == "asking":
+            q.cancelled = True          # ends when the line has been said
+            return
+        self._listen(False)
+        self._current = None
+
+    # ------------------------------------------------------------------ helpers
+
+    def _say(self, q: _Question, text: str, t: float) -> None:
+        self._listen(False)
+        self._out.append(Say(text))
+        self._out.append(Log(t, q.robot, text, heard=False))
+        self._speaking_since = t
+
+    def _listen(self, on: bool) -> None:
+        if self._listening != on:
+            self._listening = on
+            self._out.append(Listen(on))
+
+    def _resolve(self, q: _Question, winner: str, heard: str) -> None:
+        issue = q.issue
+        self._out.append(Resolve(Resolution(issue.id, issue.node, winner, heard)))
+
+    def _on_it(self, objects: Tuple[str, ...]) -> bool:
+        """Is the person on (started) or done with any of `objects`, by the latest statuses?"""
+        return any(any(self._status.get(o, (False, False))) for o in objects)

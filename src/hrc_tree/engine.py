@@ -413,6 +413,10 @@ class Controller:
             return
         issue = self._open
         if issue is None or issue.issue.id != resolution.issue_id:
+            # the follow-up of a "no" ("Should I place the X?" - "yes"): the yielded leaf is ours again
+            if (resolution.winner == self.agent and resolution.issue_id.startswith(self.agent + "-")
+                    and i in self._yielded):
+                del self._yielded[i]
             return                                         # another robot's, or one already settled
         self._agreed.add((issue.leaf, issue.peer))
         if resolution.winner == self.agent:

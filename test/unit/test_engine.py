@@ -424,6 +424,20 @@ def test_the_robot_stays_off_a_yielded_leaf_for_a_while_after_the_human_stops():
     assert starts and starts[0] - stopped > 15.0             # yield_hold: 15 s after the person stopped
 
 
+def test_a_yes_to_the_follow_up_question_gives_the_yielded_leaf_back():
+    r, h, team, out = collide()
+    issue = out["robot"].issues[0]
+    answer(out, "human", "no", r, h)
+    r.on_exec_result(ExecResult("teapot", True))
+    team.step(3)
+    see(h, "cup", started=False)                             # the person leaves the cup alone
+    team.step(3)
+    assert r.executing is None                               # yield_hold: the robot stays off
+    r.on_resolution(Resolution(issue.id, "cup", "robot", "yes"))   # "Should I place the cup?" - "yes"
+    starts = [c for c in team.step(2)["robot"].commands if c.action == START]
+    assert r.executing == "cup" or starts
+
+
 def test_an_unanswered_issue_yields_to_the_human():
     r, h, team, out = collide()
     r.params.issue_timeout = 1.0

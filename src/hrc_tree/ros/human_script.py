@@ -3,12 +3,16 @@
 Plays a human script of the dry run (config/scenarios/*.yaml) or a random policy, watching the
 robots as a person would (what they placed, what they are going for: their tree statuses), and
 publishes what an ideal intention tracker would see on /hrc/objects/<object>/status every tick.
-It answers each Issue addressed to it after the time speaking takes, by publishing the
-Resolution itself and the lines on /hrc/dialogue (until the dialogue node takes that over).
+It answers each Issue addressed to it: with ~answers `resolution` (no dialogue node) by publishing
+the Resolution itself after the time speaking takes, and the lines on /hrc/dialogue; with `voice`
+it hears the dialogue node's question on /hrc/dialogue and says its answer with espeak-ng as
+16 kHz hrc_tree/Audio on /hrc/audio (so the real recogniser decides); with `topic` it types it on
+/hrc/answer.
 
 Parameters: ~agent (human), ~robots ([robot]), ~tree (default config/tea_table.yaml), ~scenario
 (default config/scenarios/paper.yaml; empty with ~random), ~random (false), ~seed (0), ~config
-(default config/dry_run.yaml: `person:` and `talk:`), ~rate (20 Hz).
+(default config/dry_run.yaml: `person:` and `talk:`), ~rate (20 Hz), ~answers (resolution | voice |
+topic), ~voice (en-us), ~speed (150), ~pitch (50).
 """
 
 import queue
@@ -16,12 +20,13 @@ import random
 import sys
 from typing import Any, Dict, List, Optional, Tuple
 
+import numpy as np
 import rospy
 from std_msgs.msg import String
 
-from hrc_tree import dryrun
+from hrc_tree import dryrun, speech
 from hrc_tree.engine import DONE, WORKING, Resolution
-from hrc_tree.msg import Issue, ObjectPoses, ObjectStatus, Resolution as ResolutionMsg, TreeStatus
+from hrc_tree.msg import Audio, Issue, ObjectPoses, ObjectStatus, Resolution as ResolutionMsg, TreeStatus
 from hrc_tree.ros import convert
 from hrc_tree.ros.task_tree import list_param, package_file
 from hrc_tree.tree import Node, load_tree
@@ -55,11 +60,25 @@ class HumanScript:
         self.person = dryrun.SimPerson(self.agent, config.person, self.world, steps, rng, list(self.robots.values()))
         self.talk = dryrun.SimTalk(config.talk)
         self.asked: Dict[str, str] = {}                 # issue id -> object
+        self.answers = rospy.get_param("~answers", "resolution")
+        if self.answers not in ("resolution", "voice", "topic"):
+            raise ValueError("parameter ~answers must be resolution, voice or topic, got %r" % (self.answers,))
+        self.reply_time = config.talk.reply_time
+        self.plans: Dict[str, List[str]] = {}            # issue id -> the words still to say
+        self.due: List[Tuple[float, str]] = []            # (when, words) to say
+        self.audio: List[Any] = []                        # 50 ms chunks still to publish
+        self.rng = np.random.default_rng(0)
+        self.voice = (rospy.get_param("~voice", "en-us"), int(rospy.get_param("~speed", 150)),
+                      int(rospy.get_param("~pitch", 50)))
         self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
         self.status_pubs = {obj: rospy.Publisher("/hrc/objects/%s/status" % obj, ObjectStatus, queue_size=10)
                             for obj in sorted(self.tree.objects)}
         self.resolution_pub = rospy.Publisher("/hrc/resolution", ResolutionMsg, queue_size=10)
         self.dialogue_pub = rospy.Publisher("/hrc/dialogue", String, queue_size=20)
+        self.audio_pub = rospy.Publisher("/hrc/audio", Audio, queue_size=50)
+        self.answer_pub = rospy.Publisher("/hrc/answer", String, queue_size=10)
+        if self.answers != "resolution":
+            rospy.Subscriber("/hrc/dialogue", String, lambda msg: self.inbox.put(("line", msg)), queue_size=20)
         for name in self.robots:
             rospy.Subscriber("/hrc/%s/tree_status" % name, TreeStatus,
                              lambda msg: self.inbox.put(("robot", msg)), queue_size=10)
@@ -87,6 +106,7 @@ class HumanScript:
                                done=obs.done)
             msg.header.stamp = stamp
             self.status_pubs[obj].publish(msg)
+        self._speak(now, stamp)
         for event in self.talk.update(now):
             if event["type"] in ("say", "hear"):
                 self.dialogue_pub.publish(String("%.2f %s: %s" % (now, event["agent"], event["text"])))
@@ -109,11 +129,37 @@ class HumanScript:
             elif what == "issue" and self.agent in msg.agents and msg.id not in self.asked:
                 self.asked[msg.id] = msg.object
                 self.person.listening += 1
-                self.talk.ask(convert.issue_from_msg(msg), self.person.answers_for(convert.issue_from_msg(msg)))
+                answers = self.person.answers_for(convert.issue_from_msg(msg))
+                if self.answers == "resolution":
+                    self.talk.ask(convert.issue_from_msg(msg), answers)
+                else:
+                    self.plans[msg.id] = list(answers)
+            elif what == "line" and " says: " in msg.data and msg.data.rstrip().endswith("?") and self.asked:
+                plan = self.plans.get(list(self.asked)[-1], [""])   # the robot asks about the latest issue
+                words = plan.pop(0) if len(plan) > 1 else plan[0]   # the last answer is said again
+                if words:                                            # '' is silence
+                    self.due.append((now + self.reply_time, words))
             elif what == "resolution" and msg.issue_id in self.asked:
                 del self.asked[msg.issue_id]
                 self.person.listening -= 1
                 self.person.on_resolution(convert.resolution_from_msg(msg), now)
+
+    def _speak(self, now: float, stamp: rospy.Time) -> None:
+        """Say what is due: as audio, 50 ms a tick (real time), or typed on /hrc/answer."""
+        for when, words in [d for d in self.due if d[0] <= now]:
+            self.due.remove((when, words))
+            self.dialogue_pub.publish(String("[%.2f] %s says: %s" % (now, self.agent, words)))
+            if self.answers == "topic":
+                self.answer_pub.publish(String(words))
+            else:
+                samples = speech.synthesize(words, *self.voice)
+                samples = np.concatenate([samples, np.zeros(speech.RATE // 2, np.int16)])   # then silence
+                self.audio.extend(speech.chunks(samples, 0.05))
+        if self.answers == "voice":        # a microphone streams all the time: room noise between words
+            chunk = self.audio.pop(0) if self.audio else self.rng.normal(0.0, 5.0, speech.RATE // 20).astype(np.int16)
+            msg = Audio(sample_rate=speech.RATE, samples=chunk.tolist())
+            msg.header.stamp = stamp
+            self.audio_pub.publish(msg)
 
     def _see_robot(self, msg: TreeStatus, now: float) -> None:
         view = self.robots.get(msg.agent)

@@ -1,0 +1,165 @@
+"""`dialogue` node: the collision negotiation over ROS (paper §3.4, DESIGN §6).
+
+Subscribes /hrc/issue and the object statuses; publishes /hrc/resolution and every line said and
+heard on /hrc/dialogue; holds and releases the robot's executor through `<action>/hold`. Speech
+out: ~tts `espeak` (espeak-ng) or `none` (printed and published only). Speech in: ~asr `speech`
+(pocketsphinx yes/no on 16 kHz hrc_tree/Audio from ~audio), `topic` (std_msgs/String on ~answer)
+or `keyboard` (typed in this node's terminal). Callbacks only enqueue; a timer drives the
+hrc_tree.dialogue.Negotiator, polls the TTS and feeds the recogniser.
+
+Parameters: ~tts (espeak), ~asr (speech), ~audio (/hrc/audio), ~answer (/hrc/answer),
+~config (default config/dialogue.yaml), ~tree (objects; default config/tea_table.yaml),
+~action (pick_place), ~rate (20 Hz).
+"""
+
+import queue
+import sys
+import threading
+from typing import Any, List, Optional, Tuple
+
+import numpy as np
+import rospy
+from std_msgs.msg import String
+from std_srvs.srv import SetBool
+
+from hrc_tree import dialogue, speech
+from hrc_tree.msg import Audio, Issue, ObjectStatus, Resolution
+from hrc_tree.ros import convert
+from hrc_tree.ros.task_tree import package_file
+from hrc_tree.tree import config_file, load_tree
+
+TTS_KINDS = ("espeak", "none")
+ASR_KINDS = ("speech", "topic", "keyboard")
+
+
+class DialogueNode:
+    """One Negotiator behind the issue, answer and audio topics."""
+
+    def __init__(self) -> None:
+        tts, asr = rospy.get_param("~tts", "espeak"), rospy.get_param("~asr", "speech")
+        if tts not in TTS_KINDS:
+            raise ValueError("parameter ~tts must be one of %s, got %r" % (", ".join(TTS_KINDS), tts))
+        if asr not in ASR_KINDS:
+            raise ValueError("parameter ~asr must be one of %s, got %r" % (", ".join(ASR_KINDS), asr))
+        path = rospy.get_param("~config", "") or config_file("dialogue.yaml")
+        self.config = dialogue.load_config(path) if path else dialogue.DialogueConfig()
+        self.negotiator = dialogue.Negotiator(self.config)
+        voice = self.config.tts
+        try:
+            self.tts: Any = (speech.EspeakTTS(voice.voice, voice.speed, voice.pitch, warn=rospy.logwarn)
+                             if tts == "espeak" else speech.PrintTTS(prefix="dialogue: robot says: "))
+            self.recognizer = speech.YesNoRecognizer(self.config.asr) if asr == "speech" else None
+        except speech.SpeechError as err:
+            raise ValueError(str(err)) from None
+        self.listening = False
+        self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
+        self.holds: "queue.SimpleQueue[Tuple[str, bool]]" = queue.SimpleQueue()
+        self.hold_name = rospy.get_param("~action", "pick_place").rstrip("/") + "/hold"
+        self.resolution_pub = rospy.Publisher("/hrc/resolution", Resolution, queue_size=10)
+        self.dialogue_pub = rospy.Publisher("/hrc/dialogue", String, queue_size=20)
+        rospy.Subscriber("/hrc/issue", Issue, lambda msg: self.inbox.put(("issue", msg)), queue_size=10)
+        tree = load_tree(rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml"))
+        self.objects = {leaf.name: leaf.object for leaf in tree.leaves}
+        for obj in sorted(tree.objects):
+            rospy.Subscriber("/hrc/objects/%s/status" % obj, ObjectStatus,
+                             lambda msg: self.inbox.put(("object", msg)), queue_size=10)
+        if asr == "speech":
+            rospy.Subscriber(rospy.get_param("~audio", "/hrc/audio"), Audio,
+                             lambda msg: self.inbox.put(("audio", msg)), queue_size=100)
+        elif asr == "topic":
+            rospy.Subscriber(rospy.get_param("~answer", "/hrc/answer"), String,
+                             lambda msg: self.inbox.put(("words", msg.data)), queue_size=10)
+        else:
+            threading.Thread(target=self._keyboard, name="keyboard", daemon=True).start()
+        threading.Thread(target=self._call_holds, name="hold", daemon=True).start()
+        self.log = convert.LogOnce()
+        rate = float(rospy.get_param("~rate", 20.0))
+        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), convert.timer_callback(self._tick))
+        rospy.on_shutdown(self.tts.close)
+        rospy.loginfo("dialogue: tts %s, asr %s, hold via %s", tts, asr, rospy.resolve_name(self.hold_name))
+
+    # ---------------------------------------------------------------- threads that only enqueue
+
+    def _keyboard(self) -> None:
+        while not rospy.is_shutdown():
+            line = sys.stdin.readline()
+            if not line:
+                return
+            self.inbox.put(("words", line.strip()))
+
+    def _call_holds(self) -> None:
+        proxy = rospy.ServiceProxy(self.hold_name, SetBool)
+        while not rospy.is_shutdown():
+            try:
+                node, on = self.holds.get(timeout=0.5)
+            except queue.Empty:
+                continue
+            try:
+                proxy.wait_for_service(timeout=2.0)
+                proxy(on)
+            except (rospy.ROSException, rospy.ServiceException) as err:
+                rospy.logwarn("dialogue: %s(%s) for %s failed: %s", self.hold_name, on, node, err)
+
+    # ---------------------------------------------------------------- the tick
+
+    def _tick(self, _event: Any) -> None:
+        now = rospy.get_time()
+        n = self.negotiator
+        while True:
+            try:
+                what, item = self.inbox.get_nowait()
+            except queue.Empty:
+                break
+            if what == "issue":
+                try:
+                    n.on_issue(convert.issue_from_msg(item), now)
+                except ValueError as err:
+                    self.log.warn("issue", "dialogue: issue dropped: %s" % err)
+            elif what == "object":
+                n.on_object_status(item.object, item.started, item.done, now)
+            elif what == "words":
+                if self.listening:
+                    n.on_heard(item, now)
+            elif what == "audio":
+                self._hear(item, now)
+        for _ in range(self.tts.poll()):
+            n.on_speech_done(now)
+        for action in n.tick(now):
+            self._act(action, now)
+
+    def _hear(self, msg: Audio, now: float) -> None:
+        if msg.sample_rate != speech.RATE:
+            self.log.warn("rate-%d" % msg.sample_rate, "dialogue: audio at %d Hz dropped (the recogniser takes %d)"
+                          % (msg.sample_rate, speech.RATE))
+            return
+        if not self.listening or self.recognizer is None:
+            return
+        if self.recognizer.feed(np.asarray(msg.samples, dtype=np.int16)):
+            words = self.recognizer.end_of_utterance()
+            self.negotiator.on_heard(words, now)
+
+    def _act(self, action: Any, now: float) -> None:
+        if isinstance(action, dialogue.Say):
+            self.tts.say(action.text)
+        elif isinstance(action, dialogue.Listen):
+            self.listening = action.on
+            if action.on and self.recognizer is not None:
+                self.recognizer.reset()
+        elif isinstance(action, dialogue.Hold):
+            self.holds.put((action.node, action.on))
+        elif isinstance(action, dialogue.Resolve):
+            r = action.resolution
+            self.resolution_pub.publish(convert.resolution_msg(r, self.objects.get(r.node, ""), rospy.Time.from_sec(now)))
+            rospy.loginfo("dialogue: %s keeps %s (heard %r)", r.winner, r.node, r.heard)
+        elif isinstance(action, dialogue.Log):
+            self.dialogue_pub.publish(String(action.line))
+            rospy.loginfo("dialogue: %s", action.line)
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    """rosrun hrc_tree dialogue"""
+    return convert.run_node("dialogue", DialogueNode, argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

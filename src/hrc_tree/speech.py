@@ -1,0 +1,448 @@
+"""Speech adapters of the dialogue (DESIGN §6): the robot's voice, synthesised answers, and a yes/no
+recogniser. No ROS; a node feeds them and polls them from its loop, nothing here blocks it.
+
+- `EspeakTTS` (~tts espeak) speaks through an `espeak-ng` subprocess; `PrintTTS` (~tts none) prints.
+  Both: `say(text)`, then `poll()` each tick returns how many lines have been said since the last poll.
+- `synthesize(text, voice, speed, pitch)`: 16 kHz int16 audio of a line (espeak-ng --stdout, resampled
+  from 22050 Hz with a windowed-sinc filter in numpy), for the simulated person and the tests.
+- `YesNoRecognizer` (~asr speech): pocketsphinx 5 with the en-us acoustic model shipped in the wheel and
+  a JSGF grammar of the answer vocabulary (hrc_tree.dialogue.YES_WORDS / NO_WORDS). `decode(samples)`
+  takes one utterance; `feed(chunk)` + `end_of_utterance()` take a 16 kHz stream in chunks and find the
+  utterances with `EnergyEndpointer`. An answer whose words do not account for the voiced audio, or fit
+  it badly, comes back as UNCLEAR (the dialogue asks again) rather than as a guess.
+"""
+
+import math
+import shutil
+import subprocess
+import sys
+from collections import deque
+from dataclasses import dataclass
+from typing import Callable, Deque, List, Optional, TextIO, Tuple, Union
+
+import numpy as np
+
+from hrc_tree.dialogue import NO_WORDS, YES, YES_WORDS, ASRConfig, classify
+
+RATE = 16000            # Hz of every audio buffer here
+FRAME = RATE // 100     # samples in a 10 ms frame (also pocketsphinx's frame)
+UNCLEAR = "<unclear>"   # words of a low-confidence recognition; classify() reads neither yes nor no
+VOICED_RANGE_DB = 30.0  # frames this far below an utterance's loudest frame are not voiced
+
+Audio = Union[bytes, np.ndarray]
+
+
+class SpeechError(RuntimeError):
+    """A speech tool that is missing or failed; the message says which and what to do."""
+
+
+def _binary(name: str) -> str:
+    path = shutil.which(name)
+    if path is None:
+        raise SpeechError("%s not found on PATH: install it (apt-get install espeak-ng), "
+                          "or run without speech output (~tts none)" % name)
+    return path
+
+
+def _samples(audio: Audio) -> np.ndarray:
+    """int16 samples from an int16 array or little-endian 16-bit bytes."""
+    if isinstance(audio, (bytes, bytearray, memoryview)):
+        if len(audio) % 2:
+            raise ValueError("16-bit audio has an even number of bytes, got %d" % len(audio))
+        return np.frombuffer(bytes(audio), dtype="<i2").astype(np.int16)
+    samples = np.asarray(audio)
+    if samples.ndim != 1 or samples.dtype != np.int16:
+        raise ValueError("expected a 1-D int16 array, got %s %s" % (samples.dtype, samples.shape))
+    return samples
+
+
+def _energies(samples: np.ndarray) -> np.ndarray:
+    """dB (re 1 LSB²) of each whole 10 ms frame."""
+    n = len(samples) // FRAME
+    frames = samples[:n * FRAME].astype(np.float64).reshape(n, FRAME)
+    return 10.0 * np.log10(np.mean(frames * frames, axis=1) + 1.0)
+
+
+# --------------------------------------------------------------------------- speech out
+
+
+class PrintTTS:
+    """~tts none: each line is printed and counts as said at once."""
+
+    def __init__(self, stream: Optional[TextIO] = None, prefix: str = "robot says: ") -> None:
+        self.stream = stream
+        self.prefix = prefix
+        self._said = 0
+
+    def say(self, text: str) -> None:
+        """Print the line."""
+        print(self.prefix + text, file=self.stream or sys.stdout, flush=True)
+        self._said += 1
+
+    def poll(self) -> int:
+        """Lines said since the last poll."""
+        said, self._said = self._said, 0
+        return said
+
+    def close(self) -> None:
+        """Nothing to stop."""
+
+
+class EspeakTTS:
+    """~tts espeak: lines spoken by espeak-ng subprocesses, one after the other, never blocking."""
+
+    def __init__(self, voice: str = "en-us", speed: int = 160, pitch: int = 50, binary: str = "espeak-ng",
+                 warn: Optional[Callable[[str], None]] = None) -> None:
+        self.command = [_binary(binary), "-v", voice, "-s", str(speed), "-p", str(pitch)]
+        self.warn = warn or (lambda text: print(text, file=sys.stderr))
+        self._lines: Deque[str] = deque()
+        self._proc: Optional["subprocess.Popen[bytes]"] = None
+        self._said = 0
+
+    @property
+    def busy(self) -> bool:
+        """A line is being spoken or waits its turn."""
+        return self._proc is not None or bool(self._lines)
+
+    def say(self, text: str) -> None:
+        """Start speaking `text` (after the lines already given)."""
+        self._lines.append(text)
+        if self._proc is None:
+            self._start()
+
+    def poll(self) -> int:
+        """Lines finished since the last poll; a failed espeak-ng run counts as finished, with a warning."""
+        proc = self._proc
+        if proc is not None and proc.poll() is not None:
+            err = proc.stderr.read().decode("utf-8", "replace").strip() if proc.stderr else ""
+            if proc.returncode != 0:
+                self.warn("espeak-ng exited with status %d%s" % (proc.returncode, ": " + err if err else ""))
+            if proc.stderr:
+                proc.stderr.close()
+            self._proc = None
+            self._said += 1
+            if self._lines:
+                self._start()
+        said, self._said = self._said, 0
+        return said
+
+    def close(self) -> None:
+        """Stop the line being spoken and forget the others."""
+        self._lines.clear()
+        if self._proc is not None:
+            self._proc.terminate()
+            self._proc.wait()
+            if self._proc.stderr:
+                self._proc.stderr.close()
+            self._proc = None
+
+    def _start(self) -> None:
+        text = self._lines.popleft()
+        self._proc = subprocess.Popen(self.command + ["--", text], stdin=subprocess.DEVNULL,
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+
+
+def synthesize(text: str, voice: str = "en-us", speed: int = 160, pitch: int = 50, rate: int = RATE,
+               binary: str = "espeak-ng") -> np.ndarray:
+    """int16 mono audio at `rate` Hz of `text` said by espeak-ng, trimmed to the speech: leading and
+    trailing 10 ms frames more than 50 dB below the loudest one are cut (espeak-ng pads its output with
+    silence, and some voices with a faint breath), so the audio ends where the speech ends."""
+    result = subprocess.run([_binary(binary), "--stdout", "-v", voice, "-s", str(speed), "-p", str(pitch),
+                             "--", text], stdin=subprocess.DEVNULL, capture_output=True)
+    if result.returncode != 0:
+        raise SpeechError("espeak-ng failed (status %d) on %r: %s"
+                          % (result.returncode, text, result.stderr.decode("utf-8", "replace").strip()))
+    samples, source_rate = parse_wav(result.stdout)
+    return resample(_trim(samples, source_rate), source_rate, rate)
+
+
+def _trim(samples: np.ndarray, rate: int, below_db: float = 50.0) -> np.ndarray:
+    frame = max(1, rate // 100)
+    n = len(samples) // frame
+    if n == 0:
+        return samples[:0]
+    x = samples[:n * frame].astype(np.float64).reshape(n, frame)
+    energy = 10.0 * np.log10(np.mean(x * x, axis=1) + 1.0)
+    loud = np.flatnonzero(energy > energy.max() - below_db)
+    return samples[loud[0] * frame:(loud[-1] + 1) * frame]
+
+
+def parse_wav(data: bytes) -> Tuple[np.ndarray, int]:
+    """(int16 samples, rate) of a mono 16-bit PCM WAV; a data chunk whose stated size is wrong (as when
+    written to a pipe) runs to the end of the bytes."""
+    if len(data) < 12 or data[:4] != b"RIFF" or data[8:12] != b"WAVE":
+        raise SpeechError("not a WAV file (%d bytes)" % len(data))
+    pos, rate, fmt_ok = 12, 0, False
+    while pos + 8 <= len(data):
+        kind, size = data[pos:pos + 4], int.from_bytes(data[pos + 4:pos + 8], "little")
+        body = pos + 8
+        if kind == b"fmt ":
+            fmt = np.frombuffer(data[body:body + 16], dtype="<u2")
+            rate = int.from_bytes(data[body + 4:body + 8], "little")
+            fmt_ok = len(fmt) == 8 and fmt[0] == 1 and fmt[1] == 1 and fmt[7] == 16
+        elif kind == b"data":
+            if not fmt_ok:
+                raise SpeechError("WAV audio is not 16-bit mono PCM")
+            end = body + size if 0 < size <= len(data) - body else len(data)
+            end -= (end - body) % 2
+            return np.frombuffer(data[body:end], dtype="<i2").astype(np.int16), rate
+        pos = body + size + (size & 1)
+    raise SpeechError("WAV file without a data chunk")
+
+
+def resample(samples: np.ndarray, source_rate: int, rate: int, half_width: int = 16) -> np.ndarray:
+    """int16 `samples` from `source_rate` to `rate` Hz: band-limited (Hann-windowed sinc, cut-off at 95 %
+    of the lower Nyquist frequency, `half_width` zero crossings each side)."""
+    if source_rate <= 0 or rate <= 0:
+        raise ValueError("sampling rates must be > 0, got %r and %r" % (source_rate, rate))
+    x = np.asarray(samples, dtype=np.float64)
+    if source_rate == rate or len(x) == 0:
+        return np.asarray(samples, dtype=np.int16).copy()
+    step = source_rate / rate                       # input samples per output sample
+    cutoff = 0.95 * min(1.0, 1.0 / step)            # of the input's Nyquist frequency
+    reach = int(math.ceil(half_width / cutoff))     # input samples each side of an output sample
+    taps = np.arange(-reach + 1, reach + 1)
+    padded = np.concatenate([np.zeros(reach), x, np.zeros(reach + 1)])
+    n_out = int(len(x) * rate // source_rate)
+    out = np.empty(n_out)
+    for start in range(0, n_out, 8192):             # blocks bound the memory of the tap matrix
+        t = np.arange(start, min(start + 8192, n_out)) * step
+        base = np.floor(t).astype(np.int64)
+        index = base[:, None] + taps[None, :]
+        offset = t[:, None] - index
+        window = 0.5 + 0.5 * np.cos(np.pi * np.clip(offset / reach, -1.0, 1.0))
+        kernel = cutoff * np.sinc(cutoff * offset) * window
+        out[start:start + len(t)] = np.sum(padded[index + reach] * kernel, axis=1)
+    return np.clip(np.round(out), -32768, 32767).astype(np.int16)
+
+
+def chunks(samples: np.ndarray, seconds: float = 0.1, rate: int = RATE) -> List[np.ndarray]:
+    """`samples` cut into consecutive chunks of `seconds` (the last one shorter), as an audio topic
+    carries them."""
+    size = max(1, int(round(seconds * rate)))
+    return [samples[i:i + size] for i in range(0, len(samples), size)]
+
+
+# --------------------------------------------------------------------------- end of utterance
+
+
+class EnergyEndpointer:
+    """Utterances in a 16 kHz stream, by the energy of 10 ms frames against a running noise estimate
+    (the median of the last 3 s of non-speech frames; the stream's first 0.1 s calibrate it).
+
+    An utterance starts after 30 ms of speech and ends after `end_silence` of non-speech; it is
+    returned with `pre_roll` of audio before the onset and the ending silence. Utterances with less than
+    `min_speech` of speech are dropped; one longer than `max_speech` is cut there (and its frames also
+    feed the noise estimate, so a step up in the noise level is learnt).
+    """
+
+    ONSET = 3                       # frames of speech that start an utterance
+    CALIBRATION = 10                # frames that only calibrate the noise estimate
+    HISTORY = 300                   # non-speech frames kept for the noise estimate
+
+    def __init__(self, config: ASRConfig) -> None:
+        self.config = config
+        self._noise: Deque[float] = deque(maxlen=self.HISTORY)
+        self._rest = np.zeros(0, dtype=np.int16)               # samples short of a whole frame
+        keep = self.ONSET + int(round(config.pre_roll * 100))
+        self._pre: Deque[Tuple[np.ndarray, float]] = deque(maxlen=keep)     # (frame, energy) before an onset
+        self._run = 0
+        self._frames: List[np.ndarray] = []                   # the utterance in progress
+        self._energies: List[float] = []
+        self._speech = 0
+        self._silence = 0
+
+    @property
+    def in_speech(self) -> bool:
+        """An utterance has started and not ended."""
+        return bool(self._frames)
+
+    def push(self, samples: np.ndarray) -> List[np.ndarray]:
+        """Take more audio; the utterances it ended."""
+        x = np.concatenate([self._rest, samples])            # a copy: the caller may reuse its buffer
+        n = len(x) // FRAME
+        self._rest = x[n * FRAME:].copy()
+        if n == 0:
+            return []
+        energies = _energies(x[:n * FRAME])
+        threshold = self._threshold()
+        ended = []
+        for i in range(n):
+            frame, e = x[i * FRAME:(i + 1) * FRAME], float(energies[i])
+            if len(self._noise) < self.CALIBRATION and not self._frames:
+                self._noise.append(e)
+                threshold = self._threshold()
+                continue
+            utterance = self._step(frame, e, e > threshold)
+            if utterance is not None:
+                ended.append(utterance)
+        return ended
+
+    def flush(self) -> Optional[np.ndarray]:
+        """End the utterance in progress now (None if there is none, or it is too short)."""
+        if not self._frames:
+            return None
+        return self._finish(cut=False)
+
+    def reset(self, noise: bool = False) -> None:
+        """Drop the utterance in progress; with `noise`, the noise estimate too (a new audio source)."""
+        self._frames, self._energies, self._speech, self._silence, self._run = [], [], 0, 0, 0
+        self._pre.clear()
+        if noise:
+            self._noise.clear()
+            self._rest = self._rest[:0]
+
+    def _threshold(self) -> float:
+        noise = float(np.median(self._noise)) if self._noise else 0.0
+        return max(noise + self.config.threshold_db, self.config.min_level_db)
+
+    def _step(self, frame: np.ndarray, e: float, speech: bool) -> Optional[np.ndarray]:
+        if not self._frames:
+            self._pre.append((frame, e))
+            self._run = self._run + 1 if speech else 0
+            if not speech:
+                self._noise.append(e)
+            if self._run >= self.ONSET:
+                self._frames = [f for f, _ in self._pre]
+                self._energies = [v for _, v in self._pre]
+                self._speech, self._silence = self._run, 0
+                self._pre.clear()
+            return None
+        self._frames.append(frame)
+        self._energies.append(e)
+        if speech:
+            self._speech, self._silence = self._speech + 1, 0
+        else:
+            self._silence += 1
+        if self._silence >= int(round(self.config.end_silence * 100)):
+            return self._finish(cut=False)
+        if len(self._frames) >= int(round(self.config.max_speech * 100)):
+            return self._finish(cut=True)
+        return None
+
+    def _finish(self, cut: bool) -> Optional[np.ndarray]:
+        frames, energies, speech = self._frames, self._energies, self._speech
+        self.reset()
+        if cut:
+            self._noise.extend(energies)
+        if speech < int(round(self.config.min_speech * 100)):
+            return None
+        return np.concatenate(frames)
+
+
+# --------------------------------------------------------------------------- the recogniser
+
+
+@dataclass(frozen=True)
+class Recognition:
+    """What the recogniser made of one utterance."""
+
+    words: str                  # what to pass to Negotiator.on_heard ('' nothing, UNCLEAR low confidence)
+    answer: Optional[str]       # dialogue.YES, NO or None
+    hypothesis: str             # the decoder's best path
+    coverage: float             # share of the voiced frames inside the recognised words' span
+    score: float                # mean acoustic score per frame of the words (nats, re the best senone)
+
+
+def grammar() -> str:
+    """The JSGF grammar of the answers: one phrase of YES_WORDS or NO_WORDS."""
+    return ("#JSGF V1.0;\ngrammar answer;\npublic <answer> = <yes> | <no>;\n"
+            "<yes> = %s;\n<no> = %s;\n" % (" | ".join(YES_WORDS), " | ".join(NO_WORDS)))
+
+
+class YesNoRecognizer:
+    """Yes/no answers from 16 kHz int16 audio (pocketsphinx 5, en-us model of the wheel, JSGF grammar)."""
+
+    def __init__(self, config: Optional[ASRConfig] = None) -> None:
+        try:
+            import pocketsphinx
+        except ImportError:
+            raise SpeechError("pocketsphinx is not installed: pip install pocketsphinx==5.0.3 "
+                              "(requirements.txt), or answer by keyboard or topic (~asr keyboard|topic)") \
+                from None
+        self.config = config or ASRConfig()
+        self._decoder = pocketsphinx.Decoder(lm=None, samprate=RATE, loglevel="FATAL")
+        missing = sorted({w for phrase in YES_WORDS + NO_WORDS for w in phrase.split()
+                          if self._decoder.lookup_word(w) is None})
+        if missing:
+            raise SpeechError("the pocketsphinx dictionary lacks %s" % ", ".join(missing))
+        self._decoder.add_jsgf_string("answer", grammar())
+        self._decoder.activate_search("answer")
+        self._endpointer = EnergyEndpointer(self.config)
+        self._ready: Deque[np.ndarray] = deque()
+        self.last: Optional[Recognition] = None
+
+    # ------------------------------------------------------------------ one utterance
+
+    def decode(self, samples: Audio) -> Tuple[str, Optional[str]]:
+        """(words, answer) of one utterance, with some silence around the words (as `feed` cuts them:
+        pre_roll before, end_silence after); words '' when nothing was recognised, UNCLEAR when the
+        recognition is not trusted; answer YES, NO or None."""
+        self.last = self.recognize(samples)
+        return self.last.words, self.last.answer
+
+    def recognize(self, samples: Audio) -> Recognition:
+        """The full Recognition of one utterance (see `decode`)."""
+        x = _samples(samples)
+        if len(x) < FRAME:
+            return Recognition("", None, "", 0.0, 0.0)
+        noisy = x + np.random.default_rng(0).normal(0.0, self.config.noise_floor, len(x))
+        audio = np.clip(np.round(noisy), -32768, 32767).astype(np.int16)
+        d = self._decoder
+        d.start_utt()
+        d.process_raw(audio.tobytes(), full_utt=True)
+        d.end_utt()
+        hyp = d.hyp()
+        hypothesis = hyp.hypstr if hyp is not None else ""
+        answer = classify(hypothesis)
+        if answer is None:
+            return Recognition(hypothesis, None, hypothesis, 0.0, 0.0)
+        words = [s for s in (d.seg() or []) if not s.word.startswith(("<", "["))]
+        first, last = words[0].start_frame, words[-1].end_frame
+        score = sum(math.log(s.ascore) if s.ascore > 0 else -math.inf for s in words) / (last - first + 1)
+        coverage = self._coverage(x, first, last)
+        c = self.config
+        low = (coverage < c.yes_min_coverage or score < c.yes_min_score) if answer == YES else \
+            (coverage < c.min_coverage or score < c.min_score)
+        if low:
+            return Recognition(UNCLEAR, None, hypothesis, coverage, score)
+        return Recognition(hypothesis, answer, hypothesis, coverage, score)
+
+    def _coverage(self, x: np.ndarray, first: int, last: int) -> float:
+        """Share of the voiced frames of `x` that lie in frames first..last. Voiced: above the
+        10th-percentile frame by threshold_db, above min_level_db, and within VOICED_RANGE_DB of the
+        loudest frame (a faint breath after the word is not part of it)."""
+        energies = _energies(x)
+        if len(energies) == 0:
+            return 0.0
+        noise = float(np.percentile(energies, 10))
+        floor = max(noise + self.config.threshold_db, self.config.min_level_db, energies.max() - VOICED_RANGE_DB)
+        voiced = np.flatnonzero(energies > floor)
+        if len(voiced) == 0:
+            return 0.0
+        return float(np.count_nonzero((voiced >= first) & (voiced <= last))) / len(voiced)
+
+    # ------------------------------------------------------------------ a stream
+
+    @property
+    def in_speech(self) -> bool:
+        """An utterance has started in the stream and not ended."""
+        return self._endpointer.in_speech
+
+    def feed(self, chunk: Audio) -> bool:
+        """Take a chunk of the 16 kHz stream; True when an utterance has ended (see end_of_utterance)."""
+        self._ready.extend(self._endpointer.push(_samples(chunk)))
+        return bool(self._ready)
+
+    def end_of_utterance(self) -> str:
+        """The words of the oldest ended utterance, or of the one in progress (ended now); '' if none."""
+        utterance = self._ready.popleft() if self._ready else self._endpointer.flush()
+        if utterance is None:
+            return ""
+        return self.decode(utterance)[0]
+
+    def reset(self, noise: bool = False) -> None:
+        """Forget the audio so far (call when listening starts); the noise estimate stays unless
+        `noise` (a new audio source)."""
+        self._ready.clear()
+        self._endpointer.reset(noise)

@@ -1,0 +1,248 @@
+"""Speech adapters: resampling, WAV parsing, TTS processes, end-of-utterance detection, and the yes/no
+recogniser on answers synthesised by espeak-ng (several voices, speeds and pitches, clean and noisy)."""
+
+import io
+import random
+import shutil
+import stat
+import struct
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from hrc_tree import speech
+from hrc_tree.dialogue import NO, NO_WORDS, YES, YES_WORDS, ASRConfig, Negotiator, Resolve
+from hrc_tree.engine import Issue
+
+ESPEAK = shutil.which("espeak-ng")
+NO_ESPEAK = "espeak-ng is not installed (apt-get install espeak-ng)"
+needs_espeak = pytest.mark.skipif(ESPEAK is None, reason=NO_ESPEAK)
+VOICES = ("en", "en-us", "en-gb", "en+f3", "en+m3")
+RATE = speech.RATE
+
+
+def tone(seconds, freq=440.0, amplitude=8000.0, rate=RATE):
+    t = np.arange(int(seconds * rate)) / rate
+    return amplitude * np.sin(2 * np.pi * freq * t)
+
+
+def pcm(x):
+    return np.clip(np.round(x), -32768, 32767).astype(np.int16)
+
+
+def stream(*parts, noise=30.0, seed=0):
+    """Concatenated float parts (silence: a number of seconds) with white noise of std `noise`."""
+    x = np.concatenate([np.zeros(int(p * RATE)) if isinstance(p, (int, float)) else p for p in parts])
+    return pcm(x + np.random.default_rng(seed).normal(0.0, noise, len(x)))
+
+
+# --------------------------------------------------------------------------- audio helpers
+
+
+def test_resampling_keeps_a_tone_and_removes_what_the_new_rate_cannot_carry():
+    src = 22050
+    kept = speech.resample(pcm(tone(1.0, 1000.0, rate=src)), src, RATE)
+    assert len(kept) == RATE
+    expected = tone(1.0, 1000.0)
+    middle = slice(1000, RATE - 1000)                 # away from the edges of the filter
+    assert np.max(np.abs(kept[middle] - expected[middle])) < 0.01 * 8000
+    aliased = speech.resample(pcm(tone(1.0, 10000.0, rate=src)), src, RATE)
+    assert np.sqrt(np.mean(aliased[middle].astype(float) ** 2)) < 0.01 * 8000 / np.sqrt(2)  # < -40 dB
+    same = pcm(tone(0.1))
+    assert np.array_equal(speech.resample(same, RATE, RATE), same)
+
+
+def test_a_wav_from_a_pipe_with_a_wrong_data_size_is_read_to_its_end():
+    samples = pcm(tone(0.05))
+    header = b"RIFF" + struct.pack("<I", 0xFFFFFFFF) + b"WAVE" + b"fmt " + struct.pack(
+        "<IHHIIHH", 16, 1, 1, 22050, 44100, 2, 16) + b"data" + struct.pack("<I", 0xFFFFFFFF)
+    out, rate = speech.parse_wav(header + samples.tobytes())
+    assert rate == 22050 and np.array_equal(out, samples)
+    with pytest.raises(speech.SpeechError, match="not a WAV"):
+        speech.parse_wav(b"hello")
+
+
+def test_chunks_cut_a_stream_as_an_audio_topic_does():
+    parts = speech.chunks(np.zeros(3500, dtype=np.int16), 0.1)
+    assert [len(p) for p in parts] == [1600, 1600, 300]
+
+
+# --------------------------------------------------------------------------- speech out
+
+
+def test_print_tts_prints_and_each_line_counts_as_said():
+    out = io.StringIO()
+    tts = speech.PrintTTS(out)
+    tts.say("Hello.")
+    assert out.getvalue() == "robot says: Hello.\n"
+    assert tts.poll() == 1 and tts.poll() == 0
+
+
+def test_a_missing_espeak_binary_is_a_clear_error():
+    with pytest.raises(speech.SpeechError, match="espeak-ng-nowhere not found on PATH.*~tts none"):
+        speech.EspeakTTS(binary="espeak-ng-nowhere")
+
+
+def fake_espeak(tmp_path, body):
+    path = tmp_path / "fake-espeak"
+    path.write_text("#!/bin/sh\n" + body + "\n")
+    path.chmod(path.stat().st_mode | stat.S_IEXEC)
+    return str(path)
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="a shell script stands in for espeak-ng")
+def test_espeak_tts_speaks_in_the_background_one_line_after_the_other(tmp_path):
+    tts = speech.EspeakTTS(binary=fake_espeak(tmp_path, "sleep 0.2"))
+    start = time.monotonic()
+    tts.say("one")
+    tts.say("two")
+    assert time.monotonic() - start < 0.15 and tts.busy
+    said, deadline = 0, time.monotonic() + 5
+    while said < 2 and time.monotonic() < deadline:
+        said += tts.poll()
+        time.sleep(0.02)
+    assert said == 2 and not tts.busy
+    assert time.monotonic() - start >= 0.4                   # the two lines one after the other
+
+
+def test_a_failing_espeak_run_counts_as_said_with_a_warning(tmp_path):
+    warnings = []
+    tts = speech.EspeakTTS(binary=fake_espeak(tmp_path, "echo 'no audio device' >&2; exit 3"),
+                           warn=warnings.append)
+    tts.say("Hello.")
+    deadline = time.monotonic() + 5
+    while not tts.poll() and time.monotonic() < deadline:
+        time.sleep(0.02)
+    assert warnings == ["espeak-ng exited with status 3: no audio device"]
+
+
+# --------------------------------------------------------------------------- end of utterance
+
+
+def test_the_endpointer_finds_one_utterance_with_its_pre_roll_and_ending_silence():
+    config = ASRConfig()
+    ep = speech.EnergyEndpointer(config)
+    audio = stream(0.5, tone(0.4), 1.0)
+    found = [u for c in speech.chunks(audio) for u in ep.push(c)]
+    assert len(found) == 1
+    seconds = len(found[0]) / RATE
+    assert abs(seconds - (config.pre_roll + 0.4 + config.end_silence)) <= 0.015
+    assert not ep.in_speech
+
+
+def test_the_endpointer_drops_clicks_and_flushes_an_unfinished_utterance():
+    ep = speech.EnergyEndpointer(ASRConfig())
+    assert [u for c in speech.chunks(stream(0.5, tone(0.05), 0.5)) for u in ep.push(c)] == []
+    for c in speech.chunks(stream(0.3, tone(0.5), seed=1)):
+        assert ep.push(c) == []
+    assert ep.in_speech
+    assert ep.flush() is not None and not ep.in_speech
+
+
+def test_the_endpointer_follows_a_louder_room_noise():
+    ep = speech.EnergyEndpointer(ASRConfig(max_speech=1.0))
+    quiet = speech.chunks(stream(1.0, noise=30.0))
+    loud = speech.chunks(stream(3.0, noise=600.0, seed=2))
+    for c in quiet + loud:                     # the step up is cut at max_speech and then learnt
+        ep.push(c)
+    after = [u for c in speech.chunks(stream(0.5, tone(0.4, amplitude=20000.0), 1.0, noise=600.0, seed=3))
+             for u in ep.push(c)]
+    assert len(after) == 1
+
+
+# --------------------------------------------------------------------------- the recogniser
+
+
+@pytest.fixture(scope="module")
+def recognizer():
+    return speech.YesNoRecognizer()
+
+
+@pytest.fixture(scope="module")
+def answers():
+    """Every answer phrase in five voices at seeded speeds (130-200 wpm) and pitches (30-70)."""
+    if ESPEAK is None:
+        pytest.skip(NO_ESPEAK)
+    rng = random.Random(7)
+    out = []
+    for text in YES_WORDS + NO_WORDS:
+        for voice in VOICES:
+            speed, pitch = rng.randint(130, 200), rng.randint(30, 70)
+            out.append((text, voice, speed, pitch, speech.synthesize(text, voice, speed, pitch)))
+    return out
+
+
+def in_stream(clip, snr_db, rng):
+    """The clip between 0.5 s and 1.5 s of silence, or of white noise `snr_db` below the clip."""
+    x = np.concatenate([np.zeros(RATE // 2), clip.astype(float), np.zeros(3 * RATE // 2)])
+    if snr_db is not None:
+        x += rng.normal(0.0, np.sqrt(np.mean(clip.astype(float) ** 2) / 10 ** (snr_db / 10)), len(x))
+    return pcm(x)
+
+
+@needs_espeak
+def test_synthesized_speech_is_16khz_and_trimmed_to_the_words():
+    clip = speech.synthesize("go ahead", "en-us", 160, 50)
+    assert clip.dtype == np.int16 and 0.3 < len(clip) / RATE < 1.0
+    assert np.abs(clip[:80]).max() > 0 and np.abs(clip[-80:]).max() > 0
+
+
+@needs_espeak
+def test_the_recognizer_gets_95_percent_of_streamed_answers_right_and_never_hears_yes_for_no(
+        recognizer, answers):
+    rng = np.random.default_rng(11)
+    results = []
+    for text, voice, speed, pitch, clip in answers:
+        for snr in (None, 20.0):
+            recognizer.reset(noise=True)
+            heard = [recognizer.end_of_utterance()
+                     for chunk in speech.chunks(in_stream(clip, snr, rng)) if recognizer.feed(chunk)]
+            truth = YES if text in YES_WORDS else NO
+            got = recognizer.last.answer if len(heard) == 1 else None
+            results.append((text, voice, speed, pitch, snr, heard, truth, got))
+    assert len(results) >= 40
+    right = sum(r[-1] == r[-2] for r in results)
+    misses = [r for r in results if r[-1] != r[-2]]
+    assert right >= 0.95 * len(results), misses
+    assert not [r for r in results if r[-2] == NO and r[-1] == YES], misses
+
+
+@needs_espeak
+def test_decode_takes_one_utterance_and_finds_nothing_in_noise(recognizer, answers):
+    text, _, _, _, clip = next(a for a in answers if a[0] == "yes" and a[1] == "en-us")
+    words, answer = recognizer.decode(in_stream(clip, None, np.random.default_rng(0)).tobytes())
+    assert (words, answer) == ("yes", YES)
+    assert recognizer.decode(stream(1.0, noise=300.0)) == ("", None)
+    assert recognizer.decode(np.zeros(0, dtype=np.int16)) == ("", None)
+
+
+@needs_espeak
+def test_a_streamed_answer_reaches_a_waiting_negotiator(recognizer, answers):
+    clip = next(a for a in answers if a[0] == "i'll do it" and a[1] == "en-gb")[-1]
+    negotiator = Negotiator()
+    negotiator.on_issue(Issue("robot-1", "cup", "cup", "cup", "cup", ("robot", "human")), 0.0)
+    negotiator.tick(0.0)
+    negotiator.on_speech_done(0.0)
+    negotiator.tick(0.0)
+    recognizer.reset(noise=True)
+    resolutions = []
+    for i, chunk in enumerate(speech.chunks(in_stream(clip, 20.0, np.random.default_rng(3)))):
+        if recognizer.feed(chunk):
+            negotiator.on_heard(recognizer.end_of_utterance(), 0.1 * (i + 1))
+            resolutions += [a.resolution for a in negotiator.tick(0.1 * (i + 1)) if isinstance(a, Resolve)]
+    assert [(r.winner, r.heard) for r in resolutions] == [("human", "i'll do it")]
+    assert not recognizer.in_speech
+
+
+def test_audio_in_the_wrong_format_is_refused(recognizer):
+    with pytest.raises(ValueError, match="int16"):
+        recognizer.feed(np.zeros(160, dtype=np.float32))
+    with pytest.raises(ValueError, match="even number of bytes"):
+        recognizer.feed(b"\x00\x01\x02")
+
+
+def test_the_grammar_holds_exactly_the_documented_vocabulary():
+    text = speech.grammar()
+    assert "<yes> = %s;" % " | ".join(YES_WORDS) in text and "<no> = %s;" % " | ".join(NO_WORDS) in text
