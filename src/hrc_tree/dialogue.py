@@ -25,11 +25,12 @@ follow-up after a 'no' is "Should I place the X?" (OR: "Should I place the R ins
 
 import re
 from collections import deque
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Any, Deque, Dict, List, Optional, Set, Tuple, Union
 
+from hrc_tree import settings
 from hrc_tree.engine import Issue, Resolution
-from hrc_tree.tree import TreeError, config_file, read_yaml
+from hrc_tree.tree import config_file, read_yaml
 
 YES = "yes"
 NO = "no"
@@ -186,7 +187,7 @@ def config_from_data(data: Any, source: str) -> DialogueConfig:
     config = DialogueConfig()
     if data is None:
         return config
-    return _fill(config, data, source, "")
+    return settings.fill(config, data, source, "", positive=True)
 
 
 def default_config_path() -> str:
@@ -197,44 +198,6 @@ def default_config_path() -> str:
 def load_config(path: str) -> DialogueConfig:
     """Load a dialogue config file; mistakes raise TreeError naming the file and the key."""
     return config_from_data(read_yaml(path), path)
-
-
-def _fill(default: Any, data: Any, source: str, path: str) -> Any:
-    if not isinstance(data, dict):
-        raise TreeError(source, path, "expected a mapping, got %s" % type(data).__name__)
-    names = list(default.__dataclass_fields__)
-    updates = {}
-    for key, value in data.items():
-        where = "%s/%s" % (path, key) if path else str(key)
-        if key not in names:
-            raise TreeError(source, where, "unknown key (expected one of %s)" % ", ".join(names))
-        current = getattr(default, key)
-        if isinstance(current, (TTSConfig, ASRConfig)):
-            updates[key] = _fill(current, value, source, where)
-        elif isinstance(current, bool):
-            if not isinstance(value, bool):
-                raise TreeError(source, where, "expected true or false, got %r" % (value,))
-            updates[key] = value
-        elif isinstance(current, int):
-            if isinstance(value, bool) or not isinstance(value, int) or value < 0:
-                raise TreeError(source, where, "expected a whole number >= 0, got %r" % (value,))
-            updates[key] = value
-        elif isinstance(current, str):
-            if not isinstance(value, str) or not value:
-                raise TreeError(source, where, "expected a non-empty string, got %r" % (value,))
-            updates[key] = value
-        else:
-            updates[key] = _seconds(value, source, where, signed=current < 0)
-    return replace(default, **updates)
-
-
-def _seconds(value: Any, source: str, where: str, signed: bool) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or value != value \
-            or value in (float("inf"), float("-inf")):
-        raise TreeError(source, where, "expected a finite number, got %r" % (value,))
-    if not signed and value <= 0:
-        raise TreeError(source, where, "expected a number > 0, got %r" % (value,))
-    return float(value)
 
 
 # --------------------------------------------------------------------------- the state machine

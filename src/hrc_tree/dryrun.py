@@ -12,7 +12,7 @@ import random
 from dataclasses import dataclass, field, replace
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
-from hrc_tree import dialogue
+from hrc_tree import dialogue, settings
 from hrc_tree.engine import (CANCEL, DONE, HOLD, HUMAN, RESUME, ROBOT, START, WORKING, Command,
                              Controller, EngineParams, ExecResult, Issue, ObjectObservation,
                              Resolution)
@@ -81,9 +81,9 @@ def config_from_data(data: Any, source: str) -> DryRunConfig:
     updates: Dict[str, Any] = {}
     for key, value in data.items():
         if key in sections:
-            updates[key] = _dataclass_from(getattr(config, key), value, source, key)
+            updates[key] = settings.fill(getattr(config, key), value, source, key)
         elif key in ("rate", "max_time", "robot_spacing"):
-            updates[key] = _number(value, source, key, positive=key != "robot_spacing")
+            updates[key] = settings.number(value, source, key, positive=key != "robot_spacing")
         else:
             raise TreeError(source, key, "unknown key (expected rate, max_time, robot_spacing, %s)"
                             % ", ".join(sections))
@@ -97,39 +97,7 @@ def load_config(path: str) -> DryRunConfig:
 
 def with_person(config: DryRunConfig, data: Any, source: str) -> DryRunConfig:
     """`config` with the `person:` overrides of a human script applied."""
-    return replace(config, person=_dataclass_from(config.person, data, source, "person"))
-
-
-def _dataclass_from(default: Any, data: Any, source: str, path: str) -> Any:
-    if not isinstance(data, dict):
-        raise TreeError(source, path, "expected a mapping, got %s" % type(data).__name__)
-    fields = default.__dataclass_fields__
-    updates = {}
-    for key, value in data.items():
-        if key not in fields:
-            raise TreeError(source, "%s/%s" % (path, key), "unknown key (expected one of %s)"
-                            % ", ".join(fields))
-        current = getattr(default, key)
-        where = "%s/%s" % (path, key)
-        if isinstance(current, tuple):
-            if not isinstance(value, (list, tuple)) or len(value) != 3:
-                raise TreeError(source, where, "expected [x, y, z], got %r" % (value,))
-            updates[key] = tuple(_number(v, source, where, signed=True) for v in value)
-        elif isinstance(current, int) and not isinstance(current, bool):
-            if isinstance(value, bool) or not isinstance(value, int) or value < 0:
-                raise TreeError(source, where, "expected a whole number >= 0, got %r" % (value,))
-            updates[key] = value
-        else:
-            updates[key] = _number(value, source, where)
-    return replace(default, **updates)
-
-
-def _number(value: Any, source: str, path: str, positive: bool = False, signed: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise TreeError(source, path, "expected a finite number, got %r" % (value,))
-    if not signed and (value < 0 or (positive and value == 0)):
-        raise TreeError(source, path, "expected a number %s 0, got %r" % (">" if positive else ">=", value))
-    return float(value)
+    return replace(config, person=settings.fill(config.person, data, source, "person"))
 
 
 # --------------------------------------------------------------------------- human scripts
@@ -169,7 +137,7 @@ def load_script(path: str, tree: Tree) -> Tuple[List[Step], Dict[str, Any]]:
             raise TreeError(path, where + "/object", "no leaf of the task acts on %r (objects: %s)"
                             % (item["object"], ", ".join(sorted(objects))))
         steps.append(Step(item["object"], _answers(item.get("answer", "no"), path, where + "/answer"),
-                          _number(item.get("delay", 0.0), path, where + "/delay")))
+                          settings.number(item.get("delay", 0.0), path, where + "/delay")))
     person = data.get("person") or {}
     return steps, person
 
