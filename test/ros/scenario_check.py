@@ -100,7 +100,9 @@ class ScenarioCheck(unittest.TestCase):
             for food in ("apple", "burger"):
                 self.assertGreaterEqual(rec.first(agent, food, "ACTIVE"), drinks_done,
                                         "%s's %s ACTIVE before cup and teapot were DONE" % (agent, food))
-            self.assertLess(rec.first(agent, "cup", "ACTIVE"), rec.first(agent, "apple", "ACTIVE"))
+            # (the checker may connect after the first ticks: the cup may be seen first as WORKING)
+            cup_on = min(rec.first(agent, "cup", "ACTIVE"), rec.first(agent, "cup", "WORKING"))
+            self.assertLess(cup_on, rec.first(agent, "apple", "ACTIVE"))
             self.assertTrue(all(state == "DONE" for state in rec.states[agent].values()), rec.states[agent])
         # after the "no": the robot's apple goes back to ACTIVE and it works on the burger
         back = [t for t, n, old, new in rec.changes["robot"] if n == "apple" and old == "WORKING" and new == "ACTIVE"]
