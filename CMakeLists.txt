@@ -35,16 +35,18 @@ catkin_package(CATKIN_DEPENDS
 
 # Executables in scripts/: each one listed (catkin_lint cannot see through file(GLOB)).
 catkin_install_python(PROGRAMS
+  scripts/baxter_sim
   scripts/dialogue
   scripts/fake_arm
   scripts/human_script
   scripts/intention
+  scripts/sim_human
   scripts/task_tree
   scripts/timeline
   scripts/tree_view
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(DIRECTORY config launch
+install(DIRECTORY config launch urdf
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
   PATTERN ".gitkeep" EXCLUDE)
 

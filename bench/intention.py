@@ -30,9 +30,10 @@ try:
     import hrc_tree  # noqa: F401
 except ImportError:  # run from a checkout: use src/ next to bench/
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "src"))
-from hrc_tree.hand import CameraModel, HandDetectorConfig, detect_hand, load_hand_config  # noqa: E402
+from hrc_tree.hand import CameraModel, HandDetectorConfig, detect_hand, load_hand_config, look_at  # noqa: E402
 from hrc_tree.intention import (RULES, IntentionConfig, IntentionTracker, default_config_path,  # noqa: E402
-                                load_intention_config, min_jerk)
+                                load_intention_config)
+from hrc_tree.reach import random_reach  # noqa: E402
 from hrc_tree.tree import objects_from_data, read_yaml  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -46,19 +47,6 @@ RED = (0, 0, 200)        # BGR of Baxter's arm: skin for the HSV range, outside 
 
 
 # --------------------------------------------------------------------------- (a) hand detection
-
-
-def look_at(eye: Sequence[float], target: Sequence[float]) -> np.ndarray:
-    """camera_to_table of a camera at `eye` looking at `target` (table frame, z up)."""
-    eye_v = np.asarray(eye, dtype=float)
-    forward = np.asarray(target, dtype=float) - eye_v
-    forward /= np.linalg.norm(forward)
-    right = np.cross(forward, (0.0, 0.0, 1.0))
-    right /= np.linalg.norm(right)
-    transform = np.eye(4)
-    transform[:3, 0], transform[:3, 1], transform[:3, 2], transform[:3, 3] = (
-        right, np.cross(forward, right), forward, eye_v)
-    return transform
 
 
 def bench_camera() -> CameraModel:
@@ -122,28 +110,16 @@ def simulate_reach(rng: np.random.Generator, objects: np.ndarray, rate: float,
     """One reach: (target index, duration T, frame times, hand positions n×3, rest position).
 
     The onset is at t = 0. The hand rests (0.5 s) at a random spot on the person's side of the
-    table, then follows a minimum-jerk profile of 1-1.5 s over a lift arc of 3-12 cm and a lateral
-    curve of up to ±4 cm, to a grasp point 3-6 cm beside the object and 2-6 cm above it; it rests
-    there 0.3 s. Every position gets Gaussian noise of `noise` m per axis.
+    table, then moves as hrc_tree.reach.random_reach draws it (minimum-jerk over 1-1.5 s, a lift
+    arc of 3-12 cm, a lateral curve of up to ±4 cm, to a grasp point 3-6 cm beside the object and
+    2-6 cm above it); it rests there 0.3 s. Every position gets Gaussian noise of `noise` m per axis.
     """
     target = int(rng.integers(len(objects)))
     start = np.array([rng.uniform(0.45, 0.65), rng.uniform(-0.30, 0.30), rng.uniform(0.05, 0.20)])
-    obj = objects[target]
-    towards = start[:2] - obj[:2]
-    angle = math.atan2(towards[1], towards[0]) + rng.uniform(-math.radians(70), math.radians(70))
-    side = rng.uniform(0.03, 0.06)
-    end = np.array([obj[0] + side * math.cos(angle), obj[1] + side * math.sin(angle),
-                    obj[2] + rng.uniform(0.02, 0.06)])
-    duration = rng.uniform(1.0, 1.5)
-    lift = rng.uniform(0.03, 0.12)
-    curve = rng.uniform(-0.04, 0.04)
-    chord = end[:2] - start[:2]
-    normal = np.array([-chord[1], chord[0], 0.0]) / max(float(np.linalg.norm(chord)), 1e-9)
-    t = np.arange(-REST_S + rng.uniform(0.0, 1.0 / rate), duration + 0.3, 1.0 / rate)
-    s = min_jerk(t / duration)[:, None]
-    bump = np.sin(math.pi * s)
-    path = start + s * (end - start) + bump * (lift * np.array([0.0, 0.0, 1.0]) + curve * normal)
-    return target, duration, t, path + rng.normal(0.0, noise, path.shape), start
+    path = random_reach(rng, start, objects[target])
+    t = np.arange(-REST_S + rng.uniform(0.0, 1.0 / rate), path.duration + 0.3, 1.0 / rate)
+    hands = path.at(t)
+    return target, path.duration, t, hands + rng.normal(0.0, noise, hands.shape), start
 
 
 def geometry(objects: np.ndarray, target: int, rest: np.ndarray) -> str:

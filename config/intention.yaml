@@ -5,15 +5,18 @@
 hand:                          # skin-contour hand detection (hrc_tree.hand)
   hsv_low: [0, 48, 80]         # OpenCV HSV (H 0-180, S and V 0-255)
   hsv_high: [20, 255, 255]
-  ycrcb_low: null              # e.g. [0, 133, 77] with ycrcb_high [255, 173, 127]: ANDed with HSV
-  ycrcb_high: null
+  ycrcb_low: [0, 133, 77]      # a YCrCb skin range ANDed with the HSV one (null, null: HSV alone):
+  ycrcb_high: [255, 173, 127]  # rejects Baxter's red arms and the apple, which pass the HSV range
   open_kernel: 5               # px, elliptic opening (removes specks); < 2: none
   close_kernel: 9              # px, elliptic closing (fills holes); < 2: none
-  min_area: 300                # px: smaller contours are not a hand
+  min_area: 300                # px at 640×480 (scaled to the frame's size): smaller contours are not a hand
   depth_window: 9              # px: side of the window around the centroid for the median depth
   workspace_min: [-0.30, -0.60, 0.015]   # the person's workspace; skin-coloured pixels outside
   workspace_max: [1.00, 0.60, 0.50]      # it (Baxter's red arms, the table top) are not the hand
   depth_unit: 0.001            # m per unit of a 16UC1 depth image (32FC1 is in metres)
+  hand_length: 0.10            # m: the hand is the skin blob's end this long farthest from the person
+  person_side: [1.0, 0.0, 0.0] # (the side the person stands); hand_length 0: the blob's centroid, as
+                               # in the paper, which a skin-coloured forearm pulls up the arm
 
 intention:                     # SimScore / Chance / Started / Done (hrc_tree.intention)
   home_centre: [0.55, 0.0, 0.15]   # where the person's hand rests; null: no home zone

@@ -10,7 +10,7 @@ ROS. The run records every state change, issue and answer, and checks the task's
 import math
 import random
 from dataclasses import dataclass, field, replace
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Protocol, Sequence, Tuple
 
 from hrc_tree import dialogue, settings
 from hrc_tree.engine import (CANCEL, DONE, HOLD, HUMAN, RESUME, ROBOT, START, WORKING, Command,
@@ -310,12 +310,20 @@ class SimArm:
             self.phase = "idle"
 
 
+class Motion(Protocol):
+    """How a person's hand moves in a phase (reach, grasp, carry, place, return)."""
+
+    def plan(self, phase: str, start: Point, target: Point, duration: float) -> Any:
+        """A path with `duration` (s) and `at(t)` (position at t s into the phase)."""
+
+
 class SimPerson:
     """A person following a script or a random policy, with an ideal intention tracker."""
 
     def __init__(self, agent: str, config: PersonConfig, world: World, steps: Optional[List[Step]],
-                 rng: Optional[random.Random], robots: Sequence[SimArm]) -> None:
+                 rng: Optional[random.Random], robots: Sequence[SimArm], motion: Optional[Motion] = None) -> None:
         self.agent = agent
+        self.motion = motion                    # None: straight lines at constant speed
         self.config = config
         self.world = world
         self.steps = list(steps) if steps is not None else None
@@ -329,6 +337,7 @@ class SimPerson:
         self.phase_to: Point = config.home
         self.phase_time = 0.0
         self.elapsed = 0.0
+        self.path: Any = None                   # the motion's path of the phase, if any
         self.wait_until = 0.0
         self.listening = 0                     # open questions addressed to this person
         self.reported: Dict[str, ObjectObservation] = {}
@@ -392,6 +401,9 @@ class SimPerson:
     def _go(self, phase: str, target: Point, duration: float) -> None:
         self.phase, self.phase_from, self.phase_to = phase, self.position, target
         self.phase_time, self.elapsed = duration, 0.0
+        self.path = self.motion.plan(phase, self.position, target, duration) if self.motion else None
+        if self.path is not None:
+            self.phase_time = self.path.duration
 
     def update(self, dt: float, t: float) -> None:
         """Advance by dt."""
@@ -435,8 +447,11 @@ class SimPerson:
 
     def _advance(self, dt: float) -> None:
         self.elapsed += dt
-        progress = self.elapsed / self.phase_time if self.phase_time > 0 else 1.0
-        self.position = _lerp(self.phase_from, self.phase_to, progress)
+        if self.path is not None:
+            self.position = tuple(float(v) for v in self.path.at(self.elapsed))   # type: ignore[assignment]
+        else:
+            progress = self.elapsed / self.phase_time if self.phase_time > 0 else 1.0
+            self.position = _lerp(self.phase_from, self.phase_to, progress)
         if self.target is not None and self.world.holder.get(self.target.object) == self.agent:
             self.world.position[self.target.object] = self.position
 

@@ -42,15 +42,17 @@ class HandDetectorConfig:
 
     hsv_low: HSV = (0, 48, 80)
     hsv_high: HSV = (20, 255, 255)
-    ycrcb_low: Optional[HSV] = None            # with ycrcb_high: a YCrCb range ANDed with the HSV one
-    ycrcb_high: Optional[HSV] = None
+    ycrcb_low: Optional[HSV] = (0, 133, 77)    # with ycrcb_high: a YCrCb range ANDed with the HSV one
+    ycrcb_high: Optional[HSV] = (255, 173, 127)  # (None, None: the HSV range alone)
     open_kernel: int = 5                       # px: side of the elliptic opening kernel (< 2: none)
     close_kernel: int = 9                      # px: side of the elliptic closing kernel (< 2: none)
-    min_area: float = 300.0                    # px: the smallest contour that is a hand
+    min_area: float = 300.0                    # px at 640×480 (scaled to the frame): the smallest hand
     depth_window: int = 9                      # px: side of the window of the median depth
     workspace_min: Vec3 = (-0.30, -0.60, 0.015)  # m: the person's workspace in the table frame
     workspace_max: Vec3 = (1.00, 0.60, 0.50)
     depth_unit: float = 0.001                  # m per unit of a 16UC1 depth image
+    hand_length: float = 0.10                  # m; > 0: the hand is the blob's end this long, farthest
+    person_side: Vec3 = (1.0, 0.0, 0.0)        # from the person (towards person_side); 0: the centroid
 
     def __post_init__(self) -> None:
         if (self.ycrcb_low is None) != (self.ycrcb_high is None):
@@ -61,6 +63,8 @@ class HandDetectorConfig:
             if low is not None and any(a > b for a, b in zip(low, high)):
                 raise ValueError("%s: every low bound must be <= its high bound, got %s and %s"
                                  % (name, list(low), list(high)))
+        if not any(self.person_side):
+            raise ValueError("person_side must not be (0, 0, 0)")
         if self.min_area <= 0 or self.depth_window < 1 or self.depth_unit <= 0:
             raise ValueError("min_area and depth_unit must be > 0 and depth_window >= 1")
 
@@ -133,6 +137,20 @@ class CameraModel:
         return self._coefficients
 
 
+def look_at(eye: Sequence[float], target: Sequence[float]) -> np.ndarray:
+    """camera_to_table (4×4) of an optical frame (x right, y down, z forward) at `eye` looking at
+    `target`, z up in the world."""
+    eye_v = np.asarray(eye, dtype=float)
+    forward = np.asarray(target, dtype=float) - eye_v
+    forward /= np.linalg.norm(forward)
+    right = np.cross(forward, (0.0, 0.0, 1.0))
+    right /= np.linalg.norm(right)
+    transform = np.eye(4)
+    transform[:3, 0], transform[:3, 1], transform[:3, 2], transform[:3, 3] = (
+        right, np.cross(forward, right), forward, eye_v)
+    return transform
+
+
 def check_depth_encoding(encoding: str, depth: np.ndarray) -> None:
     """FrameError unless `depth` is an array of a supported ROS encoding (16UC1 or 32FC1)."""
     expected = DEPTH_ENCODINGS.get(encoding)
@@ -183,16 +201,44 @@ def detect_hand(bgr: np.ndarray, depth: np.ndarray, camera: CameraModel,
     found = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE,
                              offset=(x0, y0))[-2]                 # [-2]: OpenCV 3 and 4
     best, best_area = None, 0.0
+    min_area = config.min_area * (camera.width * camera.height) / (640.0 * 480.0)
     for contour in found:
         area = cv2.contourArea(contour)
-        if area >= config.min_area and area > best_area:
+        if area >= min_area and area > best_area:
             best, best_area = contour, area
     if best is None:
         return _nothing(depth)
+    if config.hand_length > 0:
+        end = _far_end(best, skin, depth, camera, config)
+        if end is not None:
+            return end
     moments = cv2.moments(best)
     u, v = moments["m10"] / moments["m00"], moments["m01"] / moments["m00"]
     z_hand = _hand_depth(best, skin, depth, (u, v), config)
     return HandDetection(camera.back_project(u, v, z_hand), (u, v), best_area, z_hand, best)
+
+
+def _far_end(contour: np.ndarray, skin: np.ndarray, depth: np.ndarray, camera: CameraModel,
+             config: HandDetectorConfig) -> Optional[HandDetection]:
+    """The hand as the end of a hand-and-forearm blob: its skin pixels (table frame) within
+    hand_length of the one farthest from the person, their median point and mean pixel."""
+    x0, y0, w, h = cv2.boundingRect(contour)
+    blob = np.zeros((h, w), dtype=np.uint8)
+    cv2.drawContours(blob, [contour], -1, 255, thickness=-1, offset=(-x0, -y0))
+    z = depth_metres(depth[y0:y0 + h, x0:x0 + w], config)
+    rows, cols = np.nonzero((blob > 0) & (skin[y0:y0 + h, x0:x0 + w] > 0) & (z > 0) & np.isfinite(z))
+    if not rows.size:
+        return None
+    zs = z[rows, cols]
+    c = camera.table_coefficients()[:, y0 + rows, x0 + cols]
+    points = (c * zs).T + camera.camera_to_table[:3, 3]
+    side = np.asarray(config.person_side, dtype=float)
+    reach = points @ (side / np.linalg.norm(side))
+    hand = reach <= reach.min() + config.hand_length
+    position = np.median(points[hand], axis=0)
+    pixel = (float(x0 + cols[hand].mean()), float(y0 + rows[hand].mean()))
+    return HandDetection((float(position[0]), float(position[1]), float(position[2])), pixel,
+                         cv2.contourArea(contour), float(np.median(zs[hand])), contour)
 
 
 def _check_frame(bgr: Any, depth: Any, camera: CameraModel) -> None:
@@ -291,6 +337,8 @@ HAND_FIELDS: Dict[str, FieldParser] = {
     "workspace_min": vector(3, number()),
     "workspace_max": vector(3, number()),
     "depth_unit": number(0.0, low_open=True),
+    "hand_length": number(0.0),
+    "person_side": vector(3, number()),
 }
 
 

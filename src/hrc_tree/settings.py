@@ -10,7 +10,7 @@ from hrc_tree.tree import TreeError
 
 def fill(default: Any, data: Any, source: str, path: str = "", positive: bool = False) -> Any:
     """`default` (a dataclass) with the values of mapping `data`, checked against the defaults' types:
-    nested dataclasses, booleans, whole numbers >= 0, non-empty strings, [x, y, z] positions, and
+    nested dataclasses, booleans, whole numbers >= 0, strings (non-empty unless the default is ''), [x, y, z] positions, and
     numbers (>= 0, or > 0 with `positive`; any sign where the default is negative)."""
     if not isinstance(data, dict):
         raise TreeError(source, path, "expected a mapping, got %s" % type(data).__name__)
@@ -45,7 +45,7 @@ def _value(current: Any, value: Any, source: str, where: str, positive: bool) ->
             raise TreeError(source, where, "expected a whole number >= 0, got %r" % (value,))
         return value
     if isinstance(current, str):
-        if not isinstance(value, str) or not value:
+        if not isinstance(value, str) or (not value and current):   # "" only where the default is ""
             raise TreeError(source, where, "expected a non-empty string, got %r" % (value,))
         return value
     if isinstance(current, tuple):

@@ -153,12 +153,18 @@ def load_tree(path: str) -> Tree:
 def config_file(name: str) -> str:
     """A file of the package's config/ folder: the checkout's, or the installed package's
     (share/hrc_tree/config); '' when neither has it."""
+    return share_file("config", name)
+
+
+def share_file(folder: str, name: str) -> str:
+    """A file of one of the package's data folders (config/, urdf/): the checkout's, or the
+    installed package's (share/hrc_tree/<folder>); '' when neither has it."""
     here = os.path.dirname(os.path.abspath(__file__))
-    candidates = [os.path.join(here, "..", "..", "config", name)]
-    folder = here
-    while os.path.dirname(folder) != folder:
-        folder = os.path.dirname(folder)
-        candidates.append(os.path.join(folder, "share", "hrc_tree", "config", name))
+    candidates = [os.path.join(here, "..", "..", folder, name)]
+    parent = here
+    while os.path.dirname(parent) != parent:
+        parent = os.path.dirname(parent)
+        candidates.append(os.path.join(parent, "share", "hrc_tree", folder, name))
     return next((os.path.normpath(c) for c in candidates if os.path.exists(c)), "")
 
 

@@ -22,7 +22,7 @@ from cv_bridge import CvBridge
 from geometry_msgs.msg import Pose, PointStamped, TransformStamped
 from sensor_msgs.msg import CameraInfo, Image
 
-from hrc_tree.hand import CameraModel
+from hrc_tree.hand import CameraModel, look_at
 from hrc_tree.msg import ObjectPoses, ObjectStatus
 from hrc_tree.tree import config_file, load_tree
 
@@ -31,18 +31,6 @@ CAMERA_AT = np.array([1.3, 0.0, 0.9])            # on the human's side, above th
 HOME = np.array([0.55, 0.0, 0.15])
 RED_BLOB = np.array([-0.85, 0.25, 0.25])          # robot side: outside the workspace box
 REST_S, REACH_S = 1.0, 1.3
-
-
-def look_at(origin: np.ndarray, target: np.ndarray) -> np.ndarray:
-    """camera_to_table of an optical frame (z forward, x right, y down) at origin looking at target."""
-    z = (target - origin) / np.linalg.norm(target - origin)
-    x = np.cross(z, [0.0, 0.0, 1.0])
-    x /= np.linalg.norm(x)
-    y = np.cross(z, x)
-    m = np.eye(4)
-    m[:3, :3] = np.stack([x, y, z], axis=1)
-    m[:3, 3] = origin
-    return m
 
 
 def hand_at(t: float, cup: np.ndarray) -> np.ndarray:

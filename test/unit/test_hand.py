@@ -1,31 +1,21 @@
 """Hand detection on synthetic RGB-D frames: skin blobs, clutter, a red arm out of the workspace, bad frames."""
 
+from dataclasses import replace
+
 import cv2
 import numpy as np
 import pytest
 
 from conftest import config_path
 from hrc_tree.hand import (CameraModel, FrameError, HandDetectorConfig, check_depth_encoding, detect_hand,
-                           load_hand_config)
+                           load_hand_config, look_at)
 from hrc_tree.tree import TreeError
 
 SKIN = (120, 160, 220)    # BGR; HSV (9, 116, 220): inside the default skin range
 RED = (0, 0, 200)         # BGR of Baxter's arm; HSV (0, 255, 200): inside the skin range too
 HAND = (0.30, 0.10, 0.08)
 ARM = (-0.50, -0.20, 0.35)   # on the robot's side of the table: outside the person's workspace
-
-
-def look_at(eye, target):
-    """camera_to_table of a camera at `eye` looking at `target` (x right, y down, z forward)."""
-    eye = np.asarray(eye, dtype=float)
-    forward = np.asarray(target, dtype=float) - eye
-    forward /= np.linalg.norm(forward)
-    right = np.cross(forward, (0.0, 0.0, 1.0))
-    right /= np.linalg.norm(right)
-    transform = np.eye(4)
-    transform[:3, 0], transform[:3, 1], transform[:3, 2], transform[:3, 3] = (
-        right, np.cross(forward, right), forward, eye)
-    return transform
+PAPER = HandDetectorConfig(ycrcb_low=None, ycrcb_high=None, hand_length=0.0)   # HSV alone, the centroid
 
 
 @pytest.fixture(scope="module")
@@ -100,7 +90,7 @@ def test_of_two_skin_blobs_the_larger_wins(camera):
     bgr, depth = scene(camera)
     put_disc(camera, bgr, depth, (0.40, -0.25, 0.10), 9, SKIN)
     put_disc(camera, bgr, depth, HAND, 15, SKIN)
-    found = detect_hand(bgr, depth, camera)
+    found = detect_hand(bgr, depth, camera, PAPER)
     assert np.linalg.norm(np.subtract(found.position_table, HAND)) < 0.005
 
 
@@ -109,12 +99,27 @@ def test_a_red_arm_outside_the_workspace_is_not_the_hand(camera):
     put_disc(camera, bgr, depth, ARM, 30, RED)
     hsv = cv2.cvtColor(np.uint8([[RED]]), cv2.COLOR_BGR2HSV)
     assert cv2.inRange(hsv, (0, 48, 80), (20, 255, 255))[0, 0] == 255      # skin by colour alone
-    assert detect_hand(bgr, depth, camera) is None
+    assert detect_hand(bgr, depth, camera, PAPER) is None
     put_disc(camera, bgr, depth, HAND, 12, SKIN)                          # smaller than the arm
-    found = detect_hand(bgr, depth, camera)
+    found = detect_hand(bgr, depth, camera, PAPER)
     assert np.linalg.norm(np.subtract(found.position_table, HAND)) < 0.005
-    wide = HandDetectorConfig(workspace_min=(-1.0, -1.0, 0.015))
+    wide = replace(PAPER, workspace_min=(-1.0, -1.0, 0.015))
     assert np.linalg.norm(np.subtract(detect_hand(bgr, depth, camera, wide).position_table, ARM)) < 0.01
+    # the shipped YCrCb range rejects the red arm by colour, even inside the workspace
+    wide_ycrcb = replace(HandDetectorConfig(), workspace_min=(-1.0, -1.0, 0.015), hand_length=0.0)
+    assert np.linalg.norm(np.subtract(detect_hand(bgr, depth, camera, wide_ycrcb).position_table, HAND)) < 0.005
+
+
+def test_the_hand_is_the_far_end_of_a_hand_and_forearm_blob(camera):
+    bgr, depth = scene(camera)
+    for k in range(13):                                  # a forearm from the hand towards the person (+x)
+        point = np.add(HAND, (0.025 * k, 0.0, 0.004 * k))
+        put_disc(camera, bgr, depth, tuple(point), 9, SKIN)
+    centroid = detect_hand(bgr, depth, camera, PAPER).position_table
+    assert np.linalg.norm(np.subtract(centroid, HAND)) > 0.10           # up the forearm
+    far_end = detect_hand(bgr, depth, camera).position_table
+    assert np.linalg.norm(np.subtract(far_end, HAND)) < 0.05
+    assert far_end[0] < centroid[0] - 0.08
 
 
 def test_no_skin_no_hand(camera):
@@ -125,8 +130,9 @@ def test_no_skin_no_hand(camera):
 def test_blobs_below_the_minimum_area_are_ignored(camera):
     bgr, depth = scene(camera)
     put_disc(camera, bgr, depth, HAND, 6, SKIN)                 # about 113 px
-    assert detect_hand(bgr, depth, camera, HandDetectorConfig(min_area=300)) is None
-    assert detect_hand(bgr, depth, camera, HandDetectorConfig(min_area=50)) is not None
+    scale = camera.width * camera.height / (640.0 * 480.0)     # min_area is in px of a 640×480 frame
+    assert detect_hand(bgr, depth, camera, HandDetectorConfig(min_area=130 / scale)) is None
+    assert detect_hand(bgr, depth, camera, HandDetectorConfig(min_area=90 / scale)) is not None
 
 
 def test_the_depth_is_the_median_of_the_hand_and_survives_holes(camera):
@@ -141,7 +147,7 @@ def test_the_depth_is_the_median_of_the_hand_and_survives_holes(camera):
     for du, dv in ((-3, -3), (4, 0)):                          # and outliers 5 cm nearer
         cv2.circle(patches, (int(round(u)) + du, int(round(v)) + dv), 2, 255, -1)
     depth[patches > 0] -= 0.05
-    found = detect_hand(bgr, depth, camera)
+    found = detect_hand(bgr, depth, camera, PAPER)
     assert found.depth == pytest.approx(true_depth, abs=1e-6)
     assert np.linalg.norm(np.subtract(found.position_table, HAND)) < 0.005
 
@@ -207,7 +213,8 @@ def test_depth_encodings_are_checked():
 def test_the_shipped_config_holds_the_papers_skin_range():
     config = load_hand_config(config_path("intention.yaml"))
     assert config.hsv_low == (0, 48, 80) and config.hsv_high == (20, 255, 255)
-    assert config.ycrcb_low is None and config.min_area == 300 and config.depth_window == 9
+    assert config.ycrcb_low == (0, 133, 77) and config.ycrcb_high == (255, 173, 127)
+    assert config.min_area == 300 and config.depth_window == 9 and config.hand_length == 0.10
     assert config.workspace_min == (-0.30, -0.60, 0.015) and config.depth_unit == 0.001
 
 
@@ -215,7 +222,8 @@ def test_the_shipped_config_holds_the_papers_skin_range():
     ("hand: {hsv_low: [0, 48, 300]}\n", "hand/hsv_low: expected a whole number in [0, 255]"),
     ("hand: {open_kernel: 2.5}\n", "hand/open_kernel: expected a whole number"),
     ("hand: {size: 3}\n", "hand/size: unknown key"),
-    ("hand: {ycrcb_low: [0, 133, 77]}\n", "hand: give both ycrcb_low and ycrcb_high"),
+    ("hand: {ycrcb_low: [0, 133, 77], ycrcb_high: null}\n", "hand: give both ycrcb_low and ycrcb_high"),
+    ("hand: {person_side: [0, 0, 0]}\n", "hand: person_side"),
     ("hand: {workspace_min: [0, 0, 1], workspace_max: [1, 1, 0]}\n", "hand: workspace"),
 ])
 def test_hand_config_mistakes_name_the_file_and_the_key(tmp_path, body, where):

@@ -75,17 +75,30 @@ def timer_callback(callback: Callable[[Any], None]) -> Callable[[Any], None]:
     return run
 
 
-def run_node(name: str, make: Callable[[], Any], argv: Optional[List[str]] = None) -> int:
-    """init_node, build the node with `make`, spin; a user's mistake (bad file, parameter) is one
-    fatal log line and exit status 2, never a traceback."""
+def run_node(name: str, make: Callable[[], Any], argv: Optional[List[str]] = None,
+             spin: Optional[Callable[[Any], None]] = None) -> int:
+    """init_node, build the node with `make`, spin (rospy.spin, or `spin(node)` for a node with a
+    loop of its own); a user's mistake (bad file, parameter) is one fatal log line and exit
+    status 2, never a traceback."""
     rospy.init_node(name, argv=argv)
     try:
-        make()
+        node = make()
     except (TreeError, ValueError) as err:
         rospy.logfatal("%s: %s", name, err)
         return 2
-    rospy.spin()
+    if spin is None:
+        rospy.spin()
+    else:
+        spin(node)
     return 0
+
+
+def rate_param(name: str, default: float) -> float:
+    """A positive rate parameter (ValueError naming it otherwise)."""
+    value = rospy.get_param(name, default)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0 or not math.isfinite(value):
+        raise ValueError("parameter %s must be a number > 0, got %r" % (rospy.resolve_name(name), value))
+    return float(value)
 
 
 class LogOnce:

@@ -57,7 +57,8 @@ class HumanScript:
                 config = dryrun.with_person(config, person, script)
         self.world = dryrun.World(self.tree)
         self.robots = {name: RobotView() for name in list_param("~robots", ["robot"])}
-        self.person = dryrun.SimPerson(self.agent, config.person, self.world, steps, rng, list(self.robots.values()))
+        self.person = dryrun.SimPerson(self.agent, config.person, self.world, steps, rng, list(self.robots.values()),
+                                       self._motion())
         self.talk = dryrun.SimTalk(config.talk)
         self.asked: Dict[str, str] = {}                 # issue id -> object
         self.answers = rospy.get_param("~answers", "resolution")
@@ -71,8 +72,7 @@ class HumanScript:
         self.voice = (rospy.get_param("~voice", "en-us"), int(rospy.get_param("~speed", 150)),
                       int(rospy.get_param("~pitch", 50)))
         self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
-        self.status_pubs = {obj: rospy.Publisher("/hrc/objects/%s/status" % obj, ObjectStatus, queue_size=10)
-                            for obj in sorted(self.tree.objects)}
+        self._publishers()
         self.resolution_pub = rospy.Publisher("/hrc/resolution", ResolutionMsg, queue_size=10)
         self.dialogue_pub = rospy.Publisher("/hrc/dialogue", String, queue_size=20)
         self.audio_pub = rospy.Publisher("/hrc/audio", Audio, queue_size=50)
@@ -89,7 +89,8 @@ class HumanScript:
                          queue_size=10)
         self.log = convert.LogOnce()
         self.last = rospy.get_time()
-        self.timer = rospy.Timer(rospy.Duration(1.0 / float(rospy.get_param("~rate", 20.0))),
+        self.period = 1.0 / float(rospy.get_param("~rate", 20.0))     # s per tick: also per audio chunk
+        self.timer = rospy.Timer(rospy.Duration(self.period),
                                  convert.timer_callback(self._update))
         rospy.loginfo("human_script: %s as %s, watching %s", "a random person" if rng else "the script",
                       self.agent, convert.names(list(self.robots)))
@@ -99,13 +100,8 @@ class HumanScript:
         self._drain(now)
         self.person.update(max(0.0, now - self.last), now)
         self.last = now
-        self.person.observations(now)
         stamp = rospy.Time.from_sec(now)
-        for obj, obs in self.person.reported.items():   # every object, every tick
-            msg = ObjectStatus(object=obj, sim_score=obs.sim_score, chance=obs.chance, started=obs.started,
-                               done=obs.done)
-            msg.header.stamp = stamp
-            self.status_pubs[obj].publish(msg)
+        self._publish_person(now, stamp)
         self._speak(now, stamp)
         for event in self.talk.update(now):
             if event["type"] in ("say", "hear"):
@@ -113,6 +109,26 @@ class HumanScript:
             elif event["type"] == "resolution":
                 resolution = Resolution(event["issue"], event["node"], event["winner"], event["heard"])
                 self.resolution_pub.publish(convert.resolution_msg(resolution, event["object"], stamp))
+
+    # ------------------------------------------------------------- what the person shows (hooks)
+
+    def _motion(self) -> Optional[dryrun.Motion]:
+        """How the hand moves (None: the dry run's straight lines)."""
+        return None
+
+    def _publishers(self) -> None:
+        """The ideal tracker's per-object status topics."""
+        self.status_pubs = {obj: rospy.Publisher("/hrc/objects/%s/status" % obj, ObjectStatus, queue_size=10)
+                            for obj in sorted(self.tree.objects)}
+
+    def _publish_person(self, now: float, stamp: rospy.Time) -> None:
+        """What an ideal intention tracker sees, for every object on every tick."""
+        self.person.observations(now)
+        for obj, obs in self.person.reported.items():
+            msg = ObjectStatus(object=obj, sim_score=obs.sim_score, chance=obs.chance, started=obs.started,
+                               done=obs.done)
+            msg.header.stamp = stamp
+            self.status_pubs[obj].publish(msg)
 
     def _drain(self, now: float) -> None:
         while True:
@@ -145,7 +161,7 @@ class HumanScript:
                 self.person.on_resolution(convert.resolution_from_msg(msg), now)
 
     def _speak(self, now: float, stamp: rospy.Time) -> None:
-        """Say what is due: as audio, 50 ms a tick (real time), or typed on /hrc/answer."""
+        """Say what is due: as audio, one tick's worth a tick (real time), or typed on /hrc/answer."""
         for when, words in [d for d in self.due if d[0] <= now]:
             self.due.remove((when, words))
             self.dialogue_pub.publish(String("[%.2f] %s says: %s" % (now, self.agent, words)))
@@ -154,9 +170,10 @@ class HumanScript:
             else:
                 samples = speech.synthesize(words, *self.voice)
                 samples = np.concatenate([samples, np.zeros(speech.RATE // 2, np.int16)])   # then silence
-                self.audio.extend(speech.chunks(samples, 0.05))
+                self.audio.extend(speech.chunks(samples, self.period))
         if self.answers == "voice":        # a microphone streams all the time: room noise between words
-            chunk = self.audio.pop(0) if self.audio else self.rng.normal(0.0, 5.0, speech.RATE // 20).astype(np.int16)
+            noise = self.rng.normal(0.0, 5.0, int(round(speech.RATE * self.period))).astype(np.int16)
+            chunk = self.audio.pop(0) if self.audio else noise
             msg = Audio(sample_rate=speech.RATE, samples=chunk.tolist())
             msg.header.stamp = stamp
             self.audio_pub.publish(msg)

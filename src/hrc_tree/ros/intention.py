@@ -10,11 +10,13 @@ once per cause and skipped.
 Parameters: ~tree (objects; default config/tea_table.yaml), ~config (default config/intention.yaml),
 ~frame (table), ~agent (human: whose Resolutions start a new episode), ~rate (30 Hz),
 ~rgb (/camera/rgb/image_color), ~depth (/camera/depth_registered/image_raw),
-~camera_info (/camera/rgb/camera_info), ~object_poses (/hrc/object_poses), ~slop (0.02 s).
+~camera_info (/camera/rgb/camera_info), ~object_poses (/hrc/object_poses), ~slop (0.02 s),
+~frame_rate (the camera's Hz, for margin_s; default the config's frame_rate).
 """
 
 import sys
 import threading
+from dataclasses import replace
 from typing import Any, List, Optional, Tuple
 
 import cv2
@@ -54,8 +56,10 @@ class IntentionNode:
         tree = load_tree(rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml"))
         config = rospy.get_param("~config", "") or config_file("intention.yaml")
         self.hand_config = hand.load_hand_config(config) if config else hand.HandDetectorConfig()
-        self.tracker = intention.IntentionTracker(tree.objects, intention.load_intention_config(config)
-                                                  if config else None)
+        settings = intention.load_intention_config(config) if config else intention.IntentionConfig()
+        if rospy.has_param("~frame_rate"):          # the camera's rate: margin_s counts its frames
+            settings = replace(settings, frame_rate=convert.rate_param("~frame_rate", settings.frame_rate))
+        self.tracker = intention.IntentionTracker(tree.objects, settings)
         self.positions = {name: spec.start for name, spec in tree.objects.items()}
         self.frame = rospy.get_param("~frame", "table")
         self.agent = rospy.get_param("~agent", "human")

@@ -1,0 +1,86 @@
+<launch>
+  <!-- The paper's tea-table run in simulation (§4, §5, Fig. 5): Baxter and the person in PyBullet
+       (baxter_sim, sim_human), the robot's tree and its model of the human's tree, the robot's view
+       of the person's hand from the simulated Kinect (intention), and the spoken dialogue (dialogue:
+       the person answers by voice, the recogniser decides). The robot knows the person only through
+       the camera and the microphone. Everything runs on sim time.
+         roslaunch hrc_tree tea_table_sim.launch                  (headless)
+         roslaunch hrc_tree tea_table_sim.launch gui:=true view:=true
+       human: paper (config/scenarios/paper.yaml) | random (seed:=N) | none (the robot alone). -->
+  <arg name="gui" default="false"/>
+  <arg name="human" default="paper"/>
+  <arg name="seed" default="0"/>
+  <arg name="real_time_factor" default="1.0"/>   <!-- or max -->
+  <arg name="camera_rate" default="15"/>
+  <arg name="asr" default="speech"/>              <!-- speech | topic | keyboard -->
+  <arg name="tts" default="none"/>                <!-- espeak | none -->
+  <arg name="answers" default="$(eval 'topic' if asr == 'topic' else 'voice')"/>
+  <arg name="view" default="false"/>              <!-- the live tree view in this terminal -->
+  <arg name="report" default="false"/>            <!-- the progress log and summary; ends the run when done -->
+  <arg name="out" default="$(env HOME)/.ros/hrc_tree_demo"/>
+  <arg name="max_time" default="300"/>            <!-- s of sim time before the report calls the run unfinished -->
+  <arg name="record" default="false"/>
+  <arg name="bag" default="$(arg out)/run"/>
+  <arg name="tree" default="$(find hrc_tree)/config/tea_table.yaml"/>
+  <arg name="scenario" default="$(find hrc_tree)/config/scenarios/paper.yaml"/>
+  <arg name="rate" default="20"/>
+  <arg name="record_topics" default="/hrc/robot/tree_status /hrc/human/tree_status /hrc/issue /hrc/resolution
+       /hrc/dialogue /hrc/hand /hrc/object_poses /hrc/objects/cup/status /hrc/objects/teapot/status
+       /hrc/objects/apple/status /hrc/objects/burger/status /sim/human/action"/>
+
+  <include file="$(find hrc_tree)/launch/baxter_sim.launch">
+    <arg name="gui" value="$(arg gui)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="camera_rate" value="$(arg camera_rate)"/>
+    <arg name="human" value="$(arg human)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="tree" value="$(arg tree)"/>
+    <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="answers" value="$(arg answers)"/>
+    <arg name="start_after" value="2.0"/>
+  </include>
+
+  <node pkg="hrc_tree" type="task_tree" name="robot_tree" output="screen">
+    <param name="agent" value="robot"/>
+    <param name="kind" value="robot"/>
+    <param name="index" value="0"/>
+    <param name="peers" value="$(eval '' if human == 'none' else 'human')"/>
+    <param name="tree" value="$(arg tree)"/>
+    <param name="rate" value="$(arg rate)"/>
+    <param name="autostart" value="true"/>
+    <param name="server_timeout" value="60"/>
+  </node>
+
+  <group unless="$(eval human == 'none')">
+    <node pkg="hrc_tree" type="task_tree" name="human_tree" output="screen">
+      <param name="agent" value="human"/>
+      <param name="kind" value="human"/>
+      <param name="index" value="1"/>
+      <param name="peers" value="robot"/>
+      <param name="tree" value="$(arg tree)"/>
+      <param name="rate" value="$(arg rate)"/>
+      <param name="autostart" value="true"/>
+    </node>
+
+    <node pkg="hrc_tree" type="intention" name="intention" output="screen">
+      <param name="tree" value="$(arg tree)"/>
+      <param name="frame_rate" value="$(arg camera_rate)"/>
+    </node>
+
+    <node pkg="hrc_tree" type="dialogue" name="dialogue" output="screen">
+      <param name="tree" value="$(arg tree)"/>
+      <param name="tts" value="$(arg tts)"/>
+      <param name="asr" value="$(arg asr)"/>
+    </node>
+  </group>
+
+  <node if="$(arg view)" pkg="hrc_tree" type="tree_view" name="tree_view" output="screen"
+        args="--tree $(arg tree)"/>
+  <node if="$(arg report)" pkg="hrc_tree" type="run_report" name="run_report" output="screen" required="true">
+    <param name="tree" value="$(arg tree)"/>
+    <param name="out" value="$(arg out)"/>
+    <param name="human" value="$(arg human)"/>
+    <param name="max_time" value="$(arg max_time)"/>
+  </node>
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="-O $(arg bag).bag $(arg record_topics)"/>
+</launch>

@@ -1,0 +1,327 @@
+"""`baxter_sim` node: the tea-table deployment in PyBullet (hrc_tree.sim), on the real robot's topics.
+
+Publishes /clock (sim time), /robot/joint_states (Baxter's names; position, velocity, effort),
+/hrc/object_poses (30 Hz), tf (table -> base and camera, static; base -> left_gripper,
+right_gripper), and a Kinect-v1-like RGB-D camera: /camera/rgb/image_color (bgr8),
+/camera/depth_registered/image_raw (16UC1 mm, registered to colour: the openni encoding),
+/camera/rgb/camera_info. Serves `pick_place` (hrc_tree/PickPlace) and `pick_place/hold`
+(std_srvs/SetBool). A goal while another runs is rejected ("busy"); a goal while a cancelled one
+winds down waits for it. The simulated person (sim_human) moves the hand with
+/sim/human/hand_command (geometry_msgs/PointStamped) and grasps with /sim/human/grasp
+(std_msgs/String: an object, '' to let go); nothing of the robot reads /sim/human/*.
+
+The main loop steps the physics and paces it against the wall clock (the only sleep: pacing
+the simulator, not control). Callbacks only enqueue.
+
+Parameters: ~scene (config/scene.yaml), ~gui (false), ~real_time_factor (the scene's, or "max"),
+~urdf ("": an official baxter_description when found, else the package's), ~camera (true),
+~camera_rate, ~camera_width / ~camera_height (the scene's), ~frame (table), ~base_frame (base),
+~joint_state_rate (100 Hz), ~pose_rate (30 Hz), ~tf_rate (50 Hz), ~action (pick_place).
+"""
+
+import math
+import queue
+import sys
+import time
+from dataclasses import replace
+from typing import Any, List, Optional, Tuple
+
+import actionlib
+import cv2
+import numpy as np
+import pybullet as p
+import rospy
+import tf2_ros
+from cv_bridge import CvBridge
+from geometry_msgs.msg import Pose, PointStamped, TransformStamped
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import CameraInfo, Image, JointState
+from std_msgs.msg import String
+from std_srvs.srv import SetBool, SetBoolResponse
+
+from hrc_tree.msg import ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
+from hrc_tree.ros import convert
+from hrc_tree.sim.baxter import GRIPPER_FRAME
+from hrc_tree.sim.pick_place import PickPlace
+from hrc_tree.sim.scene import load_scene
+from hrc_tree.sim.world import World
+
+
+class Schedule:
+    """Fires every `period` s of sim time."""
+
+    def __init__(self, rate: float) -> None:
+        self.period = 1.0 / rate
+        self.next = 0.0
+
+    def due(self, now: float) -> bool:
+        """Whether it fires at `now` (and schedules the next)."""
+        if now + 1e-9 < self.next:
+            return False
+        self.next = max(self.next + self.period, now)
+        return True
+
+
+class BaxterSim:
+    """The world, its publishers and the pick-and-place server."""
+
+    def __init__(self) -> None:
+        scene = load_scene(rospy.get_param("~scene", ""))
+        camera = replace(scene.camera, rate=convert.rate_param("~camera_rate", scene.camera.rate),
+                         width=int(rospy.get_param("~camera_width", scene.camera.width)),
+                         height=int(rospy.get_param("~camera_height", scene.camera.height)))
+        if (camera.width, camera.height) not in ((640, 480), (320, 240)):
+            raise ValueError("~camera_width/~camera_height must be 640×480 or 320×240, got %d×%d"
+                             % (camera.width, camera.height))
+        scene = replace(scene, camera=camera)
+        rtf = rospy.get_param("~real_time_factor", scene.physics.real_time_factor)
+        if rtf == "max":
+            self.rtf = math.inf
+        elif isinstance(rtf, (int, float)) and not isinstance(rtf, bool) and rtf > 0:
+            self.rtf = float(rtf)
+        else:
+            raise ValueError("parameter ~real_time_factor must be a number > 0 or \"max\", got %r" % (rtf,))
+        self.world = World(scene, gui=bool(rospy.get_param("~gui", False)), urdf=rospy.get_param("~urdf", ""))
+        self.pick = PickPlace(self.world)
+        self.frame = rospy.get_param("~frame", "table")
+        self.base_frame = rospy.get_param("~base_frame", "base")
+        self.camera_on = bool(rospy.get_param("~camera", True))
+        self.bridge = CvBridge()
+        self.log = convert.LogOnce()
+        self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
+        self.goal: Optional[Any] = None              # the running goal's handle
+        self.pending: Optional[Any] = None           # a goal waiting for a cancelled one to wind down
+        self.schedules = {"clock": Schedule(scene.physics.clock_rate),
+                          "joints": Schedule(convert.rate_param("~joint_state_rate", 100.0)),
+                          "poses": Schedule(convert.rate_param("~pose_rate", 30.0)),
+                          "tf": Schedule(convert.rate_param("~tf_rate", 50.0)),
+                          "camera": Schedule(camera.rate),
+                          "feedback": Schedule(10.0)}
+        self.clock_pub = rospy.Publisher("/clock", Clock, queue_size=10)
+        self.joints_pub = rospy.Publisher("/robot/joint_states", JointState, queue_size=10)
+        self.poses_pub = rospy.Publisher("/hrc/object_poses", ObjectPoses, queue_size=10)
+        self.rgb_pub = rospy.Publisher("/camera/rgb/image_color", Image, queue_size=2)
+        self.depth_pub = rospy.Publisher("/camera/depth_registered/image_raw", Image, queue_size=2)
+        self.info_pub = rospy.Publisher("/camera/rgb/camera_info", CameraInfo, queue_size=2)
+        self.tf = tf2_ros.TransformBroadcaster()
+        self.static_tf = tf2_ros.StaticTransformBroadcaster()
+        rospy.Subscriber("/sim/human/hand_command", PointStamped, lambda m: self.inbox.put(("hand", m)),
+                         queue_size=10)
+        rospy.Subscriber("/sim/human/grasp", String, lambda m: self.inbox.put(("grasp", m)), queue_size=10)
+        action = rospy.get_param("~action", "pick_place")
+        self.server = actionlib.ActionServer(action, PickPlaceAction, lambda gh: self.inbox.put(("goal", gh)),
+                                             lambda gh: self.inbox.put(("cancel", gh)), auto_start=False)
+        rospy.Service(action.rstrip("/") + "/hold", SetBool, self._hold)
+        self.server.start()
+        rospy.loginfo("baxter_sim: %s (%s), camera %s, real-time factor %s, serving %s",
+                      self.world.urdf, self.world.urdf_origin,
+                      "%d×%d at %g Hz" % (camera.width, camera.height, camera.rate) if self.camera_on else "off",
+                      "max" if math.isinf(self.rtf) else "%g" % self.rtf, rospy.resolve_name(action))
+
+    def _hold(self, request: Any) -> SetBoolResponse:
+        self.inbox.put(("hold", bool(request.data)))
+        return SetBoolResponse(success=True, message="held" if request.data else "resumed")
+
+    # ------------------------------------------------------------- the loop
+
+    def spin(self) -> None:
+        """Step, publish and pace until shutdown."""
+        self._publish_static()
+        wall0, sim0 = time.monotonic(), self.world.time
+        while not rospy.is_shutdown():
+            self._drain()
+            phase = self.pick.phase
+            self.pick.update(self.world.dt)
+            if self.pick.phase != phase and self.pick.busy:
+                rospy.loginfo("baxter_sim: %s %s", self.pick.object, self.pick.phase)
+            self.world.step()
+            self._results()
+            self._publish(self.world.time)
+            if not math.isinf(self.rtf):
+                ahead = (self.world.time - sim0) / self.rtf - (time.monotonic() - wall0)
+                if ahead > 0:
+                    time.sleep(ahead)                 # pacing the simulator against the wall clock
+                elif ahead < -0.5:                     # fell behind (slow frames): do not try to catch up
+                    wall0, sim0 = time.monotonic(), self.world.time
+
+    def _drain(self) -> None:
+        while True:
+            try:
+                what, item = self.inbox.get_nowait()
+            except queue.Empty:
+                return
+            if what == "hand":
+                point = (item.point.x, item.point.y, item.point.z)
+                if all(math.isfinite(v) for v in point):
+                    self.world.set_hand(point)
+                else:
+                    self.log.warn("hand-nan", "/sim/human/hand_command with a non-finite point dropped")
+            elif what == "grasp":
+                if item.data:
+                    why = self.world.person_grasp(item.data)
+                    if why:
+                        self.log.warn("grasp-" + item.data, "/sim/human/grasp %s: %s" % (item.data, why))
+                else:
+                    self.world.person_release()
+            elif what == "goal":
+                self._goal(item)
+            elif what == "cancel":
+                self._cancel(item)
+            elif what == "hold":
+                if item != self.pick.held:
+                    rospy.loginfo("baxter_sim: %s", "hold" if item else "resume")
+                self.pick.set_hold(item)
+
+    def _goal(self, handle: Any) -> None:
+        if self.pick.busy and not self.pick.cancelled:
+            handle.set_rejected(PickPlaceResult(False, "busy with %s: cancel it first" % self.pick.object,
+                                                self.pick.arm), "busy")
+            return
+        if self.pending is not None:
+            self.pending.set_canceled(PickPlaceResult(False, "replaced by a newer goal", ""), "replaced")
+        handle.set_accepted()
+        self.pending = handle
+        self._start_pending()
+
+    def _start_pending(self) -> None:
+        if self.pending is None:
+            return
+        if self.pick.busy:
+            if not (self.pick.cancelled and self.pick.phase == "home"):
+                return                                 # the cancelled goal is still putting down
+            self.pick.stop_homing()                    # the next goal starts from here
+            self._report()
+        handle, self.pending = self.pending, None
+        goal = handle.get_goal()
+        place = None
+        if not goal.use_goal_pose:                     # place_pose: where the object is to stand
+            place = (goal.place_pose.position.x, goal.place_pose.position.y, goal.place_pose.position.z)
+        why = self.pick.start(goal.object, goal.arm, place)
+        if why:
+            rospy.logwarn("baxter_sim: pick_place %s refused: %s", goal.object, why)
+            handle.set_aborted(PickPlaceResult(False, why, goal.arm), why)
+            return
+        rospy.loginfo("baxter_sim: pick_place %s with the %s arm", goal.object, self.pick.arm)
+        self.goal = handle
+
+    def _cancel(self, handle: Any) -> None:
+        if self.pending is not None and handle.get_goal_id().id == self.pending.get_goal_id().id:
+            self.pending.set_canceled(PickPlaceResult(False, "cancelled before it started", ""), "cancelled")
+            self.pending = None
+        elif self.goal is not None and handle.get_goal_id().id == self.goal.get_goal_id().id:
+            self.pick.cancel()
+
+    def _results(self) -> None:
+        """After each step: report a finished goal, start a waiting one."""
+        self._report()
+        self._start_pending()
+
+    def _report(self) -> None:
+        """The finished goal's result to its client (nothing finished: nothing happens)."""
+        outcome, self.pick.outcome = self.pick.outcome, None
+        handle, self.goal = (self.goal, None) if outcome is not None else (None, self.goal)
+        if handle is None or outcome is None:
+            return
+        result = PickPlaceResult(outcome.success, outcome.reason, outcome.arm)
+        if outcome.success:
+            handle.set_succeeded(result)
+        elif outcome.reason == "cancelled":
+            handle.set_canceled(result, "cancelled")
+        else:
+            rospy.logwarn("baxter_sim: pick_place failed: %s", outcome.reason)
+            handle.set_aborted(result, outcome.reason)
+
+    # ------------------------------------------------------------- publishing
+
+    def _publish(self, now: float) -> None:
+        stamp = rospy.Time.from_sec(now)
+        s = self.schedules
+        if s["clock"].due(now):
+            self.clock_pub.publish(Clock(clock=stamp))
+        if s["joints"].due(now):
+            names, positions, velocities, efforts = self.world.robot.joint_states()
+            msg = JointState(name=names, position=positions, velocity=velocities, effort=efforts)
+            msg.header.stamp = stamp
+            self.joints_pub.publish(msg)
+        if s["poses"].due(now):
+            msg = ObjectPoses(names=sorted(self.world.objects))
+            msg.header.stamp, msg.header.frame_id = stamp, self.frame
+            msg.poses = [_pose(*self._resting(name)) for name in msg.names]
+            self.poses_pub.publish(msg)
+        if s["tf"].due(now):
+            base_inv = p.invertTransform(*self._base())
+            transforms = []
+            for frame in GRIPPER_FRAME.values():
+                position, orientation = p.multiplyTransforms(*base_inv, *self.world.robot.link_pose(frame))
+                transforms.append(_transform(stamp, self.base_frame, frame, position, orientation))
+            self.tf.sendTransform(transforms)
+        if self.goal is not None and s["feedback"].due(now):
+            self.goal.publish_feedback(PickPlaceFeedback(phase=self.pick.phase, progress=self.pick.progress))
+        if self.camera_on and s["camera"].due(now):
+            self._publish_camera(stamp)
+
+    def _resting(self, name: str) -> Tuple[Tuple[float, ...], Tuple[float, ...]]:
+        """An object's pose as the scene gives positions: the bottom centre, its orientation."""
+        _, orientation = self.world.object_pose(name)
+        return tuple(self.world.object_resting_position(name)), orientation
+
+    def _base(self) -> Tuple[Tuple[float, ...], Tuple[float, ...]]:
+        robot = self.world.scene.robot
+        return tuple(robot.base), tuple(p.getQuaternionFromEuler((0.0, 0.0, robot.yaw)))
+
+    def _publish_static(self) -> None:
+        stamp = rospy.Time.from_sec(self.world.time)
+        camera = self.world.camera_to_table
+        rotation = _quaternion(camera[:3, :3])
+        self.static_tf.sendTransform([
+            _transform(stamp, self.frame, self.base_frame, *self._base()),
+            _transform(stamp, self.frame, self.world.scene.camera.frame, camera[:3, 3], rotation)])
+
+    def _publish_camera(self, stamp: rospy.Time) -> None:
+        bgr, depth, _ = self.world.render()
+        cam = self.world.scene.camera
+        rgb_msg = self.bridge.cv2_to_imgmsg(bgr, "bgr8")
+        depth_msg = self.bridge.cv2_to_imgmsg(depth, "16UC1")
+        info = CameraInfo(width=cam.width, height=cam.height, distortion_model="plumb_bob",
+                          D=[0.0] * 5, K=self.world.intrinsics(), R=[1, 0, 0, 0, 1, 0, 0, 0, 1])
+        k = info.K
+        info.P = [k[0], 0.0, k[2], 0.0, 0.0, k[4], k[5], 0.0, 0.0, 0.0, 1.0, 0.0]
+        for msg in (rgb_msg, depth_msg, info):
+            msg.header.stamp, msg.header.frame_id = stamp, cam.frame
+        self.rgb_pub.publish(rgb_msg)
+        self.depth_pub.publish(depth_msg)
+        self.info_pub.publish(info)
+
+
+def _pose(position: Any, orientation: Any) -> Pose:
+    pose = Pose()
+    pose.position.x, pose.position.y, pose.position.z = (float(v) for v in position)
+    pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = (float(v) for v in orientation)
+    return pose
+
+
+def _transform(stamp: rospy.Time, parent: str, child: str, position: Any, orientation: Any) -> TransformStamped:
+    t = TransformStamped()
+    t.header.stamp, t.header.frame_id, t.child_frame_id = stamp, parent, child
+    t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = (float(v) for v in position)
+    r = t.transform.rotation
+    r.x, r.y, r.z, r.w = (float(v) for v in orientation)
+    return t
+
+
+def _quaternion(rotation: np.ndarray) -> Tuple[float, ...]:
+    """(x, y, z, w) of a rotation matrix (through OpenCV's axis-angle)."""
+    vector = cv2.Rodrigues(np.asarray(rotation, dtype=float))[0].ravel()
+    angle = float(np.linalg.norm(vector))
+    if angle < 1e-12:
+        return (0.0, 0.0, 0.0, 1.0)
+    return tuple(p.getQuaternionFromAxisAngle((vector / angle).tolist(), angle))
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    """rosrun hrc_tree baxter_sim"""
+    return convert.run_node("baxter_sim", BaxterSim, argv, spin=lambda node: node.spin())
+
+
+if __name__ == "__main__":
+    sys.exit(main())

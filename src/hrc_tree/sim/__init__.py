@@ -1,0 +1,1 @@
+"""PyBullet world of the Baxter deployment (no ROS)."""
