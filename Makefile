@@ -26,7 +26,7 @@ test: lint
 	done && echo "rostest: $$ok passed, $$bad failed" && exit $$((bad > 0))
 
 demo: build
-	cd $(ROOT) && tools/hrc dry-run config/tea_table.yaml --human-script config/scenarios/paper.yaml
+	cd $(ROOT) && tools/demo.sh
 
 clean:
 	rm -rf $(ROOT)/build $(ROOT)/.hypothesis $(ROOT)/.pytest_cache

@@ -3,6 +3,7 @@
        Kinect (baxter_sim), and the simulated person (sim_human). Everything runs on sim time.
        roslaunch hrc_tree baxter_sim.launch gui:=false          (gui:=true opens PyBullet's window) -->
   <arg name="gui" default="false"/>
+  <arg name="output" default="screen"/>          <!-- screen | log: where the nodes' logs go -->
   <arg name="scene" default="$(find hrc_tree)/config/scene.yaml"/>
   <arg name="real_time_factor" default="1.0"/>   <!-- or max: as fast as the machine can -->
   <arg name="camera" default="true"/>
@@ -17,7 +18,7 @@
 
   <param name="/use_sim_time" value="true"/>
 
-  <node pkg="hrc_tree" type="baxter_sim" name="baxter_sim" output="screen" required="true">
+  <node pkg="hrc_tree" type="baxter_sim" name="baxter_sim" output="$(arg output)" required="true">
     <param name="gui" value="$(arg gui)"/>
     <param name="scene" value="$(arg scene)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -26,7 +27,7 @@
     <param name="urdf" value="$(arg urdf)"/>
   </node>
 
-  <node unless="$(eval human == 'none')" pkg="hrc_tree" type="sim_human" name="sim_human" output="screen">
+  <node unless="$(eval human == 'none')" pkg="hrc_tree" type="sim_human" name="sim_human" output="$(arg output)">
     <param name="tree" value="$(arg tree)"/>
     <param name="scene" value="$(arg scene)"/>
     <param name="scenario" value="$(arg scenario)"/>

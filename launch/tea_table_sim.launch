@@ -8,6 +8,7 @@
          roslaunch hrc_tree tea_table_sim.launch gui:=true view:=true
        human: paper (config/scenarios/paper.yaml) | random (seed:=N) | none (the robot alone). -->
   <arg name="gui" default="false"/>
+  <arg name="output" default="screen"/>          <!-- screen | log: where the nodes' logs go -->
   <arg name="human" default="paper"/>
   <arg name="seed" default="0"/>
   <arg name="real_time_factor" default="1.0"/>   <!-- or max -->
@@ -30,6 +31,7 @@
 
   <include file="$(find hrc_tree)/launch/baxter_sim.launch">
     <arg name="gui" value="$(arg gui)"/>
+    <arg name="output" value="$(arg output)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="camera_rate" value="$(arg camera_rate)"/>
     <arg name="human" value="$(arg human)"/>
@@ -40,7 +42,7 @@
     <arg name="start_after" value="2.0"/>
   </include>
 
-  <node pkg="hrc_tree" type="task_tree" name="robot_tree" output="screen">
+  <node pkg="hrc_tree" type="task_tree" name="robot_tree" output="$(arg output)">
     <param name="agent" value="robot"/>
     <param name="kind" value="robot"/>
     <param name="index" value="0"/>
@@ -52,7 +54,7 @@
   </node>
 
   <group unless="$(eval human == 'none')">
-    <node pkg="hrc_tree" type="task_tree" name="human_tree" output="screen">
+    <node pkg="hrc_tree" type="task_tree" name="human_tree" output="$(arg output)">
       <param name="agent" value="human"/>
       <param name="kind" value="human"/>
       <param name="index" value="1"/>
@@ -62,12 +64,12 @@
       <param name="autostart" value="true"/>
     </node>
 
-    <node pkg="hrc_tree" type="intention" name="intention" output="screen">
+    <node pkg="hrc_tree" type="intention" name="intention" output="$(arg output)">
       <param name="tree" value="$(arg tree)"/>
       <param name="frame_rate" value="$(arg camera_rate)"/>
     </node>
 
-    <node pkg="hrc_tree" type="dialogue" name="dialogue" output="screen">
+    <node pkg="hrc_tree" type="dialogue" name="dialogue" output="$(arg output)">
       <param name="tree" value="$(arg tree)"/>
       <param name="tts" value="$(arg tts)"/>
       <param name="asr" value="$(arg asr)"/>

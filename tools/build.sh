@@ -32,5 +32,8 @@ if [[ -f /opt/ros/noetic/setup.bash ]]; then
   set -u
 fi
 command -v catkin_make >/dev/null || die "catkin_make not found (run tools/setup.sh)"
-catkin_make -C "$ws" -DPYTHON_EXECUTABLE="$py" -DCATKIN_ENABLE_TESTING=ON \
-  || die "catkin_make failed (see above)"
+log="$root/build/catkin_make.log"           # quiet when it works; the whole output when it fails
+if ! catkin_make -C "$ws" -DPYTHON_EXECUTABLE="$py" -DCATKIN_ENABLE_TESTING=ON >"$log" 2>&1; then
+  cat "$log" >&2
+  die "catkin_make failed (see above; also in build/catkin_make.log)"
+fi

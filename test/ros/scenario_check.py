@@ -4,7 +4,10 @@
 ~case picks the check: `paper` (the paper's run: allocation, answers, order, all DONE),
 `peer_lost` (the human-model tree dies mid-run: the robot finishes alone), `two_robots` (an AND of
 four leaves, two robot trees, no human: each leaf done once, ties to the lower index),
-`bad_input` (junk on the trees' topics first, then the paper's run as usual).
+`bad_input` (junk on the trees' topics first, then the paper's run as usual); in simulation
+(tea_table_sim.launch): `sim_paper` (the paper's run, the cup and the teapot ACTIVE first, every
+object at its goal, the robot's nodes read no ground truth), `sim_random` (a random person: done,
+each leaf by one agent, every object at its goal), `sim_alone` (no person: the robot does all).
 ~agents lists the trees to watch; ~timeout bounds the wait for every root to be DONE.
 """
 
@@ -17,7 +20,9 @@ import rospy
 import rostest
 from std_srvs.srv import Trigger
 
-from hrc_tree.msg import Issue, NodeStatus, ObjectStatus, Resolution, TreeStatus
+import rosgraph
+from hrc_tree.msg import Issue, NodeStatus, ObjectPoses, ObjectStatus, Resolution, TreeStatus
+from hrc_tree.tree import config_file, load_tree
 
 Transition = Tuple[float, str, str, str]   # time, node, old state, new state
 
@@ -37,6 +42,12 @@ class Recorder:
             rospy.Subscriber("/hrc/%s/tree_status" % agent, TreeStatus, self._status, queue_size=50)
         rospy.Subscriber("/hrc/issue", Issue, self.issues.append, queue_size=50)
         rospy.Subscriber("/hrc/resolution", Resolution, self.resolutions.append, queue_size=50)
+        self.poses: Dict[str, Tuple[float, float, float]] = {}
+        rospy.Subscriber("/hrc/object_poses", ObjectPoses, self._poses, queue_size=5)
+
+    def _poses(self, msg: ObjectPoses) -> None:
+        for name, pose in zip(msg.names, msg.poses):
+            self.poses[name] = (pose.position.x, pose.position.y, pose.position.z)
 
     def _status(self, msg: TreeStatus) -> None:
         t = msg.header.stamp.to_sec()
@@ -107,6 +118,48 @@ class ScenarioCheck(unittest.TestCase):
         # after the "no": the robot's apple goes back to ACTIVE and it works on the burger
         back = [t for t, n, old, new in rec.changes["robot"] if n == "apple" and old == "WORKING" and new == "ACTIVE"]
         self.assertTrue(back and rec.first("robot", "burger", "WORKING") >= back[0])
+
+    def check_sim_paper(self) -> None:
+        """The paper's run (check_paper: the cup and the teapot ACTIVE first, the food only after both
+        are DONE, ...), and in the simulated world: every object at its goal, no ground truth read."""
+        self.check_paper()
+        self.check_objects_at_goals()
+        self.check_no_ground_truth()
+
+    def check_sim_random(self) -> None:
+        rec = self.rec
+        self.wait_done(["robot", "human"])
+        robot, human = rec.did("robot"), rec.did("human")
+        self.assertEqual(set(robot) & set(human), set(), "handled by both: robot %r, human %r" % (robot, human))
+        self.assertEqual(sorted(robot + human), sorted(n for n, k in rec.kinds["robot"].items() if k == "LEAF"))
+        self.check_objects_at_goals()
+        self.check_no_ground_truth()
+
+    def check_sim_alone(self) -> None:
+        self.wait_done(["robot"])
+        self.assertEqual(sorted(self.rec.did("robot")), ["apple", "burger", "cup", "teapot"])
+        self.check_objects_at_goals()
+
+    def check_objects_at_goals(self) -> None:
+        """Every object of the task rests within 3 cm of its goal (/hrc/object_poses, from the simulator)."""
+        rospy.sleep(0.5)
+        tree = load_tree(config_file("tea_table.yaml"))
+        for name, spec in tree.objects.items():
+            self.assertIn(name, self.rec.poses)
+            x, y, z = self.rec.poses[name]
+            off = ((x - spec.goal[0]) ** 2 + (y - spec.goal[1]) ** 2) ** 0.5
+            self.assertLess(off, 0.03, "%s rests %.3f m from its goal at (%.2f, %.2f)" % (name, off, x, y))
+            self.assertLess(abs(z - spec.goal[2]), 0.02, "%s is not on the table (z %.3f)" % (name, z))
+
+    def check_no_ground_truth(self) -> None:
+        """The robot's nodes subscribe no /sim/human/* topic: they see the person through the camera."""
+        _, subscribers, _ = rosgraph.Master("/scenario_check").getSystemState()
+        robot_side = {"/robot_tree", "/human_tree", "/intention", "/dialogue"}
+        for topic, nodes in subscribers:
+            if topic.startswith("/sim/human/"):
+                self.assertFalse(robot_side & set(nodes), "%s reads %s" % (robot_side & set(nodes), topic))
+        intention = {topic for topic, nodes in subscribers if "/intention" in nodes}
+        self.assertIn("/camera/rgb/image_color", intention)
 
     def start_together(self, services: List[str]) -> None:
         """Start several trees in the same tick: call their ~start services just after a tick

@@ -5,10 +5,11 @@ Publishes /clock (sim time), /robot/joint_states (Baxter's names; position, velo
 right_gripper), and a Kinect-v1-like RGB-D camera: /camera/rgb/image_color (bgr8),
 /camera/depth_registered/image_raw (16UC1 mm, registered to colour: the openni encoding),
 /camera/rgb/camera_info. Serves `pick_place` (hrc_tree/PickPlace) and `pick_place/hold`
-(std_srvs/SetBool). A goal while another runs is rejected ("busy"); a goal while a cancelled one
-winds down waits for it. The simulated person (sim_human) moves the hand with
-/sim/human/hand_command (geometry_msgs/PointStamped) and grasps with /sim/human/grasp
-(std_msgs/String: an object, '' to let go); nothing of the robot reads /sim/human/*.
+(std_srvs/SetBool). A goal while another runs waits for it to be cancelled (then starts as the
+cancelled one goes home), and is rejected ("busy") if no cancel comes within ~busy_grace. The
+simulated person (sim_human) moves the hand with /sim/human/hand_command
+(geometry_msgs/PointStamped) and grasps with /sim/human/grasp (std_msgs/String: an object, '' to
+let go); nothing of the robot reads /sim/human/*.
 
 The main loop steps the physics and paces it against the wall clock (the only sleep: pacing
 the simulator, not control). Callbacks only enqueue.
@@ -16,7 +17,8 @@ the simulator, not control). Callbacks only enqueue.
 Parameters: ~scene (config/scene.yaml), ~gui (false), ~real_time_factor (the scene's, or "max"),
 ~urdf ("": an official baxter_description when found, else the package's), ~camera (true),
 ~camera_rate, ~camera_width / ~camera_height (the scene's), ~frame (table), ~base_frame (base),
-~joint_state_rate (100 Hz), ~pose_rate (30 Hz), ~tf_rate (50 Hz), ~action (pick_place).
+~joint_state_rate (100 Hz), ~pose_rate (30 Hz), ~tf_rate (50 Hz), ~action (pick_place),
+~busy_grace (0.5 s of sim time).
 """
 
 import math
@@ -90,7 +92,9 @@ class BaxterSim:
         self.log = convert.LogOnce()
         self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
         self.goal: Optional[Any] = None              # the running goal's handle
-        self.pending: Optional[Any] = None           # a goal waiting for a cancelled one to wind down
+        self.pending: Optional[Any] = None           # a goal waiting for the running one to end
+        self.pending_since = 0.0
+        self.busy_grace = convert.rate_param("~busy_grace", 0.5)   # s of sim time (a duration > 0)
         self.schedules = {"clock": Schedule(scene.physics.clock_rate),
                           "joints": Schedule(convert.rate_param("~joint_state_rate", 100.0)),
                           "poses": Schedule(convert.rate_param("~pose_rate", 30.0)),
@@ -173,21 +177,28 @@ class BaxterSim:
                 self.pick.set_hold(item)
 
     def _goal(self, handle: Any) -> None:
-        if self.pick.busy and not self.pick.cancelled:
-            handle.set_rejected(PickPlaceResult(False, "busy with %s: cancel it first" % self.pick.object,
-                                                self.pick.arm), "busy")
-            return
+        """A new goal waits (pending) for the running one to end; it starts once the running goal
+        was cancelled and is going home, and is rejected if the running goal is not cancelled
+        within ~busy_grace (a client's cancel and its next goal race on two topics)."""
         if self.pending is not None:
-            self.pending.set_canceled(PickPlaceResult(False, "replaced by a newer goal", ""), "replaced")
-        handle.set_accepted()
-        self.pending = handle
+            self._refuse(self.pending, "replaced by a newer goal")
+        self.pending, self.pending_since = handle, self.world.time
         self._start_pending()
+
+    def _refuse(self, handle: Any, why: str) -> None:
+        rospy.logwarn("baxter_sim: pick_place %s refused: %s", handle.get_goal().object, why)
+        handle.set_rejected(PickPlaceResult(False, why, ""), why)
 
     def _start_pending(self) -> None:
         if self.pending is None:
             return
         if self.pick.busy:
-            if not (self.pick.cancelled and self.pick.phase == "home"):
+            if not self.pick.cancelled:
+                if self.world.time - self.pending_since > self.busy_grace:
+                    self._refuse(self.pending, "busy with %s: cancel it first" % self.pick.object)
+                    self.pending = None
+                return
+            if self.pick.phase != "home":
                 return                                 # the cancelled goal is still putting down
             self.pick.stop_homing()                    # the next goal starts from here
             self._report()
@@ -196,6 +207,7 @@ class BaxterSim:
         place = None
         if not goal.use_goal_pose:                     # place_pose: where the object is to stand
             place = (goal.place_pose.position.x, goal.place_pose.position.y, goal.place_pose.position.z)
+        handle.set_accepted()
         why = self.pick.start(goal.object, goal.arm, place)
         if why:
             rospy.logwarn("baxter_sim: pick_place %s refused: %s", goal.object, why)

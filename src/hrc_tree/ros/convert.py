@@ -78,8 +78,8 @@ def timer_callback(callback: Callable[[Any], None]) -> Callable[[Any], None]:
 def run_node(name: str, make: Callable[[], Any], argv: Optional[List[str]] = None,
              spin: Optional[Callable[[Any], None]] = None) -> int:
     """init_node, build the node with `make`, spin (rospy.spin, or `spin(node)` for a node with a
-    loop of its own); a user's mistake (bad file, parameter) is one fatal log line and exit
-    status 2, never a traceback."""
+    loop of its own); the exit status is the node's `exit_status` (0 without one). A user's
+    mistake (bad file, parameter) is one fatal log line and exit status 2, never a traceback."""
     rospy.init_node(name, argv=argv)
     try:
         node = make()
@@ -90,7 +90,7 @@ def run_node(name: str, make: Callable[[], Any], argv: Optional[List[str]] = Non
         rospy.spin()
     else:
         spin(node)
-    return 0
+    return int(getattr(node, "exit_status", 0))      # a node may tell how it ended
 
 
 def rate_param(name: str, default: float) -> float:
