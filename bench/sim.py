@@ -6,7 +6,7 @@ only, then with the camera rendered at 320×240 and 640×480, 15 and 30 Hz of si
 measured in the same run: the same world with Rethink's official Baxter model (meshes) in place
 of the package's, when ../shared/reference/baxter_description is there. Prints figures, asserts
 nothing. Usage:
-    tools/with-env python bench/sim.py [--quick] [--json] [--seconds S] [--urdf FILE]
+    tools/with-env python bench/sim.py [--quick] [--json] [--seconds S] [--urdf FILE] [--no-peer]
 """
 
 import argparse
@@ -69,12 +69,13 @@ def main(argv: Optional[List[str]] = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="5 s of sim time, two camera settings")
     parser.add_argument("--json", action="store_true")
-    parser.add_argument("--seconds", type=float, default=20.0, help="sim time per setting (20)")
+    parser.add_argument("--seconds", type=float, help="sim time per setting (20; 5 with --quick)")
     parser.add_argument("--urdf", default="", help="the peer model (default: Rethink's, when present)")
+    parser.add_argument("--no-peer", action="store_true", help="the package's model only")
     args = parser.parse_args(argv)
-    seconds = 5.0 if args.quick else args.seconds
+    seconds = args.seconds or (5.0 if args.quick else 20.0)
     cameras = CAMERAS[:1] if args.quick else CAMERAS
-    peer = args.urdf or (str(REFERENCE) if REFERENCE.exists() else "")
+    peer = "" if args.no_peer else args.urdf or (str(REFERENCE) if REFERENCE.exists() else "")
     models = [("hrc_tree", "")] + ([("official", peer)] if peer else [])
     rows = []
     for model, urdf in models:

@@ -4,10 +4,11 @@ intention node on the rendered frames.
 
 a) the world's topics: /clock advances, /robot/joint_states carries Baxter's names with position,
    velocity and effort, the camera's frames are non-empty with metric depth, tf and object poses;
-b) while Baxter places the burger (its red arm in the camera's view), the person reaches for the
-   cup: the hand gets there within the reach time, Started names the cup before the person takes
-   it (the reach rule is right but late), the detected hand follows the true one and never sits on the robot's gripper; a second goal
-   is rejected, hold freezes the joints, the burger ends at its goal;
+b) the person reaches for the cup: the hand gets there within the reach time, Started names the
+   cup before the hand reaches it; then, while Baxter places the burger (its red arm moving in the
+   camera's view) and the person goes on, the detected hand follows the true one and always lies
+   on the person's hand or forearm; a second goal is rejected, hold freezes the joints, the
+   burger ends at its goal;
 c) bad goals (an unknown object, an object already placed) end with success false and a reason.
 """
 
@@ -123,7 +124,24 @@ class SimCheck(unittest.TestCase):
         self.assertEqual(sorted(poses.names), sorted(self.scene.objects))
 
     def test_b_reach_intention_and_pick_place(self) -> None:
-        wait_for(lambda: self.clock and self.clock[-1] > 1.0, 30.0, "the clock")
+        wait_for(lambda: any(a.startswith("reach cup") for _, a in self.actions), 30.0, "the person's reach")
+        reach_at = next(t for t, a in self.actions if a.startswith("reach cup"))
+        cup = np.array(self.scene.objects["cup"].start)
+        near = lambda: next((t for t, p in self.truth if t >= reach_at and np.linalg.norm(p[:2] - cup[:2]) < 0.08),
+                            None)
+        wait_for(lambda: near() is not None, 5.0, "the hand at the cup")
+        self.assertLessEqual(near() - reach_at, 1.6)                     # a reach of 1-1.5 s
+        wait_for(lambda: any(a.startswith("grasp cup") for _, a in self.actions), 5.0, "the grasp")
+        grasp_at = next(t for t, a in self.actions if a.startswith("grasp cup"))
+        wait_for(lambda: "cup" in self.started, 5.0, "Started(cup)")
+        rospy.loginfo("sim_check: Started(cup) at %.0f%% of the reach", 100 * (self.started["cup"] - reach_at)
+                      / (grasp_at - reach_at))
+        self.assertLess(self.started["cup"], grasp_at, "Started(cup) only once the hand had reached the cup")
+        early = [o for o, t in self.started.items() if o != "cup" and t < grasp_at]
+        self.assertEqual(early, [], "Started for another object during the cup's reach")
+
+        # Baxter's red arm now moves in the camera's view while the person goes on (the teapot)
+        arm_from = rospy.get_time()
         self.client.send_goal(PickPlaceGoal(object="burger", use_goal_pose=True))
         wait_for(lambda: self.client.get_state() == GoalStatus.ACTIVE, 10.0, "the burger goal accepted")
         second = actionlib.SimpleActionClient("pick_place", PickPlaceAction)
@@ -132,24 +150,6 @@ class SimCheck(unittest.TestCase):
         wait_for(lambda: second.get_state() in (GoalStatus.REJECTED, GoalStatus.ABORTED), 10.0,
                  "the second goal refused")
         self.assertIn("busy", second.get_result().reason if second.get_result() else second.get_goal_status_text())
-
-        wait_for(lambda: any(a.startswith("reach cup") for _, a in self.actions), 30.0, "the person's reach")
-        reach_at = next(t for t, a in self.actions if a.startswith("reach cup"))
-        cup = np.array(self.scene.objects["cup"].start)
-        near = lambda: next((t for t, p in self.truth if t >= reach_at and np.linalg.norm(p[:2] - cup[:2]) < 0.08),
-                            None)
-        wait_for(lambda: near() is not None, 5.0, "the hand at the cup")
-        self.assertLessEqual(near() - reach_at, 1.6)                     # a reach of 1-1.5 s
-        wait_for(lambda: any(a.startswith("carry cup") for _, a in self.actions), 5.0, "the grasp")
-        grasp_at = next(t for t, a in self.actions if a.startswith("grasp cup"))
-        carry_at = next(t for t, a in self.actions if a.startswith("carry cup"))
-        wait_for(lambda: "cup" in self.started, 5.0, "Started(cup)")
-        rospy.loginfo("sim_check: Started(cup) at %.0f%% of the reach", 100 * (self.started["cup"] - reach_at)
-                      / (grasp_at - reach_at))
-        # the reach rule is right but late (bench/intention.py): Started before the cup moves
-        self.assertLess(self.started["cup"], carry_at, "Started(cup) only after the person took the cup")
-        early = [o for o, t in self.started.items() if o != "cup" and t < carry_at]
-        self.assertEqual(early, [], "Started for another object during the cup's reach")
 
         hold = rospy.ServiceProxy("pick_place/hold", SetBool)
         self.assertTrue(hold(True).success)
@@ -169,7 +169,7 @@ class SimCheck(unittest.TestCase):
         goal = self.scene.objects["burger"].goal
         self.assertLess(math.hypot(burger.x - goal[0], burger.y - goal[1]), 0.02)
 
-        pairs = [(p, at(self.truth, t)) for t, p in self.detected if t >= reach_at - 2.0]
+        pairs = [(p, at(self.truth, t)) for t, p in self.detected if t >= arm_from]
         pairs = [(p, q) for p, q in pairs if q is not None]
         self.assertGreater(len(pairs), 20)
         errors = np.array([np.linalg.norm(p - q) for p, q in pairs])
@@ -177,7 +177,9 @@ class SimCheck(unittest.TestCase):
         spread = "errors: median %.3f, 90th percentile %.3f m over %d frames; off the person's arm: max %.3f m" % (
             np.median(errors), np.percentile(errors, 90), len(errors), on_arm.max())
         rospy.loginfo("sim_check: detected hand against the true one: %s", spread)
-        self.assertGreater(np.mean(errors < 0.08), 0.85, "the detected hand strays from the true one: " + spread)
+        # (Baxter's arm hides the hand from the camera for a while: then the visible forearm's end is taken)
+        self.assertLess(np.median(errors), 0.04, "the detected hand strays from the true one: " + spread)
+        self.assertGreater(np.mean(errors < 0.08), 0.7, "the detected hand strays from the true one: " + spread)
         # when Baxter's arm hides the hand, the end of the visible forearm is taken: still the person
         self.assertLess(on_arm.max(), 0.06, "a detection off the person's hand and forearm (the robot?): " + spread)
 
