@@ -9,6 +9,7 @@
 physics:
   rate: 240                 # Hz of the physics steps
   gravity: -9.81
+  solver_iterations: 10     # Bullet's constraint solver (its default 50 halves the speed; the grasp is rigid)
   real_time_factor: 1.0     # sim seconds per wall second; the node's ~real_time_factor (or "max") wins
   clock_rate: 100           # Hz of /clock (of sim time)
 

@@ -24,6 +24,7 @@ class PhysicsSpec:
 
     rate: float = 240.0
     gravity: float = -9.81
+    solver_iterations: int = 10
     real_time_factor: float = 1.0
     clock_rate: float = 100.0
 

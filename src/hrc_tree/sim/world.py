@@ -29,6 +29,8 @@ class World:
         self.time = 0.0
         p.setGravity(0, 0, scene.physics.gravity, physicsClientId=self.client)
         p.setTimeStep(self.dt, physicsClientId=self.client)
+        p.setPhysicsEngineParameter(numSolverIterations=max(1, scene.physics.solver_iterations),
+                                    physicsClientId=self.client)
         if gui:
             p.configureDebugVisualizer(p.COV_ENABLE_GUI, 0, physicsClientId=self.client)
         self.table = self._table()
