@@ -35,7 +35,7 @@ import pybullet as p
 import rospy
 import tf2_ros
 from cv_bridge import CvBridge
-from geometry_msgs.msg import Pose, PointStamped, TransformStamped
+from geometry_msgs.msg import PointStamped
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image, JointState
 from std_msgs.msg import String
@@ -258,14 +258,14 @@ class BaxterSim:
         if s["poses"].due(now):
             msg = ObjectPoses(names=sorted(self.world.objects))
             msg.header.stamp, msg.header.frame_id = stamp, self.frame
-            msg.poses = [_pose(*self._resting(name)) for name in msg.names]
+            msg.poses = [convert.pose_msg(*self._resting(name)) for name in msg.names]
             self.poses_pub.publish(msg)
         if s["tf"].due(now):
             base_inv = p.invertTransform(*self._base())
             transforms = []
             for frame in GRIPPER_FRAME.values():
                 position, orientation = p.multiplyTransforms(*base_inv, *self.world.robot.link_pose(frame))
-                transforms.append(_transform(stamp, self.base_frame, frame, position, orientation))
+                transforms.append(convert.transform_msg(stamp, self.base_frame, frame, position, orientation))
             self.tf.sendTransform(transforms)
         if self.goal is not None and s["feedback"].due(now):
             self.goal.publish_feedback(PickPlaceFeedback(phase=self.pick.phase, progress=self.pick.progress))
@@ -286,8 +286,8 @@ class BaxterSim:
         camera = self.world.camera_to_table
         rotation = _quaternion(camera[:3, :3])
         self.static_tf.sendTransform([
-            _transform(stamp, self.frame, self.base_frame, *self._base()),
-            _transform(stamp, self.frame, self.world.scene.camera.frame, camera[:3, 3], rotation)])
+            convert.transform_msg(stamp, self.frame, self.base_frame, *self._base()),
+            convert.transform_msg(stamp, self.frame, self.world.scene.camera.frame, camera[:3, 3], rotation)])
 
     def _publish_camera(self, stamp: rospy.Time) -> None:
         bgr, depth, _ = self.world.render()
@@ -303,22 +303,6 @@ class BaxterSim:
         self.rgb_pub.publish(rgb_msg)
         self.depth_pub.publish(depth_msg)
         self.info_pub.publish(info)
-
-
-def _pose(position: Any, orientation: Any) -> Pose:
-    pose = Pose()
-    pose.position.x, pose.position.y, pose.position.z = (float(v) for v in position)
-    pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = (float(v) for v in orientation)
-    return pose
-
-
-def _transform(stamp: rospy.Time, parent: str, child: str, position: Any, orientation: Any) -> TransformStamped:
-    t = TransformStamped()
-    t.header.stamp, t.header.frame_id, t.child_frame_id = stamp, parent, child
-    t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = (float(v) for v in position)
-    r = t.transform.rotation
-    r.x, r.y, r.z, r.w = (float(v) for v in orientation)
-    return t
 
 
 def _quaternion(rotation: np.ndarray) -> Tuple[float, ...]:

@@ -1,9 +1,10 @@
 """Conversions between the core's plain types and the package's ROS messages, with validation."""
 
 import math
-from typing import Any, Callable, List, Optional
+from typing import Any, Callable, List, Optional, Sequence
 
 import rospy
+from geometry_msgs.msg import Pose, TransformStamped
 
 from hrc_tree import engine
 from hrc_tree.msg import Issue, NodeStatus, ObjectStatus, Resolution, TreeStatus
@@ -91,6 +92,26 @@ def run_node(name: str, make: Callable[[], Any], argv: Optional[List[str]] = Non
     else:
         spin(node)
     return int(getattr(node, "exit_status", 0))      # a node may tell how it ended
+
+
+def pose_msg(position: Sequence[float], orientation: Sequence[float] = (0.0, 0.0, 0.0, 1.0)) -> Pose:
+    """geometry_msgs/Pose of a position and an (x, y, z, w) quaternion."""
+    pose = Pose()
+    pose.position.x, pose.position.y, pose.position.z = (float(v) for v in position)
+    q = pose.orientation
+    q.x, q.y, q.z, q.w = (float(v) for v in orientation)
+    return pose
+
+
+def transform_msg(stamp: rospy.Time, parent: str, child: str, position: Sequence[float],
+                  orientation: Sequence[float] = (0.0, 0.0, 0.0, 1.0)) -> TransformStamped:
+    """geometry_msgs/TransformStamped of child in parent."""
+    t = TransformStamped()
+    t.header.stamp, t.header.frame_id, t.child_frame_id = stamp, parent, child
+    t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = (float(v) for v in position)
+    r = t.transform.rotation
+    r.x, r.y, r.z, r.w = (float(v) for v in orientation)
+    return t
 
 
 def rate_param(name: str, default: float) -> float:

@@ -18,7 +18,6 @@ from typing import Any, List, Optional, Tuple
 import actionlib
 import rospy
 import tf2_ros
-from geometry_msgs.msg import Pose, TransformStamped
 from std_srvs.srv import SetBool, SetBoolResponse
 
 from hrc_tree import dryrun
@@ -26,7 +25,7 @@ from hrc_tree.engine import CANCEL, HOLD, RESUME, START, Command
 from hrc_tree.msg import ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
 from hrc_tree.ros import convert
 from hrc_tree.ros.task_tree import package_file
-from hrc_tree.tree import Point, load_tree
+from hrc_tree.tree import load_tree
 
 ARM = "right"
 
@@ -127,25 +126,10 @@ class FakeArm:
         stamp = rospy.Time.from_sec(now)
         msg = ObjectPoses(names=sorted(self.world.position))
         msg.header.stamp, msg.header.frame_id = stamp, self.frame
-        msg.poses = [_pose(self.world.position[name]) for name in msg.names]
+        msg.poses = [convert.pose_msg(self.world.position[name]) for name in msg.names]
         self.poses_pub.publish(msg)
-        self.tf.sendTransform([_transform(stamp, self.frame, self.base_frame, self.config.base),
-                               _transform(stamp, self.frame, self.ee_frame, self.arm.position)])
-
-
-def _pose(p: Point) -> Pose:
-    pose = Pose()
-    pose.position.x, pose.position.y, pose.position.z = p
-    pose.orientation.w = 1.0
-    return pose
-
-
-def _transform(stamp: rospy.Time, parent: str, child: str, p: Point) -> TransformStamped:
-    t = TransformStamped()
-    t.header.stamp, t.header.frame_id, t.child_frame_id = stamp, parent, child
-    t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = p
-    t.transform.rotation.w = 1.0
-    return t
+        self.tf.sendTransform([convert.transform_msg(stamp, self.frame, self.base_frame, self.config.base),
+                               convert.transform_msg(stamp, self.frame, self.ee_frame, self.arm.position)])
 
 
 def main(argv: Optional[List[str]] = None) -> int:

@@ -72,7 +72,6 @@ class PickPlace:
         self.held = False
         self.outcome: Optional[Outcome] = None       # set when a goal ends; the caller clears it
         self.cancelled = False
-        self.grasped = False
         self.reason = ""
         self.pick_point = np.zeros(3)
         self.target_goal = np.zeros(3)
@@ -89,6 +88,11 @@ class PickPlace:
     def busy(self) -> bool:
         """Whether a goal runs."""
         return bool(self.phases) and self.index < len(self.phases)
+
+    @property
+    def grasped(self) -> bool:
+        """Whether the arm of the goal holds an object (the world's grasp constraint)."""
+        return self.arm in self.world.robot_held
 
     @property
     def phase(self) -> str:
@@ -128,8 +132,8 @@ class PickPlace:
                 why = why or plan
                 continue
             self.object, self.arm, self.phases, self.index = name, candidate, plan, 0
-            self.outcome, self.cancelled, self.grasped, self.reason = None, False, False, ""
-            self.pick_point = here
+            self.outcome, self.cancelled, self.reason = None, False, ""
+            self.pick_point, self.target_goal = here, goal
             self._begin()
             return ""
         return why
@@ -194,7 +198,6 @@ class PickPlace:
                 self._fail("missed %s: the fingers closed on nothing" % self.object)
                 return
             self.world.robot_attach(self.arm, self.object)
-            self.grasped = True
         self._next()
 
     def _next(self) -> None:
@@ -211,7 +214,6 @@ class PickPlace:
         if phase.gripper is not None:
             if phase.gripper > 0:
                 self.world.robot_detach(self.arm)
-                self.grasped = False
             self.robot.set_gripper(self.arm, phase.gripper)
             return
         current = self.robot.arm_positions(self.arm)
@@ -269,7 +271,6 @@ class PickPlace:
         retreat = self._line(arm, lowering[-1], place + above) if lowering else None
         if lowering is None or retreat is None:
             return "the goal (%.2f, %.2f) of %s is out of the %s arm's reach" % (goal[0], goal[1], name, arm)
-        self.target_goal = goal
         return [Phase("approach", [q_pre]), Phase("descend", descend), Phase("grasp", gripper=0.0),
                 Phase("lift", lifting), Phase("carry", [q_carry]), Phase("place", lowering),
                 Phase("release", gripper=1.0), Phase("retreat", retreat), self._home_phase(arm)]
