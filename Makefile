@@ -19,11 +19,7 @@ lint: build
 
 test: lint
 	cd $(ROOT) && HYPOTHESIS_PROFILE=ci $(ENV) python -m pytest test/unit -q
-	cd $(ROOT) && ok=0 && bad=0 && for t in test/*.test; do \
-	  [[ -e "$$t" ]] || continue; \
-	  echo "hrc_tree test: rostest $$t"; \
-	  if $(ENV) rostest "$$t"; then ok=$$((ok + 1)); else bad=$$((bad + 1)); echo "hrc_tree test: FAILED $$t" >&2; fi; \
-	done && echo "rostest: $$ok passed, $$bad failed" && exit $$((bad > 0))
+	cd $(ROOT) && tools/rostests.sh
 
 demo: build
 	cd $(ROOT) && tools/demo.sh

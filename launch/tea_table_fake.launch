@@ -9,6 +9,7 @@
   <arg name="rate" default="20"/>
   <arg name="config" default="$(find hrc_tree)/config/dry_run.yaml"/>
   <arg name="dialogue" default="false"/>  <!-- true: the dialogue node asks; the person answers by voice -->
+  <arg name="dialogue_delay" default="0"/>  <!-- s before the dialogue node starts (a test: it comes up late) -->
   <arg name="tts" default="none"/>
   <arg name="asr" default="speech"/>
   <arg name="record" default="false"/>
@@ -57,7 +58,8 @@
     <param name="answers" value="$(eval 'voice' if arg('dialogue') else 'resolution')"/>
   </node>
 
-  <node if="$(arg dialogue)" pkg="hrc_tree" type="dialogue" name="dialogue" output="screen">
+  <node if="$(arg dialogue)" pkg="hrc_tree" type="dialogue" name="dialogue" output="screen"
+        launch-prefix="bash -c 'sleep $(arg dialogue_delay); exec &quot;$0&quot; &quot;$@&quot;'">
     <param name="tree" value="$(arg tree)"/>
     <param name="tts" value="$(arg tts)"/>
     <param name="asr" value="$(arg asr)"/>

@@ -1,6 +1,7 @@
 """Conversions between the core's plain types and the package's ROS messages, with validation."""
 
 import math
+import time
 from typing import Any, Callable, List, Optional, Sequence
 
 import rospy
@@ -74,6 +75,15 @@ def timer_callback(callback: Callable[[Any], None]) -> Callable[[Any], None]:
             if not (rospy.is_shutdown() or rospy.core.is_shutdown_requested()):
                 raise
     return run
+
+
+def start_time(timeout: float = 10.0) -> float:
+    """Now, in ROS time, once there is a time: under use_sim_time, waits (start-up only, at most
+    `timeout` s of wall time) for the first /clock; 0.0 if none came."""
+    deadline = time.monotonic() + timeout
+    while rospy.get_time() == 0.0 and time.monotonic() < deadline and not rospy.is_shutdown():
+        time.sleep(0.01)
+    return rospy.get_time()
 
 
 def run_node(name: str, make: Callable[[], Any], argv: Optional[List[str]] = None,

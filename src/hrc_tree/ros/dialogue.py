@@ -9,7 +9,8 @@ hrc_tree.dialogue.Negotiator, polls the TTS and feeds the recogniser.
 
 Parameters: ~tts (espeak), ~asr (speech), ~audio (/hrc/audio), ~answer (/hrc/answer),
 ~config (default config/dialogue.yaml), ~tree (objects; default config/tea_table.yaml),
-~action (pick_place), ~rate (20 Hz).
+~action (pick_place), ~rate (20 Hz), ~late_issue (5 s: an issue raised up to this long before the
+node started is still asked; /hrc/issue is latched).
 """
 
 import queue
@@ -52,6 +53,10 @@ class DialogueNode:
         except speech.SpeechError as err:
             raise ValueError(str(err)) from None
         self.listening = False
+        # Issues are latched: one raised while this node was starting still reaches it. One raised
+        # longer than ~late_issue before it started (a restart mid-run) has been settled: not asked.
+        late = float(rospy.get_param("~late_issue", 5.0))
+        self.oldest_issue = convert.start_time() - late
         self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
         self.holds: "queue.SimpleQueue[Tuple[str, bool]]" = queue.SimpleQueue()
         self.hold_name = rospy.get_param("~action", "pick_place").rstrip("/") + "/hold"
@@ -111,6 +116,9 @@ class DialogueNode:
             except queue.Empty:
                 break
             if what == "issue":
+                if item.header.stamp.to_sec() < self.oldest_issue:
+                    rospy.loginfo("dialogue: issue %s was raised well before this node started: not asked", item.id)
+                    continue
                 try:
                     n.on_issue(convert.issue_from_msg(item), now)
                 except ValueError as err:

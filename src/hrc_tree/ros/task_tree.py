@@ -161,7 +161,8 @@ class TaskTreeNode:
         self.controller = Controller(self.tree, self.agent, self.kind, int(rospy.get_param("~index", 0)),
                                      self.senses.efficiency if self.senses else None, executor, params)
         self.status_pub = rospy.Publisher("/hrc/%s/tree_status" % self.agent, TreeStatus, queue_size=10)
-        self.issue_pub = rospy.Publisher("/hrc/issue", Issue, queue_size=10)
+        # Latched: a dialogue node that comes up (or connects) after a collision still gets its issue.
+        self.issue_pub = rospy.Publisher("/hrc/issue", Issue, queue_size=10, latch=True)
         for peer in self.peers:
             rospy.Subscriber("/hrc/%s/tree_status" % peer, TreeStatus, self._enqueue("peer"), queue_size=20)
         rospy.Subscriber("/hrc/resolution", Resolution, self._enqueue("resolution"), queue_size=20)
