@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """rostest of the dialogue node alone: an Issue on /hrc/issue, the answer spoken as 16 kHz audio on
 /hrc/audio (espeak-ng), then the right Resolution on /hrc/resolution; the executor's hold was called
-(on) when the question came and released (off) when the robot kept the object."""
+(on) when the question came and released (off) when the robot kept the object. An issue raised a
+minute before the node started (a restart mid-run) is not asked; the unstamped one is."""
 
 import sys
 import unittest
@@ -30,6 +31,11 @@ class DialogueCheck(unittest.TestCase):
         rospy.Subscriber("/hrc/resolution", Resolution, resolutions.append)
         rospy.Subscriber("/hrc/dialogue", String, lambda msg: lines.append(msg.data))
         issue_pub = rospy.Publisher("/hrc/issue", Issue, queue_size=5, latch=True)
+        old_pub = rospy.Publisher("/hrc/issue", Issue, queue_size=5, latch=True)
+        old = Issue(id="robot-0", node="teapot", object="teapot", other_node="teapot", other_object="teapot",
+                    agents=["robot", "human"], kind="collision")
+        old.header.stamp = rospy.Time.now() - rospy.Duration(60.0)    # settled before the node started
+        old_pub.publish(old)
         audio_pub = rospy.Publisher("/hrc/audio", Audio, queue_size=100)
         rng = np.random.default_rng(1)
         rospy.sleep(1.0)                                      # connections (a test's wait)
@@ -54,6 +60,7 @@ class DialogueCheck(unittest.TestCase):
         self.assertEqual(holds[:1], [True], "the arm was not held: %r" % holds)
         self.assertEqual(holds[-1], False, "the hold was not released: %r" % holds)
         self.assertTrue(any("Alright I will place the cup." in line for line in lines), lines)
+        self.assertFalse(any("teapot" in line for line in lines), "an old issue was asked: %r" % lines)
 
 
 if __name__ == "__main__":

@@ -116,7 +116,7 @@ class DialogueNode:
             except queue.Empty:
                 break
             if what == "issue":
-                if item.header.stamp.to_sec() < self.oldest_issue:
+                if 0.0 < item.header.stamp.to_sec() < self.oldest_issue:     # (0: unstamped, taken as new)
                     rospy.loginfo("dialogue: issue %s was raised well before this node started: not asked", item.id)
                     continue
                 try:
