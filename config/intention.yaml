@@ -23,13 +23,23 @@ intention:                     # SimScore / Chance / Started / Done (hrc_tree.in
   home_radius: 0.04            # m; an episode starts when the hand leaves the zone; 0: no zone
   min_displacement: 0.02       # m from H0 before a frame is scored
   margin: 4                    # Chance units (about frames) the leader must be ahead by to be Started
-  margin_s: 0.12               # if set: the margin in seconds (× frame_rate), used instead of margin
+  margin_s: 0.06               # if set: the margin in seconds (× frame_rate), used instead of margin
+                               # (0.12 suits the rules paper and reach)
   frame_rate: 30               # Hz of the hand positions
   goal_tolerance: 0.03         # m: an object this close to its goal rests there (Done)
-  rule: reach                  # paper: the paper's SimScore; reach: path + reach length (see below)
+  rule: bayes                  # paper: the paper's SimScore; reach: path + reach length; bayes: the
+                               # posterior of each object under a minimum-jerk reach model (see below)
   tie_tolerance: 1.0e-9        # rule paper: SimScores this close to the highest tie
   path_tolerance: 0.05         # m, rule reach: paths this much farther from the hand tie
   reach_noise: 0.01            # m, rule reach: noise of the hand's distance from its rest position
   reach_confidence: 9.0        # rule reach: minimum-jerk fits within this many noise² of the best count
   reach_duration: [0.5, 3.0]   # s, rule reach: the shortest and the longest reach considered
   reach_slack: 0.08            # m, rule reach: slack on the reach length (grasping beside an object)
+  bayes_duration: [1.0, 1.5]   # s, rule bayes: a reach's shortest and longest duration (the person's;
+                               # a wider range is safer for a person not measured, and later)
+  bayes_noise: 0.01            # m, rule bayes: the hand position's noise per axis
+  bayes_noise_time: 0.0667     # s, rule bayes: the noise's correlation time (1/15 s)
+  bayes_grasp_offset: 0.035    # m, rule bayes: the hand stops this far short of the object's centre
+  bayes_grasp_spread: [0.015, 0.03]   # m, rule bayes: that grasp point's spread along and across the reach
+  bayes_curve: 0.025           # m, rule bayes: spread of the reach's lateral curve
+  bayes_odds: 20               # rule bayes: objects within this factor of the most likely one tie

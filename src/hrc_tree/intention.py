@@ -24,11 +24,13 @@ A hand back home before Started abandons the episode (the chances go back to 0);
 the Started object stays Started until it is Done, another object is Started, or a new episode.
 Without a home zone (``home_radius: 0``) an episode starts at the first hand frame (and after Done).
 
-``rule: reach`` (:class:`ReachRule`, the default) replaces the SimScore with one that also uses how far
-the hand is going; ``rule: paper`` is the paper's. bench/intention.py measures both: on reaches shaped
-like a person's the paper's rule names a wrong object in about half of them, because the angle seen
-from an object barely changes for objects far away or in line behind the target. Chance, Started and
-Done are the same for both rules.
+Three rules give the SimScore and the rank that Chance goes by. ``rule: paper`` (:class:`PaperRule`) is
+the paper's; on reaches shaped like a person's it names a wrong object in about half of them, because
+the angle seen from an object barely changes for objects far away or in line behind the target.
+``rule: reach`` (:class:`ReachRule`) also uses how far the hand is going, and is right but late.
+``rule: bayes`` (:class:`BayesRule`, the default) is each object's posterior under a minimum-jerk
+reach model with the person's reach duration, and is right about as often and earlier.
+bench/intention.py measures the three side by side. Chance, Started and Done are the same for all.
 """
 
 import math
@@ -42,7 +44,7 @@ from hrc_tree.tree import TreeError, config_file, read_yaml
 
 Vec3 = Tuple[float, float, float]
 Track = Sequence[Tuple[float, np.ndarray]]   # (t, hand position) samples, oldest first
-RULES = ("paper", "reach")
+RULES = ("paper", "reach", "bayes")
 _EPS = 1e-9  # m: shorter vectors have no direction
 
 
@@ -54,24 +56,33 @@ class IntentionConfig:
     home_radius: float = 0.04          # m; 0 or no centre: no home zone
     min_displacement: float = 0.02     # m from H0 before a frame is scored
     margin: float = 4.0                # Chance units (about frames) the leader must be ahead by
-    margin_s: Optional[float] = 0.12   # if set, the margin in seconds instead (× frame_rate)
+    margin_s: Optional[float] = 0.06   # if set, the margin in seconds instead (× frame_rate)
     frame_rate: float = 30.0           # Hz of the hand positions (used with margin_s)
     goal_tolerance: float = 0.03       # m: an object this close to its goal rests there
     tie_tolerance: float = 1e-9        # rule paper: SimScores this close to the highest tie
-    rule: str = "reach"                # paper | reach (measured in bench/intention.py)
+    rule: str = "bayes"                # paper | reach | bayes (measured in bench/intention.py)
     path_tolerance: float = 0.05       # m: rule reach, paths this much farther from the hand tie
     reach_noise: float = 0.01          # m: rule reach, noise of the hand's distance from rest
     reach_confidence: float = 9.0      # rule reach: fits within this many noise² of the best count
     reach_duration: Tuple[float, float] = (0.5, 3.0)   # s: rule reach, shortest and longest reach
     reach_slack: float = 0.08          # m: rule reach, slack on the reach length
+    bayes_duration: Tuple[float, float] = (1.0, 1.5)   # s: rule bayes, a reach's shortest and longest
+    bayes_noise: float = 0.01          # m: rule bayes, the hand's noise per axis (with the model's misfit)
+    bayes_noise_time: float = 0.0667   # s: rule bayes, the noise's correlation time (sample weights)
+    bayes_grasp_offset: float = 0.035  # m: rule bayes, the grasp point lies this far short of the object
+    bayes_grasp_spread: Tuple[float, float] = (0.015, 0.03)   # m: rule bayes, its spread along, across
+    bayes_curve: float = 0.025         # m: rule bayes, spread of the lateral curve
+    bayes_odds: float = 20.0           # rule bayes: objects within this factor of the most likely tie
 
     def __post_init__(self) -> None:
         if self.rule not in RULES:
             raise ValueError("rule must be one of %s, got %r" % (", ".join(RULES), self.rule))
         if self.margin_frames() <= 0:
             raise ValueError("the Started margin must be > 0")
-        if not 0 < self.reach_duration[0] <= self.reach_duration[1]:
-            raise ValueError("reach_duration must be [shortest, longest] with 0 < shortest <= longest")
+        for name in ("reach_duration", "bayes_duration"):
+            short, long = getattr(self, name)
+            if not 0 < short <= long:
+                raise ValueError("%s must be [shortest, longest] with 0 < shortest <= longest" % name)
 
     def margin_frames(self) -> float:
         """The Started margin in Chance units: margin_s × frame_rate if margin_s is set, else margin."""
@@ -208,7 +219,97 @@ class ReachRule:
                 np.where(fits, -distance, -np.inf))
 
 
-_RULES = {"paper": PaperRule, "reach": ReachRule}
+class BayesRule:
+    """``rule: bayes``: the posterior of each object being the reach's goal, from a minimum-jerk reach
+    model (Flash & Hogan 1985) fitted to the hand's path on the table plane.
+
+    Hypothesis (object i, onset t0, duration T): from its rest position r the hand follows
+    y(t) = s·(G_i + a·u_i + q·n_i) + c·sin(π·s)·n_i, s = min_jerk((t − t0)/T). G_i is where a person
+    grasps object i: ``bayes_grasp_offset`` short of its centre, on the side the hand comes from; u_i
+    is the unit vector from r towards it, n_i its normal. The grasp point's scatter a (along) and q
+    (across) and the lateral curve c are Gaussian (``bayes_grasp_spread``, ``bayes_curve``); the hand
+    is seen with Gaussian noise ``bayes_noise`` per axis. a, q and c enter linearly, so the evidence of
+    a hypothesis is a closed-form Gaussian integral of a few running sums over the samples. t0 runs
+    over a grid of the second before H0, T over ``bayes_duration``, both uniform.
+    SimScore_i = P(i | path); rank = log P(i | path); objects within a factor ``bayes_odds`` of the
+    most likely one tie.
+    """
+
+    _T0_STEP = 0.02     # s: grid of onsets
+    _T0_SPAN = 1.0      # s: onsets considered before H0
+    _T_STEP = 0.05      # s: grid of durations
+
+    def __init__(self, config: IntentionConfig, track: Track) -> None:
+        t_h0 = track[-1][0]
+        resting = [p for t, p in track if t <= t_h0 - ReachRule._REST_LEAD] or [track[0][1]]
+        self.origin = np.mean(resting, axis=0)[:2]
+        self.tolerance = math.log(config.bayes_odds)
+        self._inv_noise2 = config.bayes_noise ** -2
+        self._offset = config.bayes_grasp_offset
+        along, across = config.bayes_grasp_spread
+        self._prior = (along ** -2, across ** -2, config.bayes_curve ** -2)
+        short, long = config.bayes_duration
+        durations = np.arange(short, long + 1e-9, self._T_STEP)
+        onsets = np.arange(t_h0 - self._T0_SPAN, t_h0 + 1e-9, self._T0_STEP)
+        grid_t0, grid_t = np.meshgrid(onsets, durations)
+        self._t0 = grid_t0.ravel()
+        self._inv_t = 1.0 / grid_t.ravel()
+        self._noise_time = config.bayes_noise_time
+        self._last_t: Optional[float] = None
+        n = self._t0.size
+        self._ss = np.zeros(n)          # Σ s²
+        self._sb = np.zeros(n)          # Σ s·b   (b = sin(π s))
+        self._bb = np.zeros(n)          # Σ b²
+        self._sy = np.zeros((n, 2))     # Σ s·y   (y = hand − rest, on the table plane)
+        self._by = np.zeros((n, 2))     # Σ b·y
+        for t, position in track:
+            self.update(position, t)
+
+    def update(self, hand: np.ndarray, t: float) -> None:
+        """One more sample of the hand on the table plane, weighted by the share of a noise
+        correlation time it covers (faster cameras see the same errors more often)."""
+        weight = 1.0 if self._last_t is None else min(1.0, max(t - self._last_t, 0.0) / self._noise_time)
+        self._last_t = t
+        y = hand[:2] - self.origin
+        s = min_jerk((t - self._t0) * self._inv_t)
+        b = np.sin(math.pi * s)
+        ws = weight * s
+        wb = weight * b
+        self._ss += ws * s
+        self._sb += ws * b
+        self._bb += wb * b
+        self._sy += ws[:, None] * y
+        self._by += wb[:, None] * y
+
+    def score(self, hand: np.ndarray, objects: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+        """(SimScore, rank) of each object: its posterior, and the log of it."""
+        path = objects[:, :2] - self.origin
+        distance = np.maximum(np.linalg.norm(path, axis=1), _EPS)
+        u = path / distance[:, None]
+        normal = np.stack([-u[:, 1], u[:, 0]], axis=1)
+        reach = np.maximum(distance - self._offset, 0.0)                  # |G_i|
+        w = self._inv_noise2
+        ss, sb, bb = self._ss[:, None], self._sb[:, None], self._bb[:, None]
+        sy_u, sy_n, by_n = self._sy @ u.T, self._sy @ normal.T, self._by @ normal.T   # (grid, objects)
+        # e = y − s·G_i: the part of eᵀe that differs between hypotheses
+        ee = -2.0 * reach * sy_u + reach * reach * ss
+        # along u: one parameter (a)
+        p_a = self._prior[0] + w * ss
+        r_a = w * (sy_u - reach * ss)
+        log_ev = -0.5 * w * ee + 0.5 * r_a * r_a / p_a - 0.5 * np.log(p_a)
+        # along n: two (q, c), precision [[p_q, k], [k, p_c]]
+        p_q, p_c, k = self._prior[1] + w * ss, self._prior[2] + w * bb, w * sb
+        r_q, r_c = w * sy_n, w * by_n
+        det = p_q * p_c - k * k
+        log_ev += 0.5 * (p_c * r_q * r_q - 2.0 * k * r_q * r_c + p_q * r_c * r_c) / det - 0.5 * np.log(det)
+        top = log_ev.max(axis=0)
+        per_object = top + np.log(np.exp(log_ev - top).sum(axis=0))
+        best = per_object.max()
+        log_post = per_object - (best + math.log(float(np.exp(per_object - best).sum())))
+        return np.exp(log_post), log_post
+
+
+_RULES = {"paper": PaperRule, "reach": ReachRule, "bayes": BayesRule}
 
 # episode phases
 _WAIT = "wait"          # for the hand to be in the home zone
@@ -505,6 +606,13 @@ INTENTION_FIELDS: Dict[str, FieldParser] = {
     "reach_confidence": number(0.0, low_open=True),
     "reach_duration": vector(2, number(0.0, low_open=True)),
     "reach_slack": number(0.0),
+    "bayes_duration": vector(2, number(0.0, low_open=True)),
+    "bayes_noise": number(0.0, low_open=True),
+    "bayes_noise_time": number(0.0, low_open=True),
+    "bayes_grasp_offset": number(0.0),
+    "bayes_grasp_spread": vector(2, number(0.0, low_open=True)),
+    "bayes_curve": number(0.0, low_open=True),
+    "bayes_odds": number(1.0),
 }
 
 

@@ -19,7 +19,7 @@ def test_the_intention_bench_runs_and_reports_speed_and_accuracy():
     assert hand["fps_16UC1"] > 0 and hand["fps_32FC1"] > 0 and hand["detected"] == "8/8"
     rows = report["intention"]
     assert {(r["rule"], r["layout"], r["noise_mm"], r["rate_hz"]) for r in rows} == {
-        (rule, layout, noise, rate) for rule in ("paper", "reach") for layout in ("tea_table", "tight")
+        (rule, layout, noise, rate) for rule in ("paper", "reach", "bayes") for layout in ("tea_table", "tight")
         for noise in (5.0, 10.0) for rate in (15.0, 30.0)}
     for row in rows:
         assert abs(row["right"] + row["wrong"] + row["none"] - 1) < 1e-9

@@ -1,4 +1,4 @@
-"""The intention tracker: SimScore, Chance, Started, Done, episodes, both rules, and its config file."""
+"""The intention tracker: SimScore, Chance, Started, Done, episodes, the three rules, and its config file."""
 
 import math
 from dataclasses import replace
@@ -7,8 +7,9 @@ import numpy as np
 import pytest
 
 from conftest import config_path
-from hrc_tree.intention import (IntentionConfig, IntentionTracker, ReachRule, load_intention_config,
-                                min_jerk, paper_scores)
+from hrc_tree.intention import (BayesRule, IntentionConfig, IntentionTracker, ReachRule,
+                                load_intention_config, min_jerk, paper_scores)
+from hrc_tree.reach import HandPath
 from hrc_tree.tree import TreeError, load_tree
 
 # The paper's rule with no home zone and no minimum displacement: every hand frame after the
@@ -311,12 +312,57 @@ def test_the_reach_length_is_bounded_below_early_and_closes_in_as_the_hand_slows
     assert 0.38 < low <= high < 0.42                               # to within the grid's step
 
 
+BAYES = replace(REACH, rule="bayes")
+
+
+def test_the_bayes_rule_takes_the_near_object_and_the_one_behind_it_by_the_reach_s_timing():
+    near_t, near = straight_reach((0.6, 0.0, 0.1), (0.23, 0.0, 0.03))     # stops 3 cm short of "near"
+    assert first_started(BAYES, IN_LINE, near_t, near)[0] == "near"
+    far_t, far = straight_reach((0.6, 0.0, 0.1), (-0.17, 0.0, 0.03))
+    started, t = first_started(BAYES, IN_LINE, far_t, far)
+    assert started == "far" and t < 1.2 * 0.5                             # by half of the reach
+
+
+def test_the_bayes_rule_follows_a_curved_reach():
+    path = HandPath(np.array([0.6, 0.0, 0.1]), np.array([0.03, 0.37, 0.05]), 1.2, lift=0.1, curve=-0.04)
+    times = np.arange(-0.5, 1.5, 1 / 30)
+    hands = path.at(np.maximum(times, 0.0))
+    started, t = first_started(BAYES, IN_LINE, times, hands)
+    assert started == "aside" and t < 1.2 * 0.5
+
+
+def test_the_bayes_posterior_sums_to_one_and_ranks_by_its_log():
+    times, hands = straight_reach((0.6, 0.0, 0.1), (0.23, 0.0, 0.03))
+    track = [(float(t), h) for t, h in zip(times, hands) if t <= 0.4]
+    rule = BayesRule(BAYES, track)
+    objects = np.array([spec[0] for spec in IN_LINE.values()])
+    posterior, rank = rule.score(track[-1][1], objects)
+    assert posterior.sum() == pytest.approx(1.0) and np.allclose(np.log(posterior), rank)
+    assert int(np.argmax(posterior)) == 0 and rule.tolerance == pytest.approx(math.log(20))
+
+
+def test_a_faster_camera_weighs_each_frame_less_in_the_bayes_rule():
+    sums = {}
+    for rate in (15.0, 30.0):
+        for noise_time in (1 / 15, 1e-6):
+            times, hands = straight_reach((0.6, 0.0, 0.1), (0.23, 0.0, 0.03), rate=rate)
+            track = [(float(t), h) for t, h in zip(times, hands) if t <= 0.2]
+            rule = BayesRule(replace(BAYES, bayes_noise_time=noise_time), track)
+            for t, h in zip(times, hands):
+                if 0.2 < t <= 0.6:
+                    rule.update(h, float(t))
+            sums[rate, noise_time] = float(rule._ss.max())          # Σ s², largest over the hypotheses
+    assert sums[30.0, 1 / 15] == pytest.approx(sums[15.0, 1 / 15], rel=0.1)     # the same evidence
+    assert sums[30.0, 1e-6] == pytest.approx(2 * sums[15.0, 1e-6], rel=0.1)     # unweighted: twice
+
+
 # --------------------------------------------------------------------------- config file
 
 
 def test_the_shipped_config_loads_and_fits_the_tea_table():
     config = load_intention_config(config_path("intention.yaml"))
-    assert config.rule == "reach" and config.margin_frames() == pytest.approx(0.12 * 30)
+    assert config.rule == "bayes" and config.margin_frames() == pytest.approx(0.06 * 30)
+    assert config == IntentionConfig()                         # the file and the defaults agree
     assert config.home_centre == (0.55, 0.0, 0.15) and config.goal_tolerance == 0.03
     assert config.reach_duration == (0.5, 3.0)
     tree = load_tree(config_path("tea_table.yaml"))

@@ -31,7 +31,7 @@ def test_the_replay_prints_scores_and_the_started_event(tmp_path, capsys):
     track = teapot_track(tmp_path / "reach.csv", gap=True)
     assert replay.main(["--objects", TEA_TABLE, "--track", track]) == 0
     out = capsys.readouterr().out.splitlines()
-    assert out[0].startswith("hrc_tree intention replay of %s: rule reach, 60 frames" % track)
+    assert out[0].startswith("hrc_tree intention replay of %s: rule bayes, 60 frames" % track)
     assert "cup" in out[1] and "burger" in out[1]
     assert sum("no hand" in line for line in out) == 1
     events = [line.split(None, 1)[1] for line in out if "Started" in line or "Done" in line]
