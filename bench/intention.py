@@ -138,6 +138,15 @@ def geometry(objects: np.ndarray, target: int, rest: np.ndarray) -> str:
 
 
 GEOMETRIES = ("apart", "target in front", "target behind")
+LEADER_AT = (1 / 3, 0.5)     # shares of the reach at which the leading SimScore is read
+
+
+def is_leader(views: Sequence[Any], target: int) -> bool:
+    """Does the target have the highest SimScore of the frame, alone and above 0? (After Started,
+    the Started object counts.)"""
+    scores = [v.sim_score for v in views]
+    best = max(scores)
+    return best > 0 and scores[target] == best and scores.count(best) == 1
 
 
 def run_reaches(config: IntentionConfig, objects: Dict[str, Tuple[Any, Any]], count: int, rate: float,
@@ -150,17 +159,24 @@ def run_reaches(config: IntentionConfig, objects: Dict[str, Tuple[Any, Any]], co
     right_at: List[float] = []
     wrong = 0
     by_geometry = {g: [0, 0] for g in GEOMETRIES}    # reaches, right by half of the reach
+    leader = {share: 0 for share in LEADER_AT}        # reaches whose leading SimScore names the target
     for _ in range(count):
         target, duration, times, hands, rest = simulate_reach(rng, positions, rate, noise)
         offset = rng.normal(size=3)
         home = rest + offset * (HOME_JITTER * rng.uniform() ** (1 / 3) / np.linalg.norm(offset))
         tracker = IntentionTracker(objects, replace(config, home_centre=tuple(home), frame_rate=rate))
         started, at = None, math.inf
+        due = list(LEADER_AT)                          # shares at which the leading SimScore is read
         for t, hand in zip(times, hands):
-            tracker.update_hand(hand, float(t))
-            if tracker.started is not None:
+            views = tracker.update_hand(hand, float(t))
+            while due and t >= due[0] * duration:
+                leader[due.pop(0)] += is_leader(views, target) if started is None else started == names[target]
+            if tracker.started is not None and started is None:
                 started, at = tracker.started, float(t) / duration
+            if started is not None and not due:
                 break
+        for share in due:
+            leader[share] += started == names[target]
         kind = by_geometry[geometry(positions, target, rest)]
         kind[0] += 1
         if started == names[target]:
@@ -176,6 +192,7 @@ def run_reaches(config: IntentionConfig, objects: Dict[str, Tuple[Any, Any]], co
         "median_share": statistics.median(right_at) if right_at else None,
         "by_share": {"%.1f" % s: sum(1 for a in right_at if a <= s + 1e-9) / count for s in SHARES},
         "right_by_third": sum(1 for a in right_at if a <= 1 / 3) / count,
+        "leader_right": {"%.2f" % share: k / count for share, k in leader.items()},
         "geometry": {g: {"share": n / count, "right_by_half": (k / n if n else None)}
                      for g, (n, k) in by_geometry.items()},
     }
@@ -228,12 +245,17 @@ def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name:
             "%.2f" % r["median_share"] if r["median_share"] is not None else "-", geo))
     lines.append("")
     lines.append("anchor: >= 70% right within the first third of the reach; aim: >= 90% right by half "
-                 "and <= 2% wrong Started")
+                 "and <= 2% wrong Started. 'leading': the object with the highest SimScore at a third / at "
+                 "half of the reach is the target (a classification read off the status topics, before Started)")
     for r in rows:
-        lines.append("  %-6s %-9s %3.0fmm %4.0fHz: by a third %5.1f%% (%s), by half %5.1f%%, wrong %4.1f%% (%s)" % (
-            r["rule"], r["layout"], r["noise_mm"], r["rate_hz"], 100 * r["right_by_third"],
-            "met" if r["right_by_third"] >= 0.7 else "not met", 100 * r["by_share"]["0.5"], 100 * r["wrong"],
-            "aim met" if r["by_share"]["0.5"] >= 0.9 and r["wrong"] <= 0.02 else "aim not met"))
+        lines.append("  %-6s %-9s %3.0fmm %4.0fHz: Started by a third %5.1f%% (%s), by half %5.1f%%, wrong %4.1f%% "
+                     "(%s); leading at a third %5.1f%% (%s), at half %5.1f%%" % (
+                         r["rule"], r["layout"], r["noise_mm"], r["rate_hz"], 100 * r["right_by_third"],
+                         "met" if r["right_by_third"] >= 0.7 else "not met", 100 * r["by_share"]["0.5"],
+                         100 * r["wrong"],
+                         "aim met" if r["by_share"]["0.5"] >= 0.9 and r["wrong"] <= 0.02 else "aim not met",
+                         100 * r["leader_right"]["0.33"],
+                         "met" if r["leader_right"]["0.33"] >= 0.7 else "not met", 100 * r["leader_right"]["0.50"]))
     return "\n".join(lines)
 
 

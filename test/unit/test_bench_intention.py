@@ -24,5 +24,6 @@ def test_the_intention_bench_runs_and_reports_speed_and_accuracy():
     for row in rows:
         assert abs(row["right"] + row["wrong"] + row["none"] - 1) < 1e-9
         assert list(row["by_share"]) == ["%.1f" % (k / 10) for k in range(1, 11)]
+        assert set(row["leader_right"]) == {"0.33", "0.50"} and all(0 <= v <= 1 for v in row["leader_right"].values())
         assert row["by_share"]["1.0"] <= row["right"] and set(row["geometry"]) == {
             "apart", "target in front", "target behind"}

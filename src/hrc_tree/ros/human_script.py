@@ -18,6 +18,7 @@ topic), ~voice (en-us), ~speed (150), ~pitch (50).
 import queue
 import random
 import sys
+import threading
 from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
@@ -72,6 +73,10 @@ class HumanScript:
         self.voice = (rospy.get_param("~voice", "en-us"), int(rospy.get_param("~speed", 150)),
                       int(rospy.get_param("~pitch", 50)))
         self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
+        self.voiced: Dict[str, np.ndarray] = {}              # words -> their audio, once synthesised
+        self.to_voice: "queue.SimpleQueue[str]" = queue.SimpleQueue()
+        if self.answers == "voice":                           # espeak-ng off the timer, in a thread
+            threading.Thread(target=self._synthesize, name="voice", daemon=True).start()
         self._publishers()
         self.resolution_pub = rospy.Publisher("/hrc/resolution", ResolutionMsg, queue_size=10)
         self.dialogue_pub = rospy.Publisher("/hrc/dialogue", String, queue_size=20)
@@ -94,6 +99,18 @@ class HumanScript:
                                  convert.timer_callback(self._update))
         rospy.loginfo("human_script: %s as %s, watching %s", "a random person" if rng else "the script",
                       self.agent, convert.names(list(self.robots)))
+
+    def _synthesize(self) -> None:
+        while not rospy.is_shutdown():
+            try:
+                words = self.to_voice.get(timeout=0.5)
+            except queue.Empty:
+                continue
+            try:
+                self.inbox.put(("voiced", (words, speech.synthesize(words, *self.voice))))
+            except speech.SpeechError as err:
+                self.inbox.put(("voiced", (words, None)))
+                rospy.logwarn("human_script: cannot say %r: %s", words, err)
 
     def _update(self, _event: Any) -> None:
         now = rospy.get_time()
@@ -155,6 +172,11 @@ class HumanScript:
                 words = plan.pop(0) if len(plan) > 1 else plan[0]   # the last answer is said again
                 if words:                                            # '' is silence
                     self.due.append((now + self.reply_time, words))
+                    if self.answers == "voice" and words not in self.voiced:
+                        self.to_voice.put(words)
+            elif what == "voiced":
+                words, samples = msg
+                self.voiced[words] = samples if samples is not None else np.zeros(0, np.int16)
             elif what == "resolution" and msg.issue_id in self.asked:
                 del self.asked[msg.issue_id]
                 self.person.listening -= 1
@@ -163,13 +185,14 @@ class HumanScript:
     def _speak(self, now: float, stamp: rospy.Time) -> None:
         """Say what is due: as audio, one tick's worth a tick (real time), or typed on /hrc/answer."""
         for when, words in [d for d in self.due if d[0] <= now]:
+            if self.answers == "voice" and words not in self.voiced:
+                continue                                  # still being synthesised: said when ready
             self.due.remove((when, words))
             self.dialogue_pub.publish(String("[%.2f] %s says: %s" % (now, self.agent, words)))
             if self.answers == "topic":
                 self.answer_pub.publish(String(words))
             else:
-                samples = speech.synthesize(words, *self.voice)
-                samples = np.concatenate([samples, np.zeros(speech.RATE // 2, np.int16)])   # then silence
+                samples = np.concatenate([self.voiced[words], np.zeros(speech.RATE // 2, np.int16)])   # then silence
                 self.audio.extend(speech.chunks(samples, self.period))
         if self.answers == "voice":        # a microphone streams all the time: room noise between words
             noise = self.rng.normal(0.0, 5.0, int(round(speech.RATE * self.period))).astype(np.int16)
