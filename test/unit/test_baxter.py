@@ -133,6 +133,21 @@ def test_find_urdf(tmp_path):
         find_urdf(str(tmp_path / "nowhere.urdf"))
 
 
+def test_find_urdf_prefers_an_official_baxter_description_on_the_package_path(tmp_path, monkeypatch):
+    pytest.importorskip("rospkg")
+    package = tmp_path / "baxter_description"
+    (package / "urdf").mkdir(parents=True)
+    (package / "package.xml").write_text(
+        "<package format='2'><name>baxter_description</name><version>1.0.0</version>"
+        "<description>test</description><maintainer email='a@b.c'>a</maintainer><license>BSD</license></package>")
+    (package / "urdf" / "baxter.urdf").write_text("<robot name='baxter'/>")
+    monkeypatch.setenv("ROS_PACKAGE_PATH", "%s:%s" % (tmp_path, os.environ.get("ROS_PACKAGE_PATH", "")))
+    assert find_urdf("") == (str(package / "urdf" / "baxter.urdf"), "baxter_description")
+    mine = tmp_path / "my_baxter.urdf"
+    mine.write_text("<robot name='b'/>")
+    assert find_urdf(str(mine)) == (str(mine), "param")            # ~urdf still wins
+
+
 # ---------------------------------------------------------------- the simulated robot
 
 
