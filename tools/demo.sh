@@ -16,7 +16,8 @@ echo "hrc_tree demo: the paper's tea-table run in PyBullet (headless; gui:=true 
   | grep --line-buffered -v -E -e '^\s*$' -e '^(\.\.\. logging|started roslaunch|auto-starting|process\[|setting /run_id|ROS_MASTER_URI|\[[a-z_0-9-]+\] killing|shutting down|\.\.\. shutting|done|SUMMARY|=|PARAMETERS| \* /|NODES|  /|    [a-z_]+ \(|Checking log|Done checking|Press Ctrl-C|REQUIRED process|process has died|log file:|Initiating shutdown|started core service|process has finished cleanly|pybullet build time|\[ WARN\] \[[0-9.]*\]: /use_sim_time)' \
   || true
 [[ -f "$out/summary.json" ]] || { echo "hrc_tree demo: the run ended without a summary (see ~/.ros/log/latest)" >&2; exit 1; }
-"$root/tools/with-env" rosrun hrc_tree timeline "$out/run.bag" -o "$out/fig5.png" --csv "$out/fig5.csv"
+"$root/tools/with-env" rosrun hrc_tree timeline "$out/run.bag" -o "$out/fig5.png" --csv "$out/fig5.csv" \
+  --title "The paper's tea-table run in simulation (make demo)"
 echo "hrc_tree demo: wrote $out/fig5.png, $out/events.log, $out/summary.json"
 "$root/tools/with-env" python -c 'import json, sys; sys.exit(0 if json.load(open(sys.argv[1]))["completed"] else 1)' \
   "$out/summary.json"

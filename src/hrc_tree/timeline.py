@@ -247,7 +247,7 @@ def draw(rec: Recording, rows: Sequence[Interval], leaves_only: bool = False, ti
 
 
 def main(argv: Optional[List[str]] = None) -> int:
-    """rosrun hrc_tree timeline BAG [-o PNG] [--csv CSV] [--leaves-only]"""
+    """rosrun hrc_tree timeline BAG [-o PNG] [--csv CSV] [--leaves-only] [--title TEXT]"""
     parser = argparse.ArgumentParser(prog="rosrun hrc_tree timeline",
                                      description="Draw the paper's Fig. 5 (every node's state over time, "
                                                  "per agent) from a bag of the /hrc/* topics.")
@@ -255,6 +255,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     parser.add_argument("-o", "--output", help="PNG to write (default: the bag's name with .png)")
     parser.add_argument("--csv", help="also write the intervals: t_start,t_end,agent,node,state")
     parser.add_argument("--leaves-only", action="store_true", help="rows for the leaves only")
+    parser.add_argument("--title", help="the figure's title (default: the bag's file name)")
     args = parser.parse_args(sys.argv[1:] if argv is None else argv)
     output = args.output or os.path.splitext(args.bag)[0] + ".png"
     try:
@@ -262,7 +263,7 @@ def main(argv: Optional[List[str]] = None) -> int:
         rows = intervals(rec.snapshots, rec.end)
         if args.csv:
             write_csv(args.csv, rows)
-        fig = draw(rec, rows, args.leaves_only, os.path.basename(args.bag))
+        fig = draw(rec, rows, args.leaves_only, args.title or os.path.basename(args.bag))
         fig.savefig(output, dpi=120)
     except TimelineError as err:
         print("hrc_tree: error: %s" % err, file=sys.stderr)

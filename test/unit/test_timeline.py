@@ -140,6 +140,16 @@ def test_timeline_writes_the_png_and_the_csv(bag, tmp_path, capsys):
             assert spans[0][0] == 0.0 and all(a[1] == b[0] for a, b in zip(spans, spans[1:]))
 
 
+def test_the_title_is_the_bag_s_name_or_the_one_given(bag, tmp_path, monkeypatch):
+    titles = []
+    draw = timeline.draw
+    monkeypatch.setattr(timeline, "draw", lambda *args: titles.append(args[3]) or draw(*args))
+    png = str(tmp_path / "fig5.png")
+    assert timeline.main([bag, "-o", png]) == 0
+    assert timeline.main([bag, "-o", png, "--title", "The tea-table run"]) == 0
+    assert titles == [os.path.basename(bag), "The tea-table run"]
+
+
 def test_the_figure_has_one_panel_per_agent_robot_first_and_one_bar_row_per_node(bag):
     rec = timeline.read_bag(bag)
     assert rec.agents() == ["robot", "human"]
