@@ -122,6 +122,17 @@ def min_jerk(tau: np.ndarray) -> np.ndarray:
     return tau * tau * tau * (10.0 + tau * (6.0 * tau - 15.0))
 
 
+_REST_LEAD = 0.25   # s before H0 that the hand is taken to be still at rest
+
+
+def rest_position(track: Track) -> np.ndarray:
+    """Where the hand rested before the reach, on the table plane: the mean of the track's samples
+    older than 0.25 s before H0 (its last sample), else its oldest sample."""
+    t_h0 = track[-1][0]
+    resting = [p for t, p in track if t <= t_h0 - _REST_LEAD] or [track[0][1]]
+    return np.mean(resting, axis=0)[:2]
+
+
 class PaperRule:
     """The paper's SimScore; scores within ``tie_tolerance`` of the highest tie."""
 
@@ -153,18 +164,15 @@ class ReachRule:
     the hand slows down. An object farther than ``reach_slack`` outside these bounds does not fit:
     it gets no Chance in that frame. SimScore_i = exp(−distance / path_tolerance), 0 if it does not fit.
 
-    The rest position is the mean of the track's samples older than ``_REST_LEAD`` before H0 (the
-    hand still at rest), else the oldest sample.
+    The rest position is :func:`rest_position` of the track.
     """
 
     _T0_STEP = 0.04     # s: grid of onsets
     _T_STEP = 0.1       # s: grid of durations
-    _REST_LEAD = 0.25   # s before H0 that the hand is taken to be still at rest
 
     def __init__(self, config: IntentionConfig, track: Track) -> None:
         t_h0 = track[-1][0]
-        resting = [p for t, p in track if t <= t_h0 - self._REST_LEAD] or [track[0][1]]
-        self.origin = np.mean(resting, axis=0)[:2]
+        self.origin = rest_position(track)
         self.tolerance = config.path_tolerance
         self.slack = config.reach_slack
         self._spread = config.reach_confidence * config.reach_noise ** 2
@@ -241,8 +249,7 @@ class BayesRule:
 
     def __init__(self, config: IntentionConfig, track: Track) -> None:
         t_h0 = track[-1][0]
-        resting = [p for t, p in track if t <= t_h0 - ReachRule._REST_LEAD] or [track[0][1]]
-        self.origin = np.mean(resting, axis=0)[:2]
+        self.origin = rest_position(track)
         self.tolerance = math.log(config.bayes_odds)
         self._inv_noise2 = config.bayes_noise ** -2
         self._offset = config.bayes_grasp_offset
