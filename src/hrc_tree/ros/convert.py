@@ -1,6 +1,8 @@
 """Conversions between the core's plain types and the package's ROS messages, with validation."""
 
 import math
+import queue
+import threading
 import time
 from typing import Any, Callable, List, Optional, Sequence
 
@@ -75,6 +77,19 @@ def timer_callback(callback: Callable[[Any], None]) -> Callable[[Any], None]:
             if not (rospy.is_shutdown() or rospy.core.is_shutdown_requested()):
                 raise
     return run
+
+
+def serve(items: "queue.SimpleQueue[Any]", handle: Callable[[Any], None], name: str) -> None:
+    """Start a daemon thread that hands every item put on `items` to `handle`, until ROS shuts down:
+    for blocking work kept off the timers (service calls, speech synthesis)."""
+    def loop() -> None:
+        while not rospy.is_shutdown():
+            try:
+                item = items.get(timeout=0.5)
+            except queue.Empty:
+                continue
+            handle(item)
+    threading.Thread(target=loop, name=name, daemon=True).start()
 
 
 def start_time(timeout: float = 10.0) -> float:

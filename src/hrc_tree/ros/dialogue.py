@@ -21,11 +21,11 @@ from typing import Any, List, Optional, Tuple
 import numpy as np
 import rospy
 from std_msgs.msg import String
-from std_srvs.srv import SetBool
 
 from hrc_tree import dialogue, speech
 from hrc_tree.msg import Audio, Issue, ObjectStatus, Resolution
 from hrc_tree.ros import convert
+from hrc_tree.ros.executor import HoldCaller
 from hrc_tree.ros.task_tree import package_file
 from hrc_tree.tree import config_file, load_tree
 
@@ -58,8 +58,7 @@ class DialogueNode:
         late = float(rospy.get_param("~late_issue", 5.0))
         self.oldest_issue = convert.start_time() - late
         self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
-        self.holds: "queue.SimpleQueue[Tuple[str, bool]]" = queue.SimpleQueue()
-        self.hold_name = rospy.get_param("~action", "pick_place").rstrip("/") + "/hold"
+        self.hold = HoldCaller(rospy.get_param("~action", "pick_place").rstrip("/") + "/hold")
         self.resolution_pub = rospy.Publisher("/hrc/resolution", Resolution, queue_size=10)
         self.dialogue_pub = rospy.Publisher("/hrc/dialogue", String, queue_size=20)
         rospy.Subscriber("/hrc/issue", Issue, lambda msg: self.inbox.put(("issue", msg)), queue_size=10)
@@ -76,12 +75,11 @@ class DialogueNode:
                              lambda msg: self.inbox.put(("words", msg.data)), queue_size=10)
         else:
             threading.Thread(target=self._keyboard, name="keyboard", daemon=True).start()
-        threading.Thread(target=self._call_holds, name="hold", daemon=True).start()
         self.log = convert.LogOnce()
         rate = float(rospy.get_param("~rate", 20.0))
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), convert.timer_callback(self._tick))
         rospy.on_shutdown(self.tts.close)
-        rospy.loginfo("dialogue: tts %s, asr %s, hold via %s", tts, asr, rospy.resolve_name(self.hold_name))
+        rospy.loginfo("dialogue: tts %s, asr %s, hold via %s", tts, asr, rospy.resolve_name(self.hold.name))
 
     # ---------------------------------------------------------------- threads that only enqueue
 
@@ -91,19 +89,6 @@ class DialogueNode:
             if not line:
                 return
             self.inbox.put(("words", line.strip()))
-
-    def _call_holds(self) -> None:
-        proxy = rospy.ServiceProxy(self.hold_name, SetBool)
-        while not rospy.is_shutdown():
-            try:
-                node, on = self.holds.get(timeout=0.5)
-            except queue.Empty:
-                continue
-            try:
-                proxy.wait_for_service(timeout=2.0)
-                proxy(on)
-            except (rospy.ROSException, rospy.ServiceException) as err:
-                rospy.logwarn("dialogue: %s(%s) for %s failed: %s", self.hold_name, on, node, err)
 
     # ---------------------------------------------------------------- the tick
 
@@ -154,7 +139,7 @@ class DialogueNode:
             if action.on and self.recognizer is not None:
                 self.recognizer.reset()
         elif isinstance(action, dialogue.Hold):
-            self.holds.put((action.node, action.on))
+            self.hold.request(action.on, action.node)
         elif isinstance(action, dialogue.Resolve):
             r = action.resolution
             self.resolution_pub.publish(convert.resolution_msg(r, self.objects.get(r.node, ""), rospy.Time.from_sec(now)))

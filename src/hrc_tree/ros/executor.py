@@ -5,8 +5,7 @@ outcome comes back through `done_cb`, and `pick_place/hold` service calls run on
 """
 
 import queue
-import threading
-from typing import Callable
+from typing import Callable, Tuple
 
 import actionlib
 import rospy
@@ -15,6 +14,33 @@ from std_srvs.srv import SetBool
 
 from hrc_tree.engine import CANCEL, HOLD, RESUME, START, Command, ExecResult
 from hrc_tree.msg import PickPlaceAction, PickPlaceGoal
+from hrc_tree.ros import convert
+
+
+class HoldCaller:
+    """Calls an executor's `<action>/hold` service (std_srvs/SetBool) on a worker thread, so that
+    asking never blocks; a refusal or a failure is logged."""
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+        self._proxy = rospy.ServiceProxy(name, SetBool)
+        self._calls: "queue.SimpleQueue[Tuple[bool, str]]" = queue.SimpleQueue()
+        convert.serve(self._calls, self._call, "hold")
+
+    def request(self, on: bool, why: str = "") -> None:
+        """Hold (True) or resume (False) soon; `why` goes into the log of a failure."""
+        self._calls.put((on, why))
+
+    def _call(self, item: Tuple[bool, str]) -> None:
+        on, why = item
+        where = "%s(%s)%s" % (self.name, on, " for " + why if why else "")
+        try:
+            self._proxy.wait_for_service(timeout=2.0)
+            reply = self._proxy(on)
+            if not reply.success:
+                rospy.logwarn("%s refused: %s", where, reply.message)
+        except (rospy.ROSException, rospy.ServiceException) as err:
+            rospy.logwarn("%s failed: %s", where, err)
 
 
 class ActionExecutor:
@@ -22,11 +48,9 @@ class ActionExecutor:
 
     def __init__(self, action: str, report: Callable[[ExecResult], None]) -> None:
         self.client = actionlib.SimpleActionClient(action, PickPlaceAction)
-        self.hold_name = action.rstrip("/") + "/hold"
+        self.hold = HoldCaller(action.rstrip("/") + "/hold")
         self.report = report
         self.leaf = ""
-        self._calls: "queue.Queue[bool]" = queue.Queue()
-        threading.Thread(target=self._call_hold, name="pick_place_hold", daemon=True).start()
 
     def wait_for_server(self, timeout: float) -> bool:
         """At start-up only: is the action server there (waits up to `timeout` s)?"""
@@ -44,24 +68,9 @@ class ActionExecutor:
                 self.client.cancel_goal()
                 self.leaf = ""
         elif command.action in (HOLD, RESUME):
-            self._calls.put(command.action == HOLD)
+            self.hold.request(command.action == HOLD)
 
     def _done(self, leaf: str, state: int, result: object) -> None:
         success = state == GoalStatus.SUCCEEDED and bool(getattr(result, "success", False))
         reason = getattr(result, "reason", "") or actionlib.get_name_of_constant(GoalStatus, state)
         self.report(ExecResult(leaf, success, "" if success else reason))
-
-    def _call_hold(self) -> None:
-        proxy = rospy.ServiceProxy(self.hold_name, SetBool)
-        while not rospy.is_shutdown():
-            try:
-                on = self._calls.get(timeout=0.5)
-            except queue.Empty:
-                continue
-            try:
-                proxy.wait_for_service(timeout=2.0)
-                reply = proxy(on)
-                if not reply.success:
-                    rospy.logwarn("%s(%s) refused: %s", self.hold_name, on, reply.message)
-            except (rospy.ROSException, rospy.ServiceException) as err:
-                rospy.logwarn("%s(%s) failed: %s", self.hold_name, on, err)

@@ -18,7 +18,6 @@ topic), ~voice (en-us), ~speed (150), ~pitch (50).
 import queue
 import random
 import sys
-import threading
 from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
@@ -76,7 +75,7 @@ class HumanScript:
         self.voiced: Dict[str, np.ndarray] = {}              # words -> their audio, once synthesised
         self.to_voice: "queue.SimpleQueue[str]" = queue.SimpleQueue()
         if self.answers == "voice":                           # espeak-ng off the timer, in a thread
-            threading.Thread(target=self._synthesize, name="voice", daemon=True).start()
+            convert.serve(self.to_voice, self._synthesize, "voice")
         self._publishers()
         self.resolution_pub = rospy.Publisher("/hrc/resolution", ResolutionMsg, queue_size=10)
         self.dialogue_pub = rospy.Publisher("/hrc/dialogue", String, queue_size=20)
@@ -100,17 +99,12 @@ class HumanScript:
         rospy.loginfo("human_script: %s as %s, watching %s", "a random person" if rng else "the script",
                       self.agent, convert.names(list(self.robots)))
 
-    def _synthesize(self) -> None:
-        while not rospy.is_shutdown():
-            try:
-                words = self.to_voice.get(timeout=0.5)
-            except queue.Empty:
-                continue
-            try:
-                self.inbox.put(("voiced", (words, speech.synthesize(words, *self.voice))))
-            except speech.SpeechError as err:
-                self.inbox.put(("voiced", (words, None)))
-                rospy.logwarn("human_script: cannot say %r: %s", words, err)
+    def _synthesize(self, words: str) -> None:
+        try:
+            self.inbox.put(("voiced", (words, speech.synthesize(words, *self.voice))))
+        except speech.SpeechError as err:
+            self.inbox.put(("voiced", (words, None)))
+            rospy.logwarn("human_script: cannot say %r: %s", words, err)
 
     def _update(self, _event: Any) -> None:
         now = rospy.get_time()
