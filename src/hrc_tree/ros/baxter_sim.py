@@ -69,7 +69,7 @@ class BaxterSim:
 
     def __init__(self) -> None:
         scene = load_scene(rospy.get_param("~scene", ""))
-        camera = replace(scene.camera, rate=convert.rate_param("~camera_rate", scene.camera.rate),
+        camera = replace(scene.camera, rate=convert.number_param("~camera_rate", scene.camera.rate),
                          width=int(rospy.get_param("~camera_width", scene.camera.width)),
                          height=int(rospy.get_param("~camera_height", scene.camera.height)))
         if (camera.width, camera.height) not in ((640, 480), (320, 240)):
@@ -94,11 +94,11 @@ class BaxterSim:
         self.goal: Optional[Any] = None              # the running goal's handle
         self.pending: Optional[Any] = None           # a goal waiting for the running one to end
         self.pending_since = 0.0
-        self.busy_grace = convert.rate_param("~busy_grace", 0.5)   # s of sim time (a duration > 0)
+        self.busy_grace = convert.number_param("~busy_grace", 0.5)   # s of sim time (a duration > 0)
         self.schedules = {"clock": Schedule(scene.physics.clock_rate),
-                          "joints": Schedule(convert.rate_param("~joint_state_rate", 100.0)),
-                          "poses": Schedule(convert.rate_param("~pose_rate", 30.0)),
-                          "tf": Schedule(convert.rate_param("~tf_rate", 50.0)),
+                          "joints": Schedule(convert.number_param("~joint_state_rate", 100.0)),
+                          "poses": Schedule(convert.number_param("~pose_rate", 30.0)),
+                          "tf": Schedule(convert.number_param("~tf_rate", 50.0)),
                           "camera": Schedule(camera.rate),
                           "feedback": Schedule(10.0)}
         self.clock_pub = rospy.Publisher("/clock", Clock, queue_size=10)

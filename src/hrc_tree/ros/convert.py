@@ -139,11 +139,15 @@ def transform_msg(stamp: rospy.Time, parent: str, child: str, position: Sequence
     return t
 
 
-def rate_param(name: str, default: float) -> float:
-    """A positive rate parameter (ValueError naming it otherwise)."""
+def number_param(name: str, default: float, zero_ok: bool = False) -> float:
+    """A finite number parameter > 0 (>= 0 with `zero_ok`): a rate, a duration, a distance.
+    ValueError naming the parameter otherwise."""
     value = rospy.get_param(name, default)
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0 or not math.isfinite(value):
-        raise ValueError("parameter %s must be a number > 0, got %r" % (rospy.resolve_name(name), value))
+    ok = (not isinstance(value, bool) and isinstance(value, (int, float)) and math.isfinite(value)
+          and (value >= 0 if zero_ok else value > 0))
+    if not ok:
+        raise ValueError("parameter %s must be a number %s 0, got %r"
+                         % (rospy.resolve_name(name), ">=" if zero_ok else ">", value))
     return float(value)
 
 

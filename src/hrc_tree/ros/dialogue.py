@@ -55,7 +55,7 @@ class DialogueNode:
         self.listening = False
         # Issues are latched: one raised while this node was starting still reaches it. One raised
         # longer than ~late_issue before it started (a restart mid-run) has been settled: not asked.
-        late = float(rospy.get_param("~late_issue", 5.0))
+        late = convert.number_param("~late_issue", 5.0, zero_ok=True)
         self.oldest_issue = convert.start_time() - late
         self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
         self.hold = HoldCaller(rospy.get_param("~action", "pick_place").rstrip("/") + "/hold")
@@ -76,7 +76,7 @@ class DialogueNode:
         else:
             threading.Thread(target=self._keyboard, name="keyboard", daemon=True).start()
         self.log = convert.LogOnce()
-        rate = float(rospy.get_param("~rate", 20.0))
+        rate = convert.number_param("~rate", 20.0)
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), convert.timer_callback(self._tick))
         rospy.on_shutdown(self.tts.close)
         rospy.loginfo("dialogue: tts %s, asr %s, hold via %s", tts, asr, rospy.resolve_name(self.hold.name))

@@ -52,7 +52,7 @@ class FakeArm:
         self.server.register_goal_callback(lambda: self.inbox.put(("goal", None)))
         self.server.register_preempt_callback(lambda: self.inbox.put(("preempt", None)))
         rospy.Service(action.rstrip("/") + "/hold", SetBool, self._hold)
-        rate = float(rospy.get_param("~rate", 50.0))
+        rate = convert.number_param("~rate", 50.0)
         self.last = rospy.get_time()
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), convert.timer_callback(self._update))
         self.server.start()

@@ -93,7 +93,7 @@ class HumanScript:
                          queue_size=10)
         self.log = convert.LogOnce()
         self.last = rospy.get_time()
-        self.period = 1.0 / float(rospy.get_param("~rate", 20.0))     # s per tick: also per audio chunk
+        self.period = 1.0 / convert.number_param("~rate", 20.0)     # s per tick: also per audio chunk
         self.timer = rospy.Timer(rospy.Duration(self.period),
                                  convert.timer_callback(self._update))
         rospy.loginfo("human_script: %s as %s, watching %s", "a random person" if rng else "the script",

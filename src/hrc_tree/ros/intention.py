@@ -58,7 +58,7 @@ class IntentionNode:
         self.hand_config = hand.load_hand_config(config) if config else hand.HandDetectorConfig()
         settings = intention.load_intention_config(config) if config else intention.IntentionConfig()
         if rospy.has_param("~frame_rate"):          # the camera's rate: margin_s counts its frames
-            settings = replace(settings, frame_rate=convert.rate_param("~frame_rate", settings.frame_rate))
+            settings = replace(settings, frame_rate=convert.number_param("~frame_rate", settings.frame_rate))
         self.tracker = intention.IntentionTracker(tree.objects, settings)
         self.positions = {name: spec.start for name, spec in tree.objects.items()}
         self.frame = rospy.get_param("~frame", "table")
@@ -81,12 +81,12 @@ class IntentionNode:
                                                   Image),
                        message_filters.Subscriber(rospy.get_param("~camera_info", "/camera/rgb/camera_info"),
                                                   CameraInfo)]
-        self.sync = message_filters.ApproximateTimeSynchronizer(subscribers, 5, float(rospy.get_param("~slop", 0.02)))
+        self.sync = message_filters.ApproximateTimeSynchronizer(subscribers, 5, convert.number_param("~slop", 0.02))
         self.sync.registerCallback(self._frame)
         rospy.Subscriber(rospy.get_param("~object_poses", "/hrc/object_poses"), ObjectPoses, self._poses,
                          queue_size=5)
         rospy.Subscriber("/hrc/resolution", Resolution, self._resolution, queue_size=10)
-        rate = float(rospy.get_param("~rate", 30.0))
+        rate = convert.number_param("~rate", 30.0)
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), convert.timer_callback(self._process))
         rospy.loginfo("intention: watching %s for %s", ", ".join(s.name for s in subscribers),
                       ", ".join(self.tracker.names))

@@ -36,8 +36,8 @@ class RunReport:
         self.human = rospy.get_param("~human", "paper")
         self.agents = list_param("~agents", ["robot"] if self.human == "none" else ["robot", "human"])
         self.out = os.path.expanduser(rospy.get_param("~out", "~/.ros/hrc_tree_demo"))
-        self.max_time = convert.rate_param("~max_time", 300.0)
-        self.progress_every = convert.rate_param("~progress_every", 5.0)
+        self.max_time = convert.number_param("~max_time", 300.0)
+        self.progress_every = convert.number_param("~progress_every", 5.0)
         os.makedirs(self.out, exist_ok=True)
         self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
         self.states: Dict[str, Dict[str, str]] = {a: {} for a in self.agents}

@@ -35,11 +35,11 @@ class SimHuman(HumanScript):
 
     def __init__(self) -> None:
         self.motion = reach.PersonMotion(np.random.default_rng(int(rospy.get_param("~seed", 0)) + 1))
-        self.tremor = float(rospy.get_param("~tremor", 0.002))
+        self.tremor = convert.number_param("~tremor", 0.002, zero_ok=True)
         self.noise = np.random.default_rng(int(rospy.get_param("~seed", 0)) + 2)
         self.holding = ""
         self.action = ""
-        self.start_after = float(rospy.get_param("~start_after", 0.0))
+        self.start_after = convert.number_param("~start_after", 0.0, zero_ok=True)
         if not rospy.has_param("~rate"):
             rospy.set_param("~rate", 60.0)
         super().__init__()

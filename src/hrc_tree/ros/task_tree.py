@@ -154,7 +154,7 @@ class TaskTreeNode:
             self.senses = RobotSenses(self.tree, rospy.get_param("~frame", "table"),
                                       rospy.get_param("~base_frame", "base"),
                                       list_param("~ee_frames", ["left_gripper", "right_gripper"]),
-                                      float(rospy.get_param("~reach", 1.1)),
+                                      convert.number_param("~reach", 1.1),
                                       rospy.get_param("~object_poses", "/hrc/object_poses"), self.log)
             executor = ActionExecutor(rospy.get_param("~action", "pick_place"),
                                       lambda result: self.inbox.put(("result", result)))
@@ -173,15 +173,13 @@ class TaskTreeNode:
         rospy.Service("~start", Trigger, self._service("start"))
         rospy.Service("~reset", Trigger, self._service("reset"))
         if executor is not None:
-            timeout = float(rospy.get_param("~server_timeout", 10.0))
+            timeout = convert.number_param("~server_timeout", 10.0, zero_ok=True)
             if not executor.wait_for_server(timeout):
                 rospy.logwarn("%s: no %s action server after %.0f s; goals will wait for it",
                               self.agent, rospy.resolve_name(rospy.get_param("~action", "pick_place")), timeout)
         if rospy.get_param("~autostart", False):
             self.inbox.put(("start", None))
-        rate = float(rospy.get_param("~rate", 20.0))
-        if not rate > 0:
-            raise ValueError("parameter ~rate must be > 0 Hz, got %r" % (rate,))
+        rate = convert.number_param("~rate", 20.0)
         rospy.loginfo("%s (%s): %d nodes from %s, peers %s, %.0f Hz", self.agent, self.kind,
                       len(self.tree), tree_path, convert.names(self.peers), rate)
         # Start-up only: wait for the next multiple of the period, so that every agent's ticks fall

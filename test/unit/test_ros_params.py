@@ -1,0 +1,36 @@
+"""Numeric ROS parameters of the nodes: good ones are taken, bad ones are a ValueError naming the
+parameter (which run_node turns into one fatal line and exit status 2)."""
+
+import pytest
+
+rospy = pytest.importorskip("rospy")
+convert = pytest.importorskip("hrc_tree.ros.convert")
+
+
+@pytest.fixture
+def params(monkeypatch):
+    values = {}
+    monkeypatch.setattr(rospy, "get_param", lambda name, default=None: values.get(name, default))
+    monkeypatch.setattr(rospy, "resolve_name", lambda name: "/node/" + name.lstrip("~"))
+    return values
+
+
+def test_a_positive_parameter_takes_numbers_above_zero(params):
+    assert convert.number_param("~rate", 20.0) == 20.0          # the default
+    params["~rate"] = 5
+    assert convert.number_param("~rate", 20.0) == 5.0
+
+
+@pytest.mark.parametrize("bad", [0, -1, "fast", True, None, float("nan"), float("inf")])
+def test_a_bad_positive_parameter_is_an_error_naming_it(params, bad):
+    params["~rate"] = bad
+    with pytest.raises(ValueError, match=r"parameter /node/rate must be a number > 0, got "):
+        convert.number_param("~rate", 20.0)
+
+
+def test_a_parameter_that_may_be_zero(params):
+    params["~late_issue"] = 0
+    assert convert.number_param("~late_issue", 5.0, zero_ok=True) == 0.0
+    params["~late_issue"] = -0.5
+    with pytest.raises(ValueError, match=r"/node/late_issue must be a number >= 0, got -0.5"):
+        convert.number_param("~late_issue", 5.0, zero_ok=True)
