@@ -18,7 +18,7 @@ pkg="$ws/src/hrc_tree"
 mkdir -p "$pkg"
 for entry in "$root"/*; do
   name="$(basename "$entry")"
-  [[ "$name" == build ]] && continue
+  [[ "$name" == build || "$name" == baxter_core_msgs ]] && continue
   [[ "$(readlink "$pkg/$name" 2>/dev/null)" == "$entry" ]] || ln -sfn "$entry" "$pkg/$name"
 done
 for link in "$pkg"/*; do                     # entries removed from the repository
@@ -32,6 +32,17 @@ if [[ -f /opt/ros/noetic/setup.bash ]]; then
   set -u
 fi
 command -v catkin_make >/dev/null || die "catkin_make not found (run tools/setup.sh)"
+
+# Rethink's baxter_core_msgs: the package's own copy of the definitions (same md5sums) is built in
+# the workspace only when no other baxter_core_msgs is on the package path: a lab's Baxter SDK wins.
+msgs="$ws/src/baxter_core_msgs"
+theirs="$(rospack find baxter_core_msgs 2>/dev/null || true)"
+if [[ -n "$theirs" && "$(readlink -f "$theirs")" != "$(readlink -f "$root/baxter_core_msgs")" ]]; then
+  [[ -L "$msgs" ]] && rm "$msgs"
+  echo "hrc_tree build: using baxter_core_msgs from $theirs"
+else
+  [[ "$(readlink "$msgs" 2>/dev/null)" == "$root/baxter_core_msgs" ]] || ln -sfn "$root/baxter_core_msgs" "$msgs"
+fi
 log="$root/build/catkin_make.log"           # quiet when it works; the whole output when it fails
 if ! catkin_make -C "$ws" -DPYTHON_EXECUTABLE="$py" -DCATKIN_ENABLE_TESTING=ON >"$log" 2>&1; then
   cat "$log" >&2

@@ -1,0 +1,9 @@
+# A pan target for the head, on /robot/head/command_head_pan.
+float32 target        # rad
+float32 speed_ratio   # share of the maximum speed
+float32 MAX_SPEED_RATIO = 1.0
+float32 MIN_SPEED_RATIO = 0.0
+uint8 enable_pan_request
+uint8 REQUEST_PAN_DISABLE = 0
+uint8 REQUEST_PAN_ENABLE = 1
+uint8 REQUEST_PAN_VOID = 2
