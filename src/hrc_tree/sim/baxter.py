@@ -15,7 +15,7 @@ baxter_description one (meshes). Poses are in the world frame; quaternions are (
 import itertools
 import math
 import os
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import pybullet as p
@@ -41,6 +41,7 @@ REST_POSE: Dict[str, Tuple[float, ...]] = {
 }
 POSITION_GAIN = 0.3       # pybullet POSITION_CONTROL: fraction of the position error corrected per step
 VELOCITY_GAIN = 1.0
+JOINT_FRICTION = 0.5      # Nm of friction on an arm's joints in the torque mode
 TOUCHING = 0.005          # m: links this close in the zero or rest pose never collide with each other
 
 Pose = Tuple[Tuple[float, float, float], Tuple[float, float, float, float]]
@@ -115,6 +116,7 @@ class Baxter:
         self.body, self.joint_index, self.link_index, self.limits = _load(
             client, urdf, base_position, base_orientation,
             p.URDF_USE_SELF_COLLISION | p.URDF_USE_INERTIA_FROM_FILE)
+        self._movable = sorted(self.joint_index[j] for j in self.limits)   # inverse dynamics' order
         self.rest_pose: Dict[str, List[float]] = {arm: list(q) for arm, q in REST_POSE.items()}
         self.disabled_pairs = self._filter_self_collisions()
         for arm in ARMS:
@@ -150,11 +152,19 @@ class Baxter:
 
     # ------------------------------------------------------------------ motors
 
-    def _motor(self, joint: str, target: float, max_velocity: Optional[float] = None) -> None:
+    def _motor(self, joint: str, target: float, max_velocity: Optional[float] = None,
+               force: Optional[float] = None) -> None:
+        """A position motor to `target` (clipped to the limits), at most `max_velocity` and `force`
+        (never above the joint's limits); a `max_velocity` of 0 holds the joint where it is."""
         lower, upper, velocity, effort = self.limits[joint]
-        if max_velocity is not None:
+        index = self.joint_index[joint]
+        if max_velocity is not None and max_velocity <= 0.0:   # pybullet reads 0 as no limit
+            target = p.getJointState(self.body, index, physicsClientId=self.client)[0]
+        elif max_velocity is not None:
             velocity = min(velocity, max_velocity)
-        p.setJointMotorControl2(self.body, self.joint_index[joint], p.POSITION_CONTROL,
+        if force is not None:
+            effort = min(effort, max(force, 0.0))
+        p.setJointMotorControl2(self.body, index, p.POSITION_CONTROL,
                                 targetPosition=min(max(target, lower), upper), targetVelocity=0.0,
                                 force=effort, positionGain=POSITION_GAIN, velocityGain=VELOCITY_GAIN,
                                 maxVelocity=velocity, physicsClientId=self.client)
@@ -170,11 +180,46 @@ class Baxter:
             current = p.getJointState(self.body, self.joint_index[joint], physicsClientId=self.client)[0]
             self._motor(joint, float(targets.get(joint, current)))
 
-    def set_arm_targets(self, arm: str, q: Sequence[float], max_velocity: Optional[float] = None) -> None:
+    def set_head(self, pan: float, max_velocity: float) -> None:
+        """Drive the head's pan to `pan` (clipped to its limits) at most `max_velocity` rad/s (0 holds it)."""
+        self._motor(HEAD_JOINT, pan, max_velocity)
+
+    def head_pan(self) -> float:
+        """The head's pan angle, rad."""
+        return p.getJointState(self.body, self.joint_index[HEAD_JOINT], physicsClientId=self.client)[0]
+
+    def set_arm_targets(self, arm: str, q: Sequence[float],
+                        max_velocity: Union[None, float, Sequence[float]] = None) -> None:
         """Drive the arm's 7 joints to `q` (clipped to the limits), at most `max_velocity` rad/s
-        (never above the joints' own velocity limits)."""
-        for joint, value in zip(ARM_JOINTS[arm], _arm_q(arm, q)):
-            self._motor(joint, value, max_velocity)
+        (one for all joints or one per joint; never above the joints' own velocity limits)."""
+        speeds = (list(max_velocity) if isinstance(max_velocity, (list, tuple, np.ndarray))
+                  else [max_velocity] * len(ARM_JOINTS[arm]))
+        for joint, value, speed in zip(ARM_JOINTS[arm], _arm_q(arm, q), speeds):
+            self._motor(joint, value, speed)
+
+    def set_arm_velocities(self, arm: str, velocities: Sequence[float]) -> None:
+        """Velocity motors on the arm's 7 joints (clipped to the velocity limits), with up to the
+        joints' effort limits."""
+        for joint, value in zip(ARM_JOINTS[arm], _arm_q(arm, velocities)):
+            velocity, effort = self.limits[joint][2:]
+            p.setJointMotorControl2(self.body, self.joint_index[joint], p.VELOCITY_CONTROL,
+                                    targetVelocity=min(max(value, -velocity), velocity), force=effort,
+                                    physicsClientId=self.client)
+
+    def set_arm_torques(self, arm: str, torques: Sequence[float]) -> None:
+        """Joint torques on the arm's 7 joints for the next step (clipped to the effort limits), on
+        top of gravity compensation, as Baxter's torque mode; the joints' friction (JOINT_FRICTION,
+        a weak velocity motor) keeps a compensated arm from drifting. Call it before every step."""
+        values = _arm_q(arm, torques)
+        positions = [s[0] for s in p.getJointStates(self.body, self._movable, physicsClientId=self.client)]
+        still = [0.0] * len(positions)
+        gravity = p.calculateInverseDynamics(self.body, positions, still, still, physicsClientId=self.client)
+        for joint, value in zip(ARM_JOINTS[arm], values):
+            index, effort = self.joint_index[joint], self.limits[joint][3]
+            p.setJointMotorControl2(self.body, index, p.VELOCITY_CONTROL, targetVelocity=0.0,
+                                    force=JOINT_FRICTION, physicsClientId=self.client)
+            total = gravity[self._movable.index(index)] + min(max(value, -effort), effort)
+            p.setJointMotorControl2(self.body, index, p.TORQUE_CONTROL, force=total, physicsClientId=self.client)
 
     def reset_arm(self, arm: str, q: Sequence[float]) -> None:
         """Put the arm at `q` at once (no dynamics) and hold it there."""
@@ -189,12 +234,16 @@ class Baxter:
         closed, opened = (lower, upper) if abs(lower) < abs(upper) else (upper, lower)
         return closed + opening * (opened - closed)
 
-    def set_gripper(self, arm: str, opening: float) -> None:
-        """Drive both fingers (the mimic joint commanded too) to `opening`, 0 closed .. 1 open,
-        with at most the fingers' effort limit."""
+    def set_gripper(self, arm: str, opening: float, force: Optional[float] = None,
+                    speed: Optional[float] = None) -> None:
+        """Drive both fingers (the mimic joint commanded too) to `opening`, 0 closed .. 1 open, with
+        at most `force` N each and `speed` (share of the full opening per second); None: the
+        fingers' own effort and velocity limits."""
         opening = min(max(float(opening), 0.0), 1.0)
         for joint in GRIPPER_JOINTS[arm]:
-            self._motor(joint, self._finger_target(joint, opening))
+            travel = abs(self._finger_target(joint, 1.0) - self._finger_target(joint, 0.0))
+            self._motor(joint, self._finger_target(joint, opening),
+                        None if speed is None else max(speed, 1e-6) * travel, force)
 
     # ------------------------------------------------------------------ state
 
@@ -206,6 +255,12 @@ class Baxter:
             position = p.getJointState(self.body, self.joint_index[joint], physicsClientId=self.client)[0]
             values.append((position - closed) / (opened - closed))
         return min(max(sum(values) / len(values), 0.0), 1.0)
+
+    def gripper_force(self, arm: str) -> float:
+        """N: the mean magnitude of both fingers' motor forces in the last step."""
+        states = p.getJointStates(self.body, [self.joint_index[j] for j in GRIPPER_JOINTS[arm]],
+                                  physicsClientId=self.client)
+        return sum(abs(s[3]) for s in states) / len(states)
 
     def joint_states(self) -> Tuple[List[str], List[float], List[float], List[float]]:
         """(names, positions, velocities, efforts) of JOINT_STATE_NAMES; efforts are the motor
@@ -227,8 +282,10 @@ class Baxter:
 
 
 def _link_pose(client: int, body: int, link: int) -> Pose:
-    if link < 0:
-        position, orientation = p.getBasePositionAndOrientation(body, physicsClientId=client)
+    if link < 0:        # pybullet gives the base's inertial frame: back to the URDF's link frame
+        inertial = p.getBasePositionAndOrientation(body, physicsClientId=client)
+        local = p.getDynamicsInfo(body, -1, physicsClientId=client)[3:5]
+        position, orientation = p.multiplyTransforms(*inertial, *p.invertTransform(*local))
     else:
         state = p.getLinkState(body, link, computeForwardKinematics=True, physicsClientId=client)
         position, orientation = state[4], state[5]
@@ -275,19 +332,33 @@ class Kinematics:
     def ik(self, arm: str, position: Sequence[float], orientation: Sequence[float],
            seed: Optional[Sequence[float]] = None, tolerance: float = 0.01) -> Optional[List[float]]:
         """The arm's 7 joint values (within the limits) putting GRIPPER_FRAME[arm] at the pose, or
-        None when none is found within `tolerance` m and 0.1 rad. Tries `seed`, the rest pose, then
-        random configurations; the first good solution wins."""
+        None when none is found within `tolerance` m and 0.1 rad. Tries `seed`, then
+        :meth:`default_seeds`; the first good solution wins."""
+        seeds = ([_arm_q(arm, seed)] if seed is not None else []) + self.default_seeds(arm)
+        found = self.solve(arm, position, orientation, seeds, tolerance, self.ORIENTATION_TOLERANCE)
+        return found[0] if found is not None else None
+
+    def default_seeds(self, arm: str) -> List[List[float]]:
+        """The rest pose, then RANDOM_SEEDS configurations within the limits (the same every call:
+        the same target gets the same answer)."""
         lower = np.array([self.limits[j][0] for j in ARM_JOINTS[arm]])
         upper = np.array([self.limits[j][1] for j in ARM_JOINTS[arm]])
-        seeds = [_arm_q(arm, seed)] if seed is not None else []
-        seeds.append(list(REST_POSE[arm]))
-        rng = np.random.default_rng(0)        # the same seeds every call: same target, same answer
-        seeds.extend(list(rng.uniform(lower, upper)) for _ in range(self.RANDOM_SEEDS))
-        for start in seeds:
-            q, distance, angle = self._solve(arm, position, orientation, np.clip(start, lower, upper),
+        rng = np.random.default_rng(0)
+        return [list(REST_POSE[arm])] + [list(rng.uniform(lower, upper)) for _ in range(self.RANDOM_SEEDS)]
+
+    def solve(self, arm: str, position: Sequence[float], orientation: Sequence[float],
+              seeds: Sequence[Sequence[float]], tolerance: float,
+              orientation_tolerance: float) -> Optional[Tuple[List[float], int]]:
+        """(q, the index of the seed it came from) of the first seed refined to within `tolerance`
+        m and `orientation_tolerance` rad of the pose, q within the limits; None when no seed
+        gets there."""
+        lower = np.array([self.limits[j][0] for j in ARM_JOINTS[arm]])
+        upper = np.array([self.limits[j][1] for j in ARM_JOINTS[arm]])
+        for k, start in enumerate(seeds):
+            q, distance, angle = self._solve(arm, position, orientation, np.clip(_arm_q(arm, start), lower, upper),
                                              lower, upper)
-            if distance <= tolerance and angle <= self.ORIENTATION_TOLERANCE:
-                return q
+            if distance <= tolerance and angle <= orientation_tolerance:
+                return q, k
         return None
 
     def _solve(self, arm: str, position: Sequence[float], orientation: Sequence[float],

@@ -6,16 +6,16 @@ goal, lower, open, retreat, go home — so an unreachable goal fails at once wit
 move is a joint-space trajectory through IK waypoints (straight lines for the vertical moves),
 timed by Baxter's joint velocity limits × the scene's speed_scale on a minimum-jerk profile.
 
-The grasp: the fingers close with the gripper's force; when both touch the object, the grasp is
-made rigid (a fixed constraint between the gripper frame and the object, hrc_tree.sim.world), and
-released when the gripper opens. Cancel before the grasp: retreat up and go home; after it: put
+The grasp: the fingers close with the gripper's force; once both have touched the object, the
+grasp is rigid until the gripper opens (hrc_tree.sim.grasp, shared with the electric gripper of
+Baxter's API); a close that ends without holding the object is a miss. Cancel before the grasp: retreat up and go home; after it: put
 the object back down where it was picked, open, retreat, go home. Hold freezes the arm (and the
 plan's clock) until resumed; a cancel ends a hold.
 """
 
 import math
 from dataclasses import dataclass, field
-from typing import List, Optional, Sequence, Set, Tuple
+from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 import pybullet as p
@@ -75,12 +75,8 @@ class PickPlace:
         self.reason = ""
         self.pick_point = np.zeros(3)
         self.target_goal = np.zeros(3)
-        self.touched: Set[str] = set()        # fingers that touched the object while closing
-        self.link_names = {i: n for n, i in self.robot.link_index.items()}
         self.limits = {arm: np.array([self.robot.limits[j][2] for j in ARM_JOINTS[arm]]) * self.spec.speed_scale
                        for arm in ARMS}
-        self.fingers = {arm: [i for name, i in self.robot.link_index.items()
-                              if name.startswith(arm[0] + "_gripper_") and "finger" in name] for arm in ARMS}
 
     # ------------------------------------------------------------- requests
 
@@ -91,8 +87,8 @@ class PickPlace:
 
     @property
     def grasped(self) -> bool:
-        """Whether the arm of the goal holds an object (the world's grasp constraint)."""
-        return self.arm in self.world.robot_held
+        """Whether the arm of the goal holds an object (its gripper's rigid hold)."""
+        return self.arm in self.world.grasps and bool(self.world.grasps[self.arm].held)
 
     @property
     def phase(self) -> str:
@@ -177,8 +173,6 @@ class PickPlace:
         phase = self.phases[self.index]
         phase.elapsed += dt
         if phase.gripper is not None:
-            if phase.gripper == 0.0 and phase.elapsed >= GRIPPER_TIME / 2:
-                self.touched |= self._touching()           # contacts flicker: both fingers, lately
             if phase.elapsed >= GRIPPER_TIME:
                 self._gripper_done(phase)
             return
@@ -193,11 +187,9 @@ class PickPlace:
                 self._next()
 
     def _gripper_done(self, phase: Phase) -> None:
-        if phase.gripper == 0.0:
-            if self.touched != {"l", "r"}:
-                self._fail("missed %s: the fingers closed on nothing" % self.object)
-                return
-            self.world.robot_attach(self.arm, self.object)
+        if phase.gripper == 0.0 and self.world.grasps[self.arm].held != self.object:
+            self._fail("missed %s: the fingers closed on nothing" % self.object)
+            return
         self._next()
 
     def _next(self) -> None:
@@ -210,11 +202,8 @@ class PickPlace:
     def _begin(self) -> None:
         phase = self.phases[self.index]
         phase.elapsed = 0.0
-        self.touched = set()
         if phase.gripper is not None:
-            if phase.gripper > 0:
-                self.world.robot_detach(self.arm)
-            self.robot.set_gripper(self.arm, phase.gripper)
+            self.world.grasps[self.arm].drive(phase.gripper)      # opening lets go at once
             return
         current = self.robot.arm_positions(self.arm)
         phase.waypoints = [list(current)] + phase.waypoints
@@ -341,13 +330,6 @@ class PickPlace:
         return path[-1].tolist()
 
     # ------------------------------------------------------------- sensing
-
-    def _touching(self) -> Set[str]:
-        """The fingers ('l', 'r') touching the object now."""
-        body = self.world.objects[self.object]
-        touched = {link for link in self.fingers[self.arm]
-                   if p.getContactPoints(self.robot.body, body, linkIndexA=link, physicsClientId=self.world.client)}
-        return {self.link_names[link].split("_gripper_")[1][0] for link in touched}
 
     def _slipped(self) -> bool:
         position, _ = self.robot.link_pose(GRIPPER_FRAME[self.arm])

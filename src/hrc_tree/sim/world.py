@@ -13,7 +13,8 @@ import numpy as np
 import pybullet as p
 
 from hrc_tree.hand import look_at
-from hrc_tree.sim.baxter import GRIPPER_FRAME, Baxter, Kinematics, find_urdf
+from hrc_tree.sim.baxter import ARMS, Baxter, Kinematics, find_urdf
+from hrc_tree.sim.grasp import Grasp
 from hrc_tree.sim.scene import ObjectSpec, SceneSpec
 
 Pose = Tuple[Tuple[float, float, float], Tuple[float, float, float, float]]
@@ -52,7 +53,7 @@ class World:
         self.hand, self.forearm = self._person()
         self.hand_position = np.asarray(scene.human.home, dtype=float)
         self.held_by_person: Optional[Tuple[str, np.ndarray]] = None   # (object, offset from the hand)
-        self.robot_held: Dict[str, Tuple[int, str]] = {}               # arm -> (constraint, object)
+        self.grasps: Dict[str, Grasp] = {arm: Grasp(self, arm) for arm in ARMS}
         self.set_hand(self.hand_position)
         cam = scene.camera
         self.camera_to_table = look_at(cam.eye, cam.target)
@@ -169,31 +170,16 @@ class World:
                                           (0, 0, 0, 1), physicsClientId=self.client)
         p.resetBaseVelocity(self.objects[name], (0, 0, 0), (0, 0, 0), physicsClientId=self.client)
 
-    # ------------------------------------------------------------- the robot's grasp
+    # ------------------------------------------------------------- the robot
 
-    def robot_attach(self, arm: str, name: str) -> None:
-        """Make the grasp rigid: a fixed constraint between the arm's gripper and the object, at
-        their present relative pose (called once the fingers have closed on the object)."""
-        self.robot_detach(arm)
-        gripper = self.robot.link_index[GRIPPER_FRAME[arm]]
-        g_pos, g_orn = self.robot.link_pose(GRIPPER_FRAME[arm])
-        o_pos, o_orn = self.object_pose(name)
-        inv_pos, inv_orn = p.invertTransform(g_pos, g_orn)
-        rel_pos, rel_orn = p.multiplyTransforms(inv_pos, inv_orn, o_pos, o_orn)
-        constraint = p.createConstraint(self.robot.body, gripper, self.objects[name], -1, p.JOINT_FIXED,
-                                        (0, 0, 0), rel_pos, (0, 0, 0), rel_orn, physicsClientId=self.client)
-        p.changeConstraint(constraint, maxForce=200.0, physicsClientId=self.client)
-        self.robot_held[arm] = (constraint, name)
-
-    def robot_detach(self, arm: str) -> None:
-        """Let go of what the arm's gripper holds (nothing: nothing happens)."""
-        held = self.robot_held.pop(arm, None)
-        if held is not None:
-            p.removeConstraint(held[0], physicsClientId=self.client)
+    def base_pose(self) -> Pose:
+        """The robot's `base` frame in the world (table) frame."""
+        robot = self.scene.robot
+        return tuple(robot.base), tuple(p.getQuaternionFromEuler((0.0, 0.0, robot.yaw)))  # type: ignore[return-value]
 
     def robot_holds(self, name: str) -> bool:
         """Whether one of the robot's grippers holds `name`."""
-        return any(held == name for _, held in self.robot_held.values())
+        return any(grasp.held == name for grasp in self.grasps.values())
 
     # ------------------------------------------------------------- the world
 
@@ -216,13 +202,16 @@ class World:
         return math.acos(max(-1.0, min(1.0, float(z_axis[2])))) <= tolerance
 
     def step(self) -> None:
-        """One physics step; a held object follows the person's hand."""
+        """One physics step; a held object follows the person's hand; the grippers' grasps see their
+        touches (hrc_tree.sim.grasp)."""
         if self.held_by_person is not None:
             name, offset = self.held_by_person
             p.resetBasePositionAndOrientation(self.objects[name], (self.hand_position + offset).tolist(),
                                               (0, 0, 0, 1), physicsClientId=self.client)
             p.resetBaseVelocity(self.objects[name], (0, 0, 0), (0, 0, 0), physicsClientId=self.client)
         p.stepSimulation(physicsClientId=self.client)
+        for grasp in self.grasps.values():
+            grasp.update()
         self.time += self.dt
 
     def render(self) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
