@@ -42,6 +42,7 @@ catkin_install_python(PROGRAMS
   scripts/intention
   scripts/run_report
   scripts/sim_human
+  scripts/static_transform_publisher
   scripts/task_tree
   scripts/timeline
   scripts/tree_view
