@@ -1,6 +1,8 @@
 <launch>
   <!-- The simulated tea-table deployment: Baxter, the table and objects, the person's hand and the
-       Kinect (baxter_sim), and the simulated person (sim_human). Everything runs on sim time.
+       Kinect (baxter_sim, which serves Baxter's own SDK API; the robot starts disabled), the
+       calibration (calibration.launch: table -> base and table -> camera, the scene's values), and
+       the simulated person (sim_human). Everything runs on sim time.
        roslaunch hrc_tree baxter_sim.launch gui:=false          (gui:=true opens PyBullet's window) -->
   <arg name="gui" default="false"/>
   <arg name="output" default="screen"/>          <!-- screen | log: where the nodes' logs go -->
@@ -17,6 +19,8 @@
   <arg name="start_after" default="0"/>          <!-- s of sim time before the person starts -->
 
   <param name="/use_sim_time" value="true"/>
+
+  <include file="$(find hrc_tree)/launch/calibration.launch"/>
 
   <node pkg="hrc_tree" type="baxter_sim" name="baxter_sim" output="$(arg output)" required="true">
     <param name="gui" value="$(arg gui)"/>

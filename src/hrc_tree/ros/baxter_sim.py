@@ -1,11 +1,13 @@
 """`baxter_sim` node: the tea-table deployment in PyBullet (hrc_tree.sim), on the real robot's topics.
 
 Publishes /clock (sim time), /robot/joint_states (Baxter's names; position, velocity, effort),
-/hrc/object_poses (30 Hz), tf (table -> base and camera, static; base -> left_gripper,
-right_gripper), and a Kinect-v1-like RGB-D camera: /camera/rgb/image_color (bgr8),
+/hrc/object_poses (30 Hz), and a Kinect-v1-like RGB-D camera: /camera/rgb/image_color (bgr8),
 /camera/depth_registered/image_raw (16UC1 mm, registered to colour: the openni encoding),
-/camera/rgb/camera_info. Serves `pick_place` (hrc_tree/PickPlace) and `pick_place/hold`
-(std_srvs/SetBool). A goal while another runs waits for it to be cancelled (then starts as the
+/camera/rgb/camera_info. Serves Baxter's own SDK API, as the real robot does
+(hrc_tree.ros.baxter_api: /robot/*, the IK service, tf of the robot's links; the robot starts
+disabled). The calibration (table -> base, table -> camera) is launch/calibration.launch's.
+Serves the internal `pick_place` (hrc_tree/PickPlace) and `pick_place/hold` (std_srvs/SetBool),
+which drive the arm directly, whether the robot is enabled or not. A goal while another runs waits for it to be cancelled (then starts as the
 cancelled one goes home), and is rejected ("busy") if no cancel comes within ~busy_grace. The
 simulated person (sim_human) moves the hand with /sim/human/hand_command
 (geometry_msgs/PointStamped) and grasps with /sim/human/grasp (std_msgs/String: an object, '' to
@@ -16,9 +18,10 @@ the simulator, not control). Callbacks only enqueue.
 
 Parameters: ~scene (config/scene.yaml), ~gui (false), ~real_time_factor (the scene's, or "max"),
 ~urdf ("": an official baxter_description when found, else the package's), ~camera (true),
-~camera_rate, ~camera_width / ~camera_height (the scene's), ~frame (table), ~base_frame (base),
-~joint_state_rate (100 Hz), ~pose_rate (30 Hz), ~tf_rate (50 Hz), ~action (pick_place),
-~busy_grace (0.5 s of sim time).
+~camera_rate, ~camera_width / ~camera_height (the scene's), ~frame (table), ~joint_state_rate
+(100 Hz), ~api_rate (100 Hz: robot/state, endpoint_state, the grippers' and the head's states),
+~pose_rate (30 Hz), ~tf_rate (50 Hz: the robot's moving links), ~action (pick_place), ~busy_grace
+(0.5 s of sim time).
 """
 
 import math
@@ -29,11 +32,7 @@ from dataclasses import replace
 from typing import Any, List, Optional, Tuple
 
 import actionlib
-import cv2
-import numpy as np
-import pybullet as p
 import rospy
-import tf2_ros
 from cv_bridge import CvBridge
 from geometry_msgs.msg import PointStamped
 from rosgraph_msgs.msg import Clock
@@ -43,25 +42,10 @@ from std_srvs.srv import SetBool, SetBoolResponse
 
 from hrc_tree.msg import ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
 from hrc_tree.ros import convert
-from hrc_tree.sim.baxter import GRIPPER_FRAME
+from hrc_tree.ros.baxter_api import BaxterApi
 from hrc_tree.sim.pick_place import PickPlace
 from hrc_tree.sim.scene import load_scene
 from hrc_tree.sim.world import World
-
-
-class Schedule:
-    """Fires every `period` s of sim time."""
-
-    def __init__(self, rate: float) -> None:
-        self.period = 1.0 / rate
-        self.next = 0.0
-
-    def due(self, now: float) -> bool:
-        """Whether it fires at `now` (and schedules the next)."""
-        if now + 1e-9 < self.next:
-            return False
-        self.next = max(self.next + self.period, now)
-        return True
 
 
 class BaxterSim:
@@ -86,7 +70,6 @@ class BaxterSim:
         self.world = World(scene, gui=bool(rospy.get_param("~gui", False)), urdf=rospy.get_param("~urdf", ""))
         self.pick = PickPlace(self.world)
         self.frame = rospy.get_param("~frame", "table")
-        self.base_frame = rospy.get_param("~base_frame", "base")
         self.camera_on = bool(rospy.get_param("~camera", True))
         self.bridge = CvBridge()
         self.log = convert.LogOnce()
@@ -95,20 +78,19 @@ class BaxterSim:
         self.pending: Optional[Any] = None           # a goal waiting for the running one to end
         self.pending_since = 0.0
         self.busy_grace = convert.number_param("~busy_grace", 0.5)   # s of sim time (a duration > 0)
-        self.schedules = {"clock": Schedule(scene.physics.clock_rate),
-                          "joints": Schedule(convert.number_param("~joint_state_rate", 100.0)),
-                          "poses": Schedule(convert.number_param("~pose_rate", 30.0)),
-                          "tf": Schedule(convert.number_param("~tf_rate", 50.0)),
-                          "camera": Schedule(camera.rate),
-                          "feedback": Schedule(10.0)}
+        self.schedules = {"clock": convert.Schedule(scene.physics.clock_rate),
+                          "joints": convert.Schedule(convert.number_param("~joint_state_rate", 100.0)),
+                          "poses": convert.Schedule(convert.number_param("~pose_rate", 30.0)),
+                          "camera": convert.Schedule(camera.rate),
+                          "feedback": convert.Schedule(10.0)}
         self.clock_pub = rospy.Publisher("/clock", Clock, queue_size=10)
         self.joints_pub = rospy.Publisher("/robot/joint_states", JointState, queue_size=10)
         self.poses_pub = rospy.Publisher("/hrc/object_poses", ObjectPoses, queue_size=10)
         self.rgb_pub = rospy.Publisher("/camera/rgb/image_color", Image, queue_size=2)
         self.depth_pub = rospy.Publisher("/camera/depth_registered/image_raw", Image, queue_size=2)
         self.info_pub = rospy.Publisher("/camera/rgb/camera_info", CameraInfo, queue_size=2)
-        self.tf = tf2_ros.TransformBroadcaster()
-        self.static_tf = tf2_ros.StaticTransformBroadcaster()
+        self.api = BaxterApi(self.world, self.log, convert.number_param("~api_rate", 100.0),
+                             convert.number_param("~tf_rate", 50.0))
         rospy.Subscriber("/sim/human/hand_command", PointStamped, lambda m: self.inbox.put(("hand", m)),
                          queue_size=10)
         rospy.Subscriber("/sim/human/grasp", String, lambda m: self.inbox.put(("grasp", m)), queue_size=10)
@@ -130,7 +112,7 @@ class BaxterSim:
 
     def spin(self) -> None:
         """Step, publish and pace until shutdown."""
-        self._publish_static()
+        self.api.publish_static(rospy.Time.from_sec(self.world.time))
         wall0, sim0 = time.monotonic(), self.world.time
         while not rospy.is_shutdown():
             self._drain()
@@ -138,15 +120,18 @@ class BaxterSim:
             self.pick.update(self.world.dt)
             if self.pick.phase != phase and self.pick.busy:
                 rospy.loginfo("baxter_sim: %s %s", self.pick.object, self.pick.phase)
+            self.api.control(self.world.time, self.world.dt, self.pick.arm if self.pick.busy else "")
             self.world.step()
             self._results()
             self._publish(self.world.time)
+            self.api.publish(self.world.time)
             if not math.isinf(self.rtf):
                 ahead = (self.world.time - sim0) / self.rtf - (time.monotonic() - wall0)
                 if ahead > 0:
                     time.sleep(ahead)                 # pacing the simulator against the wall clock
                 elif ahead < -0.5:                     # fell behind (slow frames): do not try to catch up
                     wall0, sim0 = time.monotonic(), self.world.time
+        self.api.close()
 
     def _drain(self) -> None:
         while True:
@@ -260,13 +245,6 @@ class BaxterSim:
             msg.header.stamp, msg.header.frame_id = stamp, self.frame
             msg.poses = [convert.pose_msg(*self._resting(name)) for name in msg.names]
             self.poses_pub.publish(msg)
-        if s["tf"].due(now):
-            base_inv = p.invertTransform(*self._base())
-            transforms = []
-            for frame in GRIPPER_FRAME.values():
-                position, orientation = p.multiplyTransforms(*base_inv, *self.world.robot.link_pose(frame))
-                transforms.append(convert.transform_msg(stamp, self.base_frame, frame, position, orientation))
-            self.tf.sendTransform(transforms)
         if self.goal is not None and s["feedback"].due(now):
             self.goal.publish_feedback(PickPlaceFeedback(phase=self.pick.phase, progress=self.pick.progress))
         if self.camera_on and s["camera"].due(now):
@@ -276,18 +254,6 @@ class BaxterSim:
         """An object's pose as the scene gives positions: the bottom centre, its orientation."""
         _, orientation = self.world.object_pose(name)
         return tuple(self.world.object_resting_position(name)), orientation
-
-    def _base(self) -> Tuple[Tuple[float, ...], Tuple[float, ...]]:
-        robot = self.world.scene.robot
-        return tuple(robot.base), tuple(p.getQuaternionFromEuler((0.0, 0.0, robot.yaw)))
-
-    def _publish_static(self) -> None:
-        stamp = rospy.Time.from_sec(self.world.time)
-        camera = self.world.camera_to_table
-        rotation = _quaternion(camera[:3, :3])
-        self.static_tf.sendTransform([
-            convert.transform_msg(stamp, self.frame, self.base_frame, *self._base()),
-            convert.transform_msg(stamp, self.frame, self.world.scene.camera.frame, camera[:3, 3], rotation)])
 
     def _publish_camera(self, stamp: rospy.Time) -> None:
         bgr, depth, _ = self.world.render()
@@ -303,15 +269,6 @@ class BaxterSim:
         self.rgb_pub.publish(rgb_msg)
         self.depth_pub.publish(depth_msg)
         self.info_pub.publish(info)
-
-
-def _quaternion(rotation: np.ndarray) -> Tuple[float, ...]:
-    """(x, y, z, w) of a rotation matrix (through OpenCV's axis-angle)."""
-    vector = cv2.Rodrigues(np.asarray(rotation, dtype=float))[0].ravel()
-    angle = float(np.linalg.norm(vector))
-    if angle < 1e-12:
-        return (0.0, 0.0, 0.0, 1.0)
-    return tuple(p.getQuaternionFromAxisAngle((vector / angle).tolist(), angle))
 
 
 def main(argv: Optional[List[str]] = None) -> int:

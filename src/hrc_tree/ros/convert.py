@@ -151,6 +151,21 @@ def number_param(name: str, default: float, zero_ok: bool = False) -> float:
     return float(value)
 
 
+class Schedule:
+    """Fires every 1 / `rate` s of sim time (a node's loop publishing at several rates)."""
+
+    def __init__(self, rate: float) -> None:
+        self.period = 1.0 / rate
+        self.next = 0.0
+
+    def due(self, now: float) -> bool:
+        """Whether it fires at `now` (and schedules the next)."""
+        if now + 1e-9 < self.next:
+            return False
+        self.next = max(self.next + self.period, now)
+        return True
+
+
 class LogOnce:
     """Logs a warning the first time a cause is seen, then counts it quietly."""
 
