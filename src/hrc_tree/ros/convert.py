@@ -164,6 +164,13 @@ class LogOnce:
         if count == 0:
             rospy.logwarn("%s (logged once; later ones are dropped quietly)", text)
 
+    def info(self, cause: str, text: str) -> None:
+        """Log `text` the first time `cause` is seen (a state worth one line, not a warning)."""
+        count = self.counts.get(cause, 0)
+        self.counts[cause] = count + 1
+        if count == 0:
+            rospy.loginfo(text)
+
 
 def names(items: List[str]) -> str:
     """A readable list for logs."""

@@ -1,0 +1,245 @@
+"""hrc_tree.pick_place: the settings file, plans solved with an IK function, and a plan's run
+(timing, gripper phases, hold, the failures the gripper's state reveals)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from hrc_tree import pick_place
+from hrc_tree.pick_place import GRIP, RELEASE, GripperReading, Phase, Planner, Run, along, trajectory_duration
+from hrc_tree.tree import TreeError, load_tree
+
+from conftest import config_path
+
+OPEN = GripperReading(True, False, False, False, 100.0)
+HOLDING = GripperReading(True, True, False, False, 30.0)
+
+
+@pytest.fixture(scope="module")
+def config():
+    return pick_place.load_config(config_path("pick_place.yaml"))
+
+
+def test_the_settings_file_holds_the_defaults(config):
+    defaults = pick_place.Config()
+    assert (config.motion, config.gripper, config.checks) == (defaults.motion, defaults.gripper, defaults.checks)
+    assert set(config.objects) == set(load_tree(config_path("tea_table.yaml")).objects)
+    assert not config.objects["apple"].upright and config.objects["cup"].upright
+
+
+def test_the_grasp_heights_are_the_simulated_objects(config):
+    scene = pytest.importorskip("hrc_tree.sim.scene").load_scene(config_path("scene.yaml"))
+    for name, spec in scene.objects.items():
+        assert config.objects[name].grasp_height == pytest.approx(spec.grasp_height, abs=1e-9), name
+
+
+@pytest.mark.parametrize("text, where", [
+    ("motion: {speed_scale: -1}", "motion/speed_scale"),
+    ("motion: {spede: 1}", "motion/spede"),
+    ("objects: {cup: {yaws: []}}", "objects/cup/yaws"),
+    ("objects: {cup: {grasp_height: fast}}", "objects/cup/grasp_height"),
+    ("gripper: 3", "gripper"),
+])
+def test_a_mistake_in_the_settings_names_the_file_and_the_key(tmp_path, text, where):
+    path = tmp_path / "pick_place.yaml"
+    path.write_text(text)
+    with pytest.raises(TreeError) as err:
+        pick_place.load_config(str(path))
+    assert str(path) in str(err.value) and where in str(err.value)
+
+
+# ----------------------------------------------------------------------------- plans
+
+@pytest.fixture(scope="module")
+def kinematics():
+    """The simulator's Baxter model with its base at the origin: world frame = base frame."""
+    baxter = pytest.importorskip("hrc_tree.sim.baxter")
+    kin = baxter.Kinematics(baxter.package_urdf(), (0.0, 0.0, 0.0))
+    yield kin
+    kin.close()
+
+
+@pytest.fixture(scope="module")
+def ik(kinematics):
+    def solve(arm, position, orientation, seed):
+        return kinematics.ik(arm, position, orientation, seed=seed, tolerance=0.005)
+    return solve
+
+
+def rest_q(kinematics, arm):
+    from hrc_tree.sim.baxter import REST_POSE
+    return list(REST_POSE[arm])
+
+
+def in_base(point):
+    """A table-frame point in `base` (the scene: base 0.50 m behind the table's centre, 0.10 m up)."""
+    return np.asarray(point) - (-0.50, 0.0, 0.10)
+
+
+def test_a_plan_moves_each_object_of_the_tea_table_through_every_phase(config, ik, kinematics):
+    tree = load_tree(config_path("tea_table.yaml"))
+    for name, spec in tree.objects.items():
+        arm = "left" if spec.start[1] > 0 else "right"
+        plan = Planner(config, ik).pick_and_place(arm, name, in_base(spec.start), in_base(spec.goal),
+                                                  rest_q(kinematics, arm))
+        assert not isinstance(plan, str), plan
+        assert [phase.name for phase in plan] == ["approach", "descend", "grasp", "lift", "carry", "place",
+                                                  "release", "retreat", "home"]
+        grasp_height = config.objects[name].grasp_height - config.motion.grasp_below
+        at_grasp = kinematics.fk(arm, plan[1].waypoints[-1])[0]
+        assert np.linalg.norm(np.asarray(at_grasp) - in_base(spec.start) - (0, 0, grasp_height)) <= 0.005
+        at_place = kinematics.fk(arm, plan[5].waypoints[-1])[0]
+        assert np.linalg.norm(np.asarray(at_place)[:2] - in_base(spec.goal)[:2]) <= 0.005
+        for phase in plan:            # straight vertical lines: every waypoint above the grasp point
+            for q in phase.waypoints:
+                x, y, _ = kinematics.fk(arm, q)[0]
+                if phase.name in ("descend", "lift"):
+                    assert np.hypot(x - in_base(spec.start)[0], y - in_base(spec.start)[1]) <= 0.006
+
+
+def test_an_object_out_of_reach_is_refused_with_a_reason(config, ik, kinematics):
+    plan = Planner(config, ik).pick_and_place("left", "cup", (2.5, 0.0, -0.1), (0.6, 0.3, -0.1),
+                                              rest_q(kinematics, "left"))
+    assert isinstance(plan, str) and "out of the left arm's reach" in plan
+
+
+def test_putting_down_and_retreating_end_at_home(config, ik, kinematics):
+    planner = Planner(config, ik)
+    q = rest_q(kinematics, "right")
+    at, orientation = kinematics.fk("right", q)
+    down = planner.put_down("right", "cup", in_base((-0.15, -0.20, 0.0)), at, orientation, q)
+    assert [phase.name for phase in down] == ["put_down", "release", "retreat", "home"]
+    out = planner.retreat("right", at, orientation, q, release=True)
+    assert [phase.name for phase in out] == ["release", "retreat", "home"]
+    home = kinematics.fk("right", out[-1].waypoints[-1])[0]
+    assert np.linalg.norm(np.asarray(home) - config.motion.home_position("right")) <= 0.005
+
+
+# ----------------------------------------------------------------------------- running
+
+def test_a_trajectory_keeps_every_joint_under_its_share_of_the_limits():
+    limits = (1.5, 1.5, 1.5, 1.5, 4.0, 4.0, 4.0)
+    path = [[0.0] * 7, [0.3, -0.2, 0.1, 0.5, 1.0, 0.0, -0.4], [0.6, 0.1, 0.1, 0.2, 0.0, 0.3, 0.0]]
+    duration = trajectory_duration(path, limits, 0.6)
+    motion = pick_place.Motion()
+    times = np.linspace(0.0, duration, 2001)
+    points = np.array([along(path, float(pick_place.min_jerk(np.array(t / duration))), limits) for t in times])
+    speeds = np.abs(np.diff(points, axis=0)) / np.diff(times)[:, None]
+    assert np.all(speeds.max(axis=0) <= np.asarray(limits) * motion.speed_scale * 1.02)
+    assert np.allclose(points[-1], path[-1])
+
+
+class IdealArm:
+    """Joints that reach every command at once; a gripper that grips when told to."""
+
+    def __init__(self, holds=True):
+        self.q = [0.0] * 7
+        self.gripper = OPEN
+        self.holds = holds
+
+    def drive(self, run, start=0.0, dt=0.01, limit=60.0, each=None):
+        t = start
+        phases = []
+        while t - start < limit:
+            step = run.tick(t, self.q, self.gripper)
+            if not phases or phases[-1] != step.phase:
+                phases.append(step.phase)
+            if step.target is not None:
+                self.q = list(step.target)
+            if step.gripper == GRIP:
+                self.gripper = HOLDING if self.holds else GripperReading(True, False, True, False, 0.0)
+            elif step.gripper == RELEASE:
+                self.gripper = OPEN
+            if each is not None:
+                each(t, step)
+            if step.finished:
+                return t, phases, step
+            t += dt
+        raise AssertionError("the run did not finish")
+
+
+def plan_of(*names):
+    q1 = [0.5] * 7
+    phases = []
+    for name in names:
+        if name in ("grasp", "release"):
+            phases.append(Phase(name, gripper=GRIP if name == "grasp" else RELEASE))
+        else:
+            phases.append(Phase(name, [q1]))
+            q1 = [-v for v in q1]
+    return phases
+
+
+def test_a_run_goes_through_its_phases_in_the_time_the_trajectories_take():
+    motion, gripper = pick_place.Motion(), pick_place.Gripper()
+    run = Run(plan_of("approach", "grasp", "lift", "carry", "release", "home"), motion, gripper)
+    arm = IdealArm()
+    t, phases, step = arm.drive(run)
+    assert phases == ["approach", "grasp", "lift", "carry", "release", "home", "done"]
+    assert step.failure == "" and step.progress == 1.0
+    one = trajectory_duration([[0.0] * 7, [0.5] * 7], motion.velocity_limits, motion.speed_scale)
+    four = sum(trajectory_duration([[v] * 7, [-v] * 7], motion.velocity_limits, motion.speed_scale)
+               for v in (0.5, -0.5, 0.5))
+    assert one + four <= t <= one + four + 0.2
+
+
+def test_a_held_run_stays_still_and_its_clock_stands():
+    motion, gripper = pick_place.Motion(), pick_place.Gripper()
+    free = Run(plan_of("approach", "home"), motion, gripper)
+    t_free, _, _ = IdealArm().drive(free)
+    held = Run(plan_of("approach", "home"), motion, gripper)
+    arm = IdealArm()
+    frozen = []
+
+    def hold_for_two_seconds(t, step):
+        if abs(t - 0.3) < 1e-6:
+            held.hold(True, arm.q)
+        if 0.3 < t < 2.3:
+            frozen.append(list(step.target))
+        if abs(t - 2.3) < 1e-6:
+            held.hold(False, arm.q)
+    t_held, _, _ = arm.drive(held, each=hold_for_two_seconds)
+    assert all(q == frozen[0] for q in frozen)
+    assert t_held == pytest.approx(t_free + 2.0, abs=0.05)
+
+
+def test_closing_on_nothing_fails_the_run_as_missed():
+    run = Run(plan_of("approach", "grasp", "lift"), pick_place.Motion(), pick_place.Gripper())
+    _, phases, step = IdealArm(holds=False).drive(run)
+    assert phases[-1] == "grasp" and "missed" in step.failure and step.finished
+
+
+def test_losing_the_hold_while_carrying_fails_the_run_as_slipped():
+    run = Run(plan_of("approach", "grasp", "lift", "carry"), pick_place.Motion(), pick_place.Gripper())
+    arm = IdealArm()
+
+    def drop_it(t, step):
+        if step.phase == "carry":
+            arm.gripper = OPEN
+    _, _, step = arm.drive(run, each=drop_it)
+    assert "slipped" in step.failure
+
+
+def test_a_gripper_that_never_answers_fails_the_run_after_its_timeout():
+    gripper = pick_place.Gripper(timeout=1.5)
+    run = Run(plan_of("grasp"), pick_place.Motion(), gripper)
+    silent = GripperReading(False, False, False, False, 100.0)
+    t = 0.0
+    while True:
+        step = run.tick(t, [0.0] * 7, silent)
+        if step.finished:
+            break
+        assert step.gripper == GRIP              # asked again and again until acknowledged
+        t += 0.01
+    assert "did not grip within 1.5 s" in step.failure and t == pytest.approx(1.5, abs=0.02)
+
+
+def test_the_gripper_pointing_down_is_a_half_turn_about_x_then_the_yaw():
+    for yaw in (0.0, math.pi / 2, -0.3):
+        x, y, z, w = pick_place.down(yaw)
+        rotation = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                             [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                             [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+        assert np.allclose(rotation[:, 2], (0, 0, -1), atol=1e-9)           # the approach axis points down
+        assert np.allclose(rotation[:, 1], (math.sin(yaw), -math.cos(yaw), 0), atol=1e-9)   # the fingers' axis
