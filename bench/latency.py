@@ -79,7 +79,8 @@ class Graph:
         self.procs.append(proc)
         return proc
 
-    def start(self) -> None:
+    def start(self, launch: Optional[List[str]] = None) -> None:
+        """roscore, then `roslaunch --wait` of `launch` (its arguments; default bench/latency.launch)."""
         import rosgraph
         self._spawn(["roscore", "-p", str(self.port)])
         master = rosgraph.Master("/latency_bench", master_uri=self.uri)
@@ -88,7 +89,7 @@ class Graph:
             if time.monotonic() > deadline or self.procs[0].poll() is not None:
                 raise RuntimeError("roscore did not come up on port %d (see %s)" % (self.port, self.log_path))
             time.sleep(0.1)                       # start-up of the bench, not a control path
-        self._spawn(["roslaunch", "--wait", str(LAUNCH)])
+        self._spawn(["roslaunch", "--wait"] + (launch or [str(LAUNCH)]))
 
     def stop(self) -> None:
         """SIGINT to each child's process group (launch first, then roscore), then SIGKILL if needed."""
