@@ -40,6 +40,7 @@ catkin_install_python(PROGRAMS
   scripts/fake_arm
   scripts/human_script
   scripts/intention
+  scripts/pick_place
   scripts/run_report
   scripts/sim_human
   scripts/static_transform_publisher

@@ -1,0 +1,572 @@
+"""`pick_place` node: the robot's pick-and-place over Baxter's own SDK API, the same node on a
+real Baxter and on `baxter_sim`.
+
+Serves the `pick_place` action (hrc_tree/PickPlace) and `pick_place/hold` (std_srvs/SetBool) to
+the task_tree, using only Baxter's API and tf, as baxter_interface's users do:
+- the IK service /ExternalTools/<side>/PositionKinematicsNode/IKService (SolvePositionIK) for
+  every pose of a plan (hrc_tree.pick_place), called on a worker thread, never in the loop;
+- /robot/limb/<side>/joint_command (position mode), streamed at ~rate along timed trajectories,
+  after `set_speed_ratio` 1.0 (the trajectory itself keeps to the speed);
+- the electric gripper /robot/end_effector/<side>_gripper/command (calibrated at start-up if it
+  is not; `go` to 0 to grip and to 100 to release), its state deciding success (`gripping`) and
+  failure (`missed`, closed on nothing; a hold lost while carrying);
+- /robot/joint_states, /robot/limb/<side>/endpoint_state and /robot/state for feedback;
+  /robot/set_super_enable at start-up (~enable), as RobotEnable.enable() does.
+
+Objects' positions come from /hrc/object_poses (table frame) while something publishes it, else
+from the task file's start poses (the original deployment's taught positions); tf turns them into
+Baxter's `base` frame (the calibration). Goals: the nearer arm (or the one asked), refused with a
+reason when the object is unknown, not on the table (someone holds it), already at its goal, or
+out of reach. Cancel before the grasp: retreat and go home; after it: put the object back where it
+was picked, release, retreat, home. A goal that comes while another runs waits for that one's
+cancel (it starts as the cancelled one goes home) and is rejected ("busy") if no cancel comes
+within ~busy_grace. Hold freezes the arm and the plan's clock; a cancel ends a hold.
+
+Callbacks only enqueue; one timer (ROS time) drains the queue, steps the running plan and
+publishes. Parameters: ~config (config/pick_place.yaml), ~tree (task file: objects' start and
+goal poses; default config/tea_table.yaml), ~action (pick_place), ~frame (table), ~base_frame
+(base), ~object_poses (/hrc/object_poses), ~enable (true), ~busy_grace (0.5 s), ~ik_timeout (2 s).
+"""
+
+import json
+import math
+import queue
+import sys
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import actionlib
+import numpy as np
+import rospy
+import tf2_ros
+from baxter_core_msgs.msg import (AssemblyState, EndEffectorCommand, EndEffectorState, EndpointState,
+                                  JointCommand)
+from baxter_core_msgs.srv import SolvePositionIK, SolvePositionIKRequest
+from geometry_msgs.msg import PoseStamped
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Bool, Float64
+from std_srvs.srv import SetBool, SetBoolResponse
+
+from hrc_tree import pick_place
+from hrc_tree.msg import ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
+from hrc_tree.pick_place import ARMS, GRIP, GripperReading, Planner, Run, joint_names
+from hrc_tree.ros import convert
+from hrc_tree.ros.task_tree import package_file
+from hrc_tree.tree import load_tree
+
+SENDER = "hrc_tree_pick_place"
+GRIPPER_RESEND = 0.2        # s between repeats of a gripper command not yet acknowledged
+CALIBRATE_RESEND = 5.0      # s after which a calibration that has not ended is asked again
+
+
+class ServiceIK:
+    """Baxter's IK service as the planner's `ik` function (blocking: for the worker thread)."""
+
+    def __init__(self, base_frame: str, timeout: float) -> None:
+        self.base_frame = base_frame
+        self.timeout = timeout
+        self.proxies = {arm: rospy.ServiceProxy("/ExternalTools/%s/PositionKinematicsNode/IKService" % arm,
+                                                SolvePositionIK) for arm in ARMS}
+        self.calls = 0
+
+    def __call__(self, arm: str, position: Sequence[float], orientation: Sequence[float],
+                 seed: Optional[Sequence[float]]) -> Optional[List[float]]:
+        request = SolvePositionIKRequest()
+        pose = PoseStamped(pose=convert.pose_msg(position, orientation))
+        pose.header.frame_id = self.base_frame
+        pose.header.stamp = rospy.Time(0)
+        request.pose_stamp = [pose]
+        if seed is not None:
+            request.seed_angles = [JointState(name=joint_names(arm), position=[float(v) for v in seed])]
+        request.seed_mode = SolvePositionIKRequest.SEED_AUTO
+        self.calls += 1
+        try:
+            self.proxies[arm].wait_for_service(timeout=self.timeout)
+            reply = self.proxies[arm](request)
+        except (rospy.ROSException, rospy.ServiceException) as err:
+            rospy.logwarn_throttle(10.0, "pick_place: IK service of the %s arm: %s" % (arm, err))
+            return None
+        if not reply.isValid or not reply.isValid[0] or not reply.joints:
+            return None
+        solution = dict(zip(reply.joints[0].name, reply.joints[0].position))
+        try:
+            return [float(solution[name]) for name in joint_names(arm)]
+        except KeyError:
+            return None
+
+
+class Arms:
+    """The latest state of Baxter's arms and grippers, from its topics (the loop's copy)."""
+
+    def __init__(self) -> None:
+        self.joints: Dict[str, float] = {}
+        self.endpoint: Dict[str, Tuple[np.ndarray, Tuple[float, ...]]] = {}
+        self.gripper: Dict[str, EndEffectorState] = {}
+        self.robot: Optional[AssemblyState] = None
+
+    def q(self, arm: str) -> Optional[List[float]]:
+        """The arm's 7 joint positions, or None before its joint states came."""
+        try:
+            return [self.joints[name] for name in joint_names(arm)]
+        except KeyError:
+            return None
+
+    def ready(self) -> bool:
+        """Whether every state the node needs has come."""
+        return (all(self.q(arm) is not None for arm in ARMS) and set(self.endpoint) >= set(ARMS)
+                and set(self.gripper) >= set(ARMS) and self.robot is not None)
+
+
+class Goal:
+    """The goal being carried out: its handle, the plan running for it and how it ends."""
+
+    def __init__(self, handle: Any, name: str, arm: str, pick: np.ndarray, place: np.ndarray) -> None:
+        self.handle = handle
+        self.name = name
+        self.arm = arm
+        self.pick = pick                     # where it stood, table frame (bottom centre)
+        self.place = place                   # where it is to stand, table frame
+        self.run: Optional[Run] = None
+        self.planning = 0                    # the job id of the plan awaited (0: none)
+        self.cancelled = False
+        self.failure = ""                    # why the goal failed (its recovery then runs)
+        self.grasped = False
+
+
+class PickPlaceNode:
+    """The PickPlace action over Baxter's API."""
+
+    def __init__(self) -> None:
+        self.config = pick_place.load_config(rospy.get_param("~config", ""))
+        self.tree = load_tree(rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml"))
+        self.frame = rospy.get_param("~frame", "table")
+        self.base_frame = rospy.get_param("~base_frame", "base")
+        self.enable = bool(rospy.get_param("~enable", True))
+        self.busy_grace = convert.number_param("~busy_grace", 0.5)
+        self.ik = ServiceIK(self.base_frame, convert.number_param("~ik_timeout", 2.0))
+        self.planner = Planner(self.config, self.ik)
+        self.log = convert.LogOnce()
+        self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
+        self.jobs: "queue.SimpleQueue[Tuple[int, Any]]" = queue.SimpleQueue()
+        self.job_count = 0
+        self.arms = Arms()
+        self.poses: Dict[str, Tuple[float, np.ndarray, Tuple[float, ...]]] = {}   # name -> (stamp, bottom, q)
+        self.goal: Optional[Goal] = None
+        self.pending: Optional[Any] = None
+        self.pending_since = 0.0
+        self.held = False
+        self.started = False
+        self.gripper_sent: Dict[str, Tuple[str, int, float]] = {}     # arm -> (command, sequence, sent at)
+        self.sequence = 0
+        self.last_feedback = 0.0
+        self.tf_buffer = tf2_ros.Buffer()
+        self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.joint_pub = {arm: rospy.Publisher("/robot/limb/%s/joint_command" % arm, JointCommand, queue_size=1,
+                                               tcp_nodelay=True) for arm in ARMS}
+        self.speed_pub = {arm: rospy.Publisher("/robot/limb/%s/set_speed_ratio" % arm, Float64, queue_size=1,
+                                               latch=True) for arm in ARMS}
+        self.gripper_pub = {arm: rospy.Publisher("/robot/end_effector/%s_gripper/command" % arm, EndEffectorCommand,
+                                                 queue_size=10) for arm in ARMS}
+        self.enable_pub = rospy.Publisher("/robot/set_super_enable", Bool, queue_size=10)
+        put = self.inbox.put
+        rospy.Subscriber("/robot/joint_states", JointState, lambda m: put(("joints", m)), queue_size=1,
+                         tcp_nodelay=True)
+        rospy.Subscriber("/robot/state", AssemblyState, lambda m: put(("robot", m)), queue_size=1)
+        for arm in ARMS:
+            rospy.Subscriber("/robot/limb/%s/endpoint_state" % arm, EndpointState,
+                             lambda m, a=arm: put(("endpoint", (a, m))), queue_size=1, tcp_nodelay=True)
+            rospy.Subscriber("/robot/end_effector/%s_gripper/state" % arm, EndEffectorState,
+                             lambda m, a=arm: put(("gripper", (a, m))), queue_size=1)
+        rospy.Subscriber(rospy.get_param("~object_poses", "/hrc/object_poses"), ObjectPoses,
+                         lambda m: put(("poses", m)), queue_size=1)
+        action = rospy.get_param("~action", "pick_place")
+        self.server = actionlib.ActionServer(action, PickPlaceAction, lambda gh: put(("goal", gh)),
+                                             lambda gh: put(("cancel", gh)), auto_start=False)
+        self.hold_service = action.rstrip("/") + "/hold"
+        self.action = action
+        convert.serve(self.jobs, self._plan_job, "pick_place planner")
+        rate = self.config.motion.rate
+        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), convert.timer_callback(self._tick))
+        rospy.loginfo("pick_place: waiting for Baxter (/robot/state, joint states, endpoints, grippers, tf %s -> %s)",
+                      self.frame, self.base_frame)
+
+    # ------------------------------------------------------------- the loop
+
+    def _tick(self, _event: Any) -> None:
+        now = rospy.get_time()
+        self._drain(now)
+        if not self.started:
+            self._start_up(now)
+            return
+        self._step(now)
+        self._start_pending(now)
+
+    def _start_up(self, now: float) -> None:
+        """Before serving: Baxter's states, the robot enabled, the grippers calibrated, tf."""
+        if not self.arms.ready():
+            return
+        if not self.arms.robot.enabled:
+            if self.enable:
+                self.enable_pub.publish(Bool(True))
+            self.log.info("disabled", "pick_place: the robot is disabled%s" % (
+                ": enabling it (/robot/set_super_enable)" if self.enable else "; waiting (~enable is false)"))
+            return
+        calibrating = False
+        for arm in ARMS:
+            state = self.arms.gripper[arm]
+            if state.calibrated == EndEffectorState.STATE_TRUE:
+                continue
+            calibrating = True
+            sent = self.gripper_sent.get(arm)
+            if (sent is None or sent[0] != EndEffectorCommand.CMD_CALIBRATE
+                    or (now - sent[2] > CALIBRATE_RESEND and state.moving != EndEffectorState.STATE_TRUE)):
+                rospy.loginfo("pick_place: calibrating the %s gripper", arm)
+                self._gripper_command(arm, EndEffectorCommand.CMD_CALIBRATE, {}, now)
+        if calibrating:
+            return
+        try:
+            self.tf_buffer.lookup_transform(self.base_frame, self.frame, rospy.Time(0))
+        except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException):
+            self.log.info("tf", "pick_place: waiting for tf %s -> %s (the calibration)" % (self.frame, self.base_frame))
+            return
+        for arm in ARMS:
+            self.speed_pub[arm].publish(Float64(1.0))
+            self._gripper_command(arm, EndEffectorCommand.CMD_CONFIGURE,
+                                  {"holding_force": self.config.gripper.holding_force,
+                                   "moving_force": self.config.gripper.moving_force,
+                                   "dead_zone": self.config.gripper.dead_zone}, now)
+        rospy.Service(self.hold_service, SetBool, self._hold)
+        self.server.start()
+        self.started = True
+        rospy.loginfo("pick_place: serving %s with both arms of Baxter (IK service, joint commands, grippers)",
+                      rospy.resolve_name(self.action))
+
+    def _drain(self, now: float) -> None:
+        while True:
+            try:
+                what, item = self.inbox.get_nowait()
+            except queue.Empty:
+                return
+            if what == "joints":
+                self._on_joints(item)
+            elif what == "robot":
+                self.arms.robot = item
+            elif what == "endpoint":
+                arm, msg = item
+                p, o = msg.pose.position, msg.pose.orientation
+                self.arms.endpoint[arm] = (np.array([p.x, p.y, p.z]), (o.x, o.y, o.z, o.w))
+            elif what == "gripper":
+                arm, msg = item
+                self.arms.gripper[arm] = msg
+            elif what == "poses":
+                self._on_poses(item)
+            elif what == "goal":
+                self._on_goal(item, now)
+            elif what == "cancel":
+                self._on_cancel(item, now)
+            elif what == "hold":
+                self._on_hold(item)
+            elif what == "plan":
+                self._on_plan(*item)
+
+    def _on_joints(self, msg: JointState) -> None:
+        if len(msg.position) != len(msg.name):
+            self.log.warn("joints-length", "pick_place: /robot/joint_states with %d names and %d positions dropped"
+                          % (len(msg.name), len(msg.position)))
+            return
+        for name, position in zip(msg.name, msg.position):
+            if math.isfinite(position):
+                self.arms.joints[name] = position
+
+    def _on_poses(self, msg: ObjectPoses) -> None:
+        if msg.header.frame_id and msg.header.frame_id != self.frame:
+            self.log.warn("poses-frame", "pick_place: object poses in frame %r dropped (expected %r)"
+                          % (msg.header.frame_id, self.frame))
+            return
+        stamp = msg.header.stamp.to_sec() or rospy.get_time()
+        for name, pose in zip(msg.names, msg.poses):
+            p, o = pose.position, pose.orientation
+            if all(math.isfinite(v) for v in (p.x, p.y, p.z)):
+                self.poses[name] = (stamp, np.array([p.x, p.y, p.z]), (o.x, o.y, o.z, o.w))
+
+    # ------------------------------------------------------------- goals
+
+    def _on_goal(self, handle: Any, now: float) -> None:
+        if self.pending is not None:
+            self._refuse(self.pending, "replaced by a newer goal")
+        self.pending, self.pending_since = handle, now
+
+    def _on_cancel(self, handle: Any, now: float) -> None:
+        goal_id = handle.get_goal_id().id
+        if self.pending is not None and goal_id == self.pending.get_goal_id().id:
+            self.pending.set_canceled(PickPlaceResult(False, "cancelled before it started", ""), "cancelled")
+            self.pending = None
+        elif self.goal is not None and goal_id == self.goal.handle.get_goal_id().id:
+            self._cancel(now)
+
+    def _refuse(self, handle: Any, why: str) -> None:
+        rospy.logwarn("pick_place: %s refused: %s", handle.get_goal().object or "a goal", why)
+        handle.set_rejected(PickPlaceResult(False, why, ""), why)
+
+    def _start_pending(self, now: float) -> None:
+        """Start the waiting goal once the arm is free (or the cancelled goal is going home)."""
+        if self.pending is None:
+            return
+        if self.goal is not None:
+            if not self.goal.cancelled:
+                if now - self.pending_since > self.busy_grace:
+                    self._refuse(self.pending, "busy with %s: cancel it first" % self.goal.name)
+                    self.pending = None
+                return
+            if self.goal.run is None or self.goal.run.phase != "home":
+                return                                   # the cancelled goal is still putting down
+            self._end(self.goal.failure or "cancelled")   # the next goal starts from here
+        handle, self.pending = self.pending, None
+        goal = handle.get_goal()
+        handle.set_accepted()
+        why, arms, pick, place = self._check(goal)
+        if why:
+            rospy.logwarn("pick_place: %s refused: %s", goal.object, why)
+            handle.set_aborted(PickPlaceResult(False, why, goal.arm), why)
+            return
+        self.goal = Goal(handle, goal.object, arms[0], pick, place)
+        self.held = False
+        self._submit(("pick", goal.object, arms, self._to_base(pick), self._to_base(place),
+                      {arm: self.arms.q(arm) for arm in arms}))
+        rospy.loginfo("pick_place: %s: planning (%s)", goal.object, " or ".join(arms))
+
+    def _check(self, goal: Any) -> Tuple[str, List[str], np.ndarray, np.ndarray]:
+        """(why the goal is refused or '', the arms to try, where the object stands and where it goes)."""
+        name = goal.object
+        none = np.zeros(3)
+        if name not in self.tree.objects:
+            return "unknown object %r (known: %s)" % (name, ", ".join(sorted(self.tree.objects))), [], none, none
+        if goal.arm and goal.arm not in ARMS:
+            return "unknown arm %r (left or right)" % goal.arm, [], none, none
+        checks = self.config.checks
+        here = self._where(name)
+        spec = self.tree.objects[name]
+        if goal.use_goal_pose:
+            place = np.asarray(spec.goal, dtype=float)
+        else:
+            p = goal.place_pose.position
+            place = np.array([p.x, p.y, p.z])
+        if abs(here[2]) > checks.on_table:
+            return "%s is not on the table (someone holds it)" % name, [], here, place
+        if not checks.on_the_table(here):
+            return "%s is not on the table (at %.2f, %.2f)" % (name, here[0], here[1]), [], here, place
+        if np.linalg.norm(here[:2] - place[:2]) <= checks.goal_tolerance:
+            return "%s is already at its goal" % name, [], here, place
+        if not checks.on_the_table(place):
+            return "the place pose (%.2f, %.2f) is not on the table" % (place[0], place[1]), [], here, place
+        in_base = self._to_base(here)
+        arms = [goal.arm] if goal.arm else sorted(ARMS, key=lambda a: -in_base[1] if a == "left" else in_base[1])
+        return "", arms, here, place
+
+    def _where(self, name: str) -> np.ndarray:
+        """Where the object stands (table frame): its latest pose, else the task file's start."""
+        if name in self.poses:
+            return self.poses[name][1]
+        return np.asarray(self.tree.objects[name].start, dtype=float)
+
+    def _to_base(self, point: Sequence[float]) -> np.ndarray:
+        """A table-frame point in Baxter's base frame (tf; the transform is static)."""
+        t = self.tf_buffer.lookup_transform(self.base_frame, self.frame, rospy.Time(0)).transform
+        q = t.rotation
+        rotation = _rotation(q.x, q.y, q.z, q.w)
+        return rotation @ np.asarray(point, dtype=float) + (t.translation.x, t.translation.y, t.translation.z)
+
+    # ------------------------------------------------------------- planning (worker thread)
+
+    def _submit(self, job: Tuple[Any, ...]) -> None:
+        self.job_count += 1
+        self.jobs.put((self.job_count, job))
+        if self.goal is not None:
+            self.goal.planning = self.job_count
+
+    def _plan_job(self, item: Tuple[int, Tuple[Any, ...]]) -> None:
+        """On the worker thread: solve a plan with the IK service; the loop collects it."""
+        job_id, job = item
+        kind = job[0]
+        if kind == "pick":
+            _, name, arms, pick, place, qs = job
+            result: Any = "no arm"
+            for arm in arms:
+                result = self.planner.pick_and_place(arm, name, pick, place, qs[arm])
+                if not isinstance(result, str):
+                    result = (arm, result)
+                    break
+        elif kind == "put_down":
+            _, arm, name, where, at, orientation, q = job
+            result = self.planner.put_down(arm, name, where, at, orientation, q)
+            if isinstance(result, str):                  # cannot go back: put it down right below
+                below = np.array([at[0], at[1], where[2]])
+                result = self.planner.put_down(arm, name, below, at, orientation, q)
+            if isinstance(result, str):
+                result = self.planner.retreat(arm, at, orientation, q, release=True)
+            result = (arm, result)
+        else:                                            # retreat
+            _, arm, at, orientation, q, release = job
+            result = (arm, self.planner.retreat(arm, at, orientation, q, release))
+        self.inbox.put(("plan", (job_id, result)))
+
+    def _on_plan(self, job_id: int, result: Any) -> None:
+        goal = self.goal
+        if goal is None or job_id != goal.planning:
+            return                                       # a plan for a goal that has ended
+        goal.planning = 0
+        if isinstance(result, str):
+            self._end(result)
+            return
+        arm, phases = result
+        goal.arm = arm
+        goal.run = Run(phases, self.config.motion, self.config.gripper)
+        if not goal.cancelled and not goal.failure:
+            rospy.loginfo("pick_place: %s with the %s arm", goal.name, arm)
+            if self.held:
+                goal.run.hold(True, self.arms.q(arm))
+
+    def _cancel(self, now: float) -> None:
+        """Preempt the goal: retreat, or put the object back down first if it is held."""
+        goal = self.goal
+        if goal is None or goal.cancelled:
+            return
+        goal.cancelled = True
+        self.held = False                                # a cancelled goal winds down even if held
+        rospy.loginfo("pick_place: %s cancelled", goal.name)
+        self._recover(goal, put_back=True)
+
+    def _recover(self, goal: Goal, put_back: bool) -> None:
+        """Replace the running plan by the way out: put the held object down (back where it was
+        picked when `put_back`), or release and retreat."""
+        arm = goal.arm
+        q = self.arms.q(arm)
+        at, orientation = self.arms.endpoint[arm]
+        holding = self.arms.gripper[arm].gripping == EndEffectorState.STATE_TRUE
+        goal.run = None
+        if holding and put_back:
+            self._submit(("put_down", arm, goal.name, self._to_base(goal.pick), at, orientation, q))
+        else:
+            self._submit(("retreat", arm, at, orientation, q, holding or goal.grasped))
+
+    # ------------------------------------------------------------- running
+
+    def _step(self, now: float) -> None:
+        goal = self.goal
+        if goal is None:
+            return
+        run = goal.run
+        if run is None:                                   # planning: the arm stays where it is
+            return
+        q = self.arms.q(goal.arm)
+        step = run.tick(now, q, self._reading(goal.arm))
+        if step.target is not None:
+            self._command(goal.arm, step.target)
+        if step.gripper:
+            self._gripper_go(goal.arm, step.gripper, now)
+        if step.phase == "lift" and not goal.grasped:
+            goal.grasped = True
+        if now - self.last_feedback >= 0.1:
+            self.last_feedback = now
+            goal.handle.publish_feedback(PickPlaceFeedback(phase=step.phase, progress=step.progress))
+        if step.failure and not (goal.cancelled or goal.failure):
+            goal.failure = step.failure if goal.name in step.failure else "%s: %s" % (goal.name, step.failure)
+            rospy.logwarn("pick_place: %s", goal.failure)
+            self._recover(goal, put_back=False)
+        elif step.finished:
+            self._end(goal.failure or ("cancelled" if goal.cancelled else self._placement(goal)))
+
+    def _placement(self, goal: Goal) -> str:
+        """'' when the object stands at its goal (or no fresh pose says otherwise), else why not."""
+        if goal.name not in self.poses:
+            return ""
+        stamp, bottom, orientation = self.poses[goal.name]
+        if rospy.get_time() - stamp > self.config.checks.pose_timeout:
+            return ""
+        off = float(np.linalg.norm(bottom[:2] - goal.place[:2]))
+        upright = not self.config.objects.get(goal.name, pick_place.Grasp()).upright or _upright(orientation)
+        if off <= self.config.checks.goal_tolerance and upright:
+            return ""
+        return "%s placed %.3f m from its goal%s" % (goal.name, off, "" if upright else ", tipped over")
+
+    def _end(self, why: str) -> None:
+        """Report the goal's outcome to its client; the arm is free."""
+        goal, self.goal = self.goal, None
+        if goal is None:
+            return
+        result = PickPlaceResult(not why, why, goal.arm)
+        if not why:
+            goal.handle.set_succeeded(result)
+            rospy.loginfo("pick_place: %s placed", goal.name)
+        elif why == "cancelled":
+            goal.handle.set_canceled(result, why)
+        else:
+            rospy.logwarn("pick_place: %s failed: %s", goal.name, why)
+            goal.handle.set_aborted(result, why)
+
+    def _reading(self, arm: str) -> GripperReading:
+        state = self.arms.gripper[arm]
+        sent = self.gripper_sent.get(arm)
+        acknowledged = (sent is not None and state.command_sender == SENDER
+                        and state.command_sequence == sent[1])
+        return GripperReading(acknowledged, state.gripping == EndEffectorState.STATE_TRUE,
+                              state.missed == EndEffectorState.STATE_TRUE,
+                              state.moving == EndEffectorState.STATE_TRUE, float(state.position))
+
+    def _command(self, arm: str, q: Sequence[float]) -> None:
+        self.joint_pub[arm].publish(JointCommand(mode=JointCommand.POSITION_MODE, command=[float(v) for v in q],
+                                                 names=joint_names(arm)))
+
+    def _gripper_go(self, arm: str, what: str, now: float) -> None:
+        """Ask the gripper to close (GRIP) or open; repeated until its state acknowledges it."""
+        position = 0.0 if what == GRIP else 100.0
+        sent = self.gripper_sent.get(arm)
+        args = {"position": position}
+        if sent is not None and sent[0] == json.dumps(args):
+            if self._reading(arm).acknowledged or now - sent[2] < GRIPPER_RESEND:
+                return
+            self._publish_gripper(arm, EndEffectorCommand.CMD_GO, args, sent[1], now)
+            return
+        self._gripper_command(arm, EndEffectorCommand.CMD_GO, args, now)
+
+    def _gripper_command(self, arm: str, command: str, args: Dict[str, float], now: float) -> None:
+        self.sequence += 1
+        self._publish_gripper(arm, command, args, self.sequence, now)
+
+    def _publish_gripper(self, arm: str, command: str, args: Dict[str, float], sequence: int, now: float) -> None:
+        text = json.dumps(args)
+        msg = EndEffectorCommand(id=self.arms.gripper[arm].id, command=command, args=text, sender=SENDER,
+                                 sequence=sequence)
+        self.gripper_pub[arm].publish(msg)
+        self.gripper_sent[arm] = (text if command == EndEffectorCommand.CMD_GO else command, sequence, now)
+
+    # ------------------------------------------------------------- hold
+
+    def _hold(self, request: Any) -> SetBoolResponse:
+        self.inbox.put(("hold", bool(request.data)))
+        return SetBoolResponse(success=True, message="held" if request.data else "resumed")
+
+    def _on_hold(self, on: bool) -> None:
+        if on != self.held:
+            rospy.loginfo("pick_place: %s", "hold" if on else "resume")
+        self.held = on
+        goal = self.goal
+        if goal is not None and goal.run is not None and not goal.cancelled:
+            goal.run.hold(on, self.arms.q(goal.arm))
+
+
+def _rotation(x: float, y: float, z: float, w: float) -> np.ndarray:
+    """The rotation matrix of a unit quaternion (x, y, z, w)."""
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def _upright(orientation: Sequence[float], tolerance: float = 0.2) -> bool:
+    """Whether the z axis of an (x, y, z, w) orientation is within `tolerance` rad of vertical."""
+    z_axis_z = _rotation(*orientation)[2, 2]
+    return math.acos(max(-1.0, min(1.0, float(z_axis_z)))) <= tolerance
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    """rosrun hrc_tree pick_place"""
+    return convert.run_node("pick_place", PickPlaceNode, argv if argv is not None else sys.argv)
