@@ -15,7 +15,8 @@ camera; real-time factor 1), enables the robot the way RobotEnable does, then me
 (b) IK: poses from a generator the solver was not shaped around (forward kinematics of joint
     configurations drawn uniformly within the limits, a fixed seed), one pose per call, SEED_AUTO:
     calls per second, valid share, ms per call; the peer, in the same run: the same poses through
-    hrc_tree.sim.ik_solver.IkSolver in this process (no ROS), seeded with the same joints. While the service is busy, the
+    hrc_tree.sim.ik_solver.IkSolver in this process (no ROS), seeded with the same joints, in
+    alternating batches of 10 so that both see the same load. While the service is busy, the
     simulator's real-time factor (sim seconds of /clock per wall second) beside the quiet one
     shows whether the IK stalls the physics loop.
 

@@ -133,7 +133,8 @@ class BaxterApiCheck(unittest.TestCase):
             self.assertEqual(len(values), len(joints.name))
             self.assertTrue(all(math.isfinite(v) for v in values))
         count = [0]
-        sub = rospy.Subscriber("/robot/limb/left/endpoint_state", rospy.AnyMsg, lambda m: count.__setitem__(0, count[0] + 1))
+        sub = rospy.Subscriber("/robot/limb/left/endpoint_state", rospy.AnyMsg,
+                               lambda m: count.__setitem__(0, count[0] + 1))
         rospy.sleep(0.5)
         count[0], start = 0, rospy.get_time()
         rospy.sleep(2.0)
@@ -217,7 +218,8 @@ class BaxterApiCheck(unittest.TestCase):
         # seed modes: current (the arm is there), user
         here = pose_stamped("base", (p.x, p.y, p.z))
         reply = self.request("right", [here], SolvePositionIKRequest.SEED_CURRENT)
-        self.assertEqual((list(reply.isValid), list(reply.result_type)), ([True], [SolvePositionIKRequest.SEED_CURRENT]))
+        self.assertEqual((list(reply.isValid), list(reply.result_type)),
+                         ([True], [SolvePositionIKRequest.SEED_CURRENT]))
         seed = JointState(name=list(solution), position=list(solution.values()))
         reply = self.request("right", [here], SolvePositionIKRequest.SEED_USER, [seed])
         self.assertEqual((list(reply.isValid), list(reply.result_type)), ([True], [SolvePositionIKRequest.SEED_USER]))

@@ -66,7 +66,8 @@ def test_the_seed_modes_say_which_seed_solved_it(solver):
     assert answer.valid and answer.result_type == SeedMode.CURRENT
     answer, _ = solver.solve(arm, position, orientation, SeedMode.AUTO, current=near)
     assert answer.valid and answer.result_type == SeedMode.CURRENT
-    answer, _ = solver.solve(arm, position, orientation, SeedMode.AUTO, user_seed=near, current=named(arm, REST_POSE[arm]))
+    answer, _ = solver.solve(arm, position, orientation, SeedMode.AUTO, user_seed=near,
+                             current=named(arm, REST_POSE[arm]))
     assert answer.valid and answer.result_type == SeedMode.USER
 
 

@@ -7,8 +7,9 @@ Publishes /clock (sim time), /robot/joint_states (Baxter's names; position, velo
 (hrc_tree.ros.baxter_api: /robot/*, the IK service, tf of the robot's links; the robot starts
 disabled). The calibration (table -> base, table -> camera) is launch/calibration.launch's.
 Serves the internal `pick_place` (hrc_tree/PickPlace) and `pick_place/hold` (std_srvs/SetBool),
-which drive the arm directly, whether the robot is enabled or not. A goal while another runs waits for it to be cancelled (then starts as the
-cancelled one goes home), and is rejected ("busy") if no cancel comes within ~busy_grace. The
+which drive the arm directly, whether the robot is enabled or not. A goal while another runs
+waits for it to be cancelled (then starts as the cancelled one goes home), and is rejected
+("busy") if no cancel comes within ~busy_grace. The
 simulated person (sim_human) moves the hand with /sim/human/hand_command
 (geometry_msgs/PointStamped) and grasps with /sim/human/grasp (std_msgs/String: an object, '' to
 let go); nothing of the robot reads /sim/human/*.

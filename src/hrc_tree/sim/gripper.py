@@ -254,8 +254,8 @@ class ElectricGripper:
         moving = self.move is not None
         return GripperState(
             id=HARDWARE_ID, enabled=1, calibrated=int(self.calibrated), ready=int(not moving and not self.error),
-            moving=int(moving), gripping=int(self.gripping and bool(self.fingers.held)), missed=int(self.missed), error=int(self.error),
-            reverse=0, position=100.0 * self.fingers.opening,
+            moving=int(moving), gripping=int(self.gripping and bool(self.fingers.held)), missed=int(self.missed),
+            error=int(self.error), reverse=0, position=100.0 * self.fingers.opening,
             force=min(100.0, 100.0 * self.fingers.force / self.max_force) if self.max_force > 0 else 0.0,
             state="{}", command=self.last_command, command_sender=self.sender, command_sequence=self.sequence)
 

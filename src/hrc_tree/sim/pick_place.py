@@ -8,8 +8,9 @@ timed by Baxter's joint velocity limits × the scene's speed_scale on a minimum-
 
 The grasp: the fingers close with the gripper's force; once both have touched the object, the
 grasp is rigid until the gripper opens (hrc_tree.sim.grasp, shared with the electric gripper of
-Baxter's API); a close that ends without holding the object is a miss. Cancel before the grasp: retreat up and go home; after it: put
-the object back down where it was picked, open, retreat, go home. Hold freezes the arm (and the
+Baxter's API); a close that ends without holding the object is a miss. Cancel before the grasp:
+retreat up and go home; after it: put the object back down where it was picked, open, retreat, go
+home. Hold freezes the arm (and the
 plan's clock) until resumed; a cancel ends a hold.
 """
 
