@@ -43,7 +43,6 @@ catkin_install_python(PROGRAMS
   scripts/pick_place
   scripts/run_report
   scripts/sim_human
-  scripts/static_transform_publisher
   scripts/task_tree
   scripts/timeline
   scripts/tree_view

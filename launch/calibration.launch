@@ -1,9 +1,8 @@
 <launch>
   <!-- The deployment's calibration: where Baxter's `base` frame and the Kinect's optical frame are in
        the table frame (the table top's centre, x from the robot towards the person, z up; metres,
-       radians), as two static transforms on /tf_static (hrc_tree's static_transform_publisher takes
-       tf2_ros's arguments; Debian's ROS does not package tf2_ros's). The robot's own frames (base and its links)
-       come from the robot: robot_state_publisher on a real Baxter, baxter_sim in simulation.
+       radians), as two static transforms on /tf_static (tf2_ros's static_transform_publisher). The
+       robot's own frames (base and its links) come from the robot: robot_state_publisher on a real Baxter, baxter_sim in simulation.
        The defaults are config/scene.yaml's (robot/base, robot/yaw; camera/eye looking at
        camera/target), which the simulator renders; test/unit/test_calibration.py checks that they agree.
        On a real robot, measure them and pass them in:
@@ -28,9 +27,9 @@
   <arg name="camera_qz" default="-0.325822"/>
   <arg name="camera_qw" default="0.036987"/>
 
-  <node pkg="hrc_tree" type="static_transform_publisher" name="table_to_base"
+  <node pkg="tf2_ros" type="static_transform_publisher" name="table_to_base"
         args="$(arg base_x) $(arg base_y) $(arg base_z) $(arg base_yaw) 0 0 $(arg table_frame) $(arg base_frame)"/>
-  <node pkg="hrc_tree" type="static_transform_publisher" name="table_to_camera"
+  <node pkg="tf2_ros" type="static_transform_publisher" name="table_to_camera"
         args="$(arg camera_x) $(arg camera_y) $(arg camera_z) $(arg camera_qx) $(arg camera_qy) $(arg camera_qz)
               $(arg camera_qw) $(arg table_frame) $(arg camera_frame)"/>
 </launch>
