@@ -17,6 +17,7 @@ thread of the simulator's process, the IK slowed its physics loop to a third of 
 import enum
 import math
 import os
+import signal
 import socket
 import subprocess
 import sys
@@ -151,7 +152,10 @@ class IkProcess:
 
 def serve(fd: int, urdf: str) -> None:
     """The child's loop (IkProcess runs it): one IkSolver answering the requests that come on the
-    socket `fd` until None or the socket closes. It yields the CPU to the simulator's loop (nice)."""
+    socket `fd` until None or the socket closes. It yields the CPU to the simulator's loop (nice).
+    Ctrl-C and roslaunch's SIGINT reach the whole process group: the child leaves its ending to the
+    parent (which closes the socket; so does the parent's death)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     os.nice(CHILD_NICENESS)
     pipe = Connection(fd)
     solver = IkSolver(urdf)
