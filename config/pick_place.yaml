@@ -17,6 +17,7 @@ motion:
   settle_error: 0.02        # rad: a move has arrived when every joint is this close
   settle_time: 1.0          # s a move may take beyond its trajectory to arrive
   rate: 100                 # Hz of the joint commands (baxter_interface streams at 100 Hz)
+  plan_timeout: 10.0        # s a goal may wait for its plan (the IK service's answers) before it fails
   home: [0.25, 0.40, 0.15]  # the left gripper's rest position in `base`, pointing down (right: y mirrored)
 
 gripper:

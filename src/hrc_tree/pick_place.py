@@ -9,14 +9,18 @@ waypoints (straight vertical lines every `line_step`), timed by the joints' velo
 (x, y, z, w).
 
     planner = Planner(config, ik)                 # ik(arm, position, orientation, seed) -> q | None
-    plan = planner.pick_and_place("left", "cup", pick, place, q_now)   # [Phase] or a reason
-    run = Run(plan, config.motion)
-    step = run.tick(now, q, gripper)              # the joint target, a gripper command, the outcome
+    job = Job(config, "cup", ("right", "left"), pick, place, arms)   # arms: ArmReading per arm
+    while job.outcome is None:
+        request = job.take_request()              # a plan to solve (IK): planner.solve(request)
+        if request: job.planned(request.id, planner.solve(request))
+        step = job.tick(now, arms)                # the joint target and gripper command of job.arm
 
-`Run` is driven by time and by what the arm reports (joint positions, the gripper's state), and
-never blocks; `Planner` calls `ik` and may take a while: the node runs it off its control loop.
+`Job` and `Run` are driven by time and by what the arm reports (joint positions, the gripper
+frame, the gripper's state), and never block; `Planner` calls `ik` and may take a while: the
+pick_place node solves its requests off its control loop.
 """
 
+import itertools
 import math
 from dataclasses import dataclass, field, replace
 from typing import Any, Callable, Dict, List, NamedTuple, Optional, Sequence, Tuple, Union
@@ -32,6 +36,9 @@ JOINTS = ("s0", "s1", "e0", "e1", "w0", "w1", "w2")
 GRIP = "grip"
 RELEASE = "release"
 CARRYING = ("lift", "carry", "place")      # phases during which the gripper must keep its hold
+PICK, PUT_DOWN, RETREAT = "pick", "put_down", "retreat"      # the kinds of plans a Job asks for
+CANCELLED = "cancelled"
+_REQUEST_IDS = itertools.count(1)          # every Request's id is unique in the process
 
 Vector = Tuple[float, float, float]
 Quaternion = Tuple[float, float, float, float]
@@ -64,6 +71,7 @@ class Motion:
     settle_error: float = 0.02
     settle_time: float = 1.0
     rate: float = 100.0
+    plan_timeout: float = 10.0
     home: Vector = (0.25, 0.40, 0.15)
 
     def home_position(self, arm: str) -> Vector:
@@ -232,6 +240,27 @@ class Planner:
             phases.append(Phase("home", [home]))
         return phases
 
+    def solve(self, request: "Request") -> Union[Tuple[str, List[Phase]], str]:
+        """The plan a Job asks for: (the arm, its phases), or why there is none. A pick tries
+        each of the request's arms in turn; a put-down that cannot go back puts the object down
+        right below the gripper, or else releases it where it is."""
+        if request.kind == PICK:
+            why = "no arm to try"
+            for arm in request.arms:
+                plan = self.pick_and_place(arm, request.name, request.pick, request.place, request.q[arm])
+                if not isinstance(plan, str):
+                    return arm, plan
+                why = plan
+            return why
+        arm = request.arms[0]
+        q, at, orientation = request.q[arm], request.at, request.orientation
+        if request.kind == PUT_DOWN:
+            for where in (request.pick, (at[0], at[1], request.pick[2])):
+                plan = self.put_down(arm, request.name, where, at, orientation, q)
+                if not isinstance(plan, str):
+                    return arm, plan
+        return arm, self.retreat(arm, at, orientation, q, release=request.release)
+
     def _home(self, arm: str, seed: Sequence[float]) -> Optional[List[float]]:
         return self.ik(arm, self.motion.home_position(arm), down(0.0), seed)
 
@@ -393,3 +422,183 @@ class Run:
 
     def _step(self, target: Optional[List[float]], command: str) -> Step:
         return Step(target, command, self.phase, self.progress, self.finished, self.failure)
+
+
+# ----------------------------------------------------------------------------------- goals
+
+class ArmReading(NamedTuple):
+    """One arm as its topics last told: its joints, its gripper frame in base, its gripper."""
+
+    q: List[float]
+    at: Vector
+    orientation: Quaternion
+    gripper: GripperReading
+
+
+class Request(NamedTuple):
+    """A plan a Job asks its owner to solve (Planner.solve), in the base frame."""
+
+    id: int
+    kind: str                          # PICK, PUT_DOWN or RETREAT
+    name: str                          # the object
+    arms: Tuple[str, ...]              # the arms to try, in order (one for a way out)
+    pick: Vector                       # where the object stood (put back there when cancelled)
+    place: Vector                      # where it is to stand
+    q: Dict[str, List[float]]          # each arm's joints now
+    at: Vector                         # the gripper frame now (a way out starts there)
+    orientation: Quaternion
+    release: bool                      # a retreat opens the gripper first
+
+
+def refusal(checks: Checks, name: str, known: Sequence[str], arm: str, here: Sequence[float],
+            place: Sequence[float]) -> str:
+    """Why a goal for `name`, standing at `here` and to stand at `place` (table frame), is
+    refused; '' when it is not."""
+    if name not in known:
+        return "unknown object %r (known: %s)" % (name, ", ".join(sorted(known)))
+    if arm and arm not in ARMS:
+        return "unknown arm %r (left or right)" % arm
+    if abs(here[2]) > checks.on_table:
+        return "%s is not on the table (someone holds it)" % name
+    if not checks.on_the_table(here):
+        return "%s is not on the table (at %.2f, %.2f)" % (name, here[0], here[1])
+    if math.hypot(here[0] - place[0], here[1] - place[1]) <= checks.goal_tolerance:
+        return "%s is already at its goal" % name
+    if not checks.on_the_table(place):
+        return "the place pose (%.2f, %.2f) is not on the table" % (place[0], place[1])
+    return ""
+
+
+def arms_for(arm: str, pick: Sequence[float]) -> Tuple[str, ...]:
+    """The arms to try for an object at `pick` (base frame): the one asked, else the nearer first."""
+    if arm:
+        return (arm,)
+    return ("left", "right") if pick[1] >= 0 else ("right", "left")
+
+
+def placement(config: Config, name: str, bottom: Sequence[float], orientation: Sequence[float],
+              place: Sequence[float]) -> str:
+    """'' when the object, its bottom at `bottom` with `orientation`, stands at `place`; else why not."""
+    off = math.hypot(bottom[0] - place[0], bottom[1] - place[1])
+    upright = not config.objects.get(name, Grasp()).upright or is_upright(orientation)
+    if off <= config.checks.goal_tolerance and upright:
+        return ""
+    return "%s placed %.3f m from its goal%s" % (name, off, "" if upright else ", tipped over")
+
+
+def rotation(orientation: Sequence[float]) -> np.ndarray:
+    """The rotation matrix of a unit quaternion (x, y, z, w)."""
+    x, y, z, w = orientation
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def is_upright(orientation: Sequence[float], tolerance: float = 0.2) -> bool:
+    """Whether the z axis of an (x, y, z, w) orientation is within `tolerance` rad of vertical."""
+    return math.acos(max(-1.0, min(1.0, float(rotation(orientation)[2, 2])))) <= tolerance
+
+
+class Job:
+    """One goal, from its plan to its outcome. It asks for plans (`take_request`; the owner
+    solves them with Planner.solve and gives them back with `planned`), runs them, and when the
+    plan fails or the goal is cancelled, asks for the way out: put the held object back where it
+    was picked (cancel), or release it and retreat (failure). While a plan is being solved the arm
+    is commanded nothing (Baxter holds its last position command). `outcome` is None while the
+    job runs, then '' (the plan ran to its end), CANCELLED, or why it failed."""
+
+    def __init__(self, config: Config, name: str, arms: Sequence[str], pick: Sequence[float],
+                 place: Sequence[float], readings: Dict[str, ArmReading]) -> None:
+        self.config = config
+        self.name = name
+        self.arm = arms[0]
+        self.pick = tuple(float(v) for v in pick)
+        self.place = tuple(float(v) for v in place)
+        self.run: Optional[Run] = None
+        self.cancelled = False
+        self.failure = ""
+        self.grasped = False                 # the plan has lifted the object at least once
+        self.held = False
+        self.outcome: Optional[str] = None
+        self._request: Optional[Request] = None
+        self._awaited = 0
+        self._asked_at: Optional[float] = None      # when the awaited plan was first waited for
+        self._ask(PICK, tuple(arms), readings)
+
+    @property
+    def phase(self) -> str:
+        """The running phase ('planning' while a plan is being solved)."""
+        return self.run.phase if self.run is not None else "planning"
+
+    @property
+    def winding_down(self) -> bool:
+        """Whether only the way home is left of a cancelled or failed goal (a next goal may start)."""
+        return (self.cancelled or bool(self.failure)) and self.run is not None and self.run.phase == "home"
+
+    def take_request(self) -> Optional[Request]:
+        """The plan to solve now, once (None when none is wanted)."""
+        request, self._request = self._request, None
+        return request
+
+    def planned(self, request_id: int, result: Union[Tuple[str, List[Phase]], str]) -> None:
+        """The solved plan of request `request_id` (a stale one is ignored), or why there is none."""
+        if request_id != self._awaited or self.outcome is not None:
+            return
+        self._awaited, self._asked_at = 0, None
+        if isinstance(result, str):
+            self.outcome = self.failure or (CANCELLED if self.cancelled else result)
+            return
+        self.arm, phases = result
+        self.run = Run(phases, self.config.motion, self.config.gripper)
+        if self.held and not self.cancelled:
+            self.run.hold(True, self._q)
+
+    def cancel(self, readings: Dict[str, ArmReading]) -> None:
+        """Preempt: put the object back where it was picked if the gripper holds it, else retreat."""
+        if self.cancelled or self.outcome is not None:
+            return
+        self.cancelled, self.held = True, False
+        self._way_out(readings, put_back=True)
+
+    def hold(self, on: bool, readings: Dict[str, ArmReading]) -> None:
+        """Freeze the arm where it is (True) or go on (False); a cancelled goal is not held."""
+        self.held = on and not self.cancelled
+        if self.run is not None and not self.cancelled:
+            self.run.hold(self.held, readings[self.arm].q)
+
+    def tick(self, now: float, readings: Dict[str, ArmReading]) -> Step:
+        """Advance to `now`; what to command on `self.arm`."""
+        reading = readings[self.arm]
+        self._q = reading.q
+        if self._awaited and self.outcome is None:
+            self._asked_at = now if self._asked_at is None else self._asked_at
+            if now - self._asked_at > self.config.motion.plan_timeout:
+                self.outcome = self.failure or "%s: no plan within %.0f s (the IK service did not answer)" % (
+                    self.name, self.config.motion.plan_timeout)
+        if self.run is None or self.outcome is not None:
+            return Step(None, "", self.phase, 0.0, self.outcome is not None, self.failure)
+        step = self.run.tick(now, reading.q, reading.gripper)
+        if step.phase == "lift":
+            self.grasped = True
+        if step.failure and not (self.cancelled or self.failure):
+            self.failure = step.failure if self.name in step.failure else "%s: %s" % (self.name, step.failure)
+            self._way_out(readings, put_back=False)
+        elif step.finished:
+            self.outcome = self.failure or (CANCELLED if self.cancelled else "")
+        return step
+
+    def _way_out(self, readings: Dict[str, ArmReading], put_back: bool) -> None:
+        reading = readings[self.arm]
+        holding = reading.gripper.gripping
+        self.run = None
+        kind = PUT_DOWN if holding and put_back else RETREAT
+        self._ask(kind, (self.arm,), readings, release=holding or self.grasped, at=reading.at,
+                  orientation=reading.orientation)
+
+    def _ask(self, kind: str, arms: Tuple[str, ...], readings: Dict[str, ArmReading], release: bool = False,
+             at: Vector = (0.0, 0.0, 0.0), orientation: Quaternion = (0.0, 0.0, 0.0, 1.0)) -> None:
+        self._awaited, self._asked_at = next(_REQUEST_IDS), None
+        self._q = readings[arms[0]].q
+        self._request = Request(self._awaited, kind, self.name, arms, self.pick, self.place,
+                                {arm: list(readings[arm].q) for arm in arms}, tuple(at), tuple(orientation),
+                                release)

@@ -243,3 +243,123 @@ def test_the_gripper_pointing_down_is_a_half_turn_about_x_then_the_yaw():
                              [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
         assert np.allclose(rotation[:, 2], (0, 0, -1), atol=1e-9)           # the approach axis points down
         assert np.allclose(rotation[:, 1], (math.sin(yaw), -math.cos(yaw), 0), atol=1e-9)   # the fingers' axis
+
+
+# ----------------------------------------------------------------------------- jobs
+
+def readings(q=None, gripper=OPEN):
+    q = q or [0.0] * 7
+    return {arm: pick_place.ArmReading(list(q), (0.6, 0.3 if arm == "left" else -0.3, 0.0), pick_place.down(0.0),
+                                       gripper) for arm in pick_place.ARMS}
+
+
+def test_a_job_asks_for_its_plan_then_runs_it_to_its_end():
+    config = pick_place.Config()
+    job = pick_place.Job(config, "cup", ("right", "left"), (0.35, -0.2, -0.1), (0.5, -0.35, -0.1), readings())
+    request = job.take_request()
+    assert request.kind == pick_place.PICK and request.arms == ("right", "left") and job.take_request() is None
+    assert job.tick(0.0, readings()).target is None and job.phase == "planning"   # nothing commanded meanwhile
+    job.planned(request.id, ("left", plan_of("approach", "home")))
+    assert job.arm == "left"
+    arm, t = IdealArm(), 0.0
+    while job.outcome is None:
+        step = job.tick(t, readings(arm.q))
+        if step.target is not None:
+            arm.q = list(step.target)
+        t += 0.01
+    assert job.outcome == ""
+
+
+def test_a_job_without_a_plan_ends_with_the_planners_reason():
+    job = pick_place.Job(pick_place.Config(), "cup", ("right",), (2.0, 0, 0), (0.5, 0, 0), readings())
+    job.planned(job.take_request().id, "cup (2.00, 0.00) is out of the right arm's reach")
+    assert job.outcome == "cup (2.00, 0.00) is out of the right arm's reach"
+
+
+def test_cancelling_a_held_object_asks_to_put_it_back_and_a_stale_plan_is_ignored():
+    job = pick_place.Job(pick_place.Config(), "cup", ("right",), (0.35, -0.2, -0.1), (0.5, -0.35, -0.1), readings())
+    first = job.take_request()
+    job.planned(first.id, ("right", plan_of("approach", "grasp", "lift", "carry")))
+    arm, t = IdealArm(), 0.0
+    while job.phase != "carry":
+        step = job.tick(t, readings(arm.q, arm.gripper))
+        if step.target is not None:
+            arm.q = list(step.target)
+        if step.gripper == GRIP:
+            arm.gripper = HOLDING
+        t += 0.01
+    job.cancel(readings(arm.q, HOLDING))
+    back = job.take_request()
+    assert back.kind == pick_place.PUT_DOWN and back.pick == (0.35, -0.2, -0.1)
+    job.planned(first.id, ("right", plan_of("approach")))        # an old plan: ignored
+    assert job.run is None
+    job.planned(back.id, ("right", plan_of("release", "home")))
+    while job.outcome is None:
+        step = job.tick(t, readings(arm.q, arm.gripper))
+        if step.target is not None:
+            arm.q = list(step.target)
+        if step.gripper == RELEASE:
+            arm.gripper = OPEN
+        t += 0.01
+    assert job.outcome == pick_place.CANCELLED
+
+
+def test_a_failed_plan_releases_and_retreats_and_reports_the_failure():
+    job = pick_place.Job(pick_place.Config(), "cup", ("right",), (0.35, -0.2, -0.1), (0.5, -0.35, -0.1), readings())
+    job.planned(job.take_request().id, ("right", plan_of("approach", "grasp", "lift")))
+    arm, t = IdealArm(holds=False), 0.0
+    while job.run is not None:                  # until the failure replaces the plan by the way out
+        step = job.tick(t, readings(arm.q, arm.gripper))
+        if step.target is not None:
+            arm.q = list(step.target)
+        if step.gripper == GRIP:
+            arm.gripper = GripperReading(True, False, True, False, 0.0)
+        t += 0.01
+    way_out = job.take_request()
+    assert way_out.kind == pick_place.RETREAT and not way_out.release    # nothing was ever lifted
+    job.planned(way_out.id, ("right", plan_of("home")))
+    while job.outcome is None:
+        step = job.tick(t, readings(arm.q, arm.gripper))
+        if step.target is not None:
+            arm.q = list(step.target)
+        t += 0.01
+    assert job.outcome.startswith("cup: missed")
+
+
+@pytest.mark.parametrize("here, place, why", [
+    ((0.0, 0.0, 0.10), (0.0, -0.3, 0.0), "someone holds it"),
+    ((0.5, 0.0, 0.0), (0.0, -0.3, 0.0), "not on the table (at 0.50"),
+    ((0.0, -0.30, 0.0), (0.01, -0.30, 0.0), "already at its goal"),
+    ((0.0, 0.0, 0.0), (0.0, 0.9, 0.0), "place pose (0.00, 0.90) is not on the table"),
+])
+def test_a_goal_is_refused_with_a_reason(here, place, why):
+    assert why in pick_place.refusal(pick_place.Checks(), "cup", ["cup"], "", here, place)
+    assert "unknown object 'mug'" in pick_place.refusal(pick_place.Checks(), "mug", ["cup"], "", here, place)
+    assert pick_place.refusal(pick_place.Checks(), "cup", ["cup"], "", (0.0, 0.0, 0.0), (0.0, -0.3, 0.0)) == ""
+
+
+def test_home_is_where_the_simulated_arms_rest(config):
+    scene = pytest.importorskip("hrc_tree.sim.scene").load_scene(config_path("scene.yaml"))
+    left = np.asarray(scene.robot.rest) - np.asarray(scene.robot.base)        # the scene's yaw is 0
+    assert np.allclose(config.motion.home_position("left"), left)
+    assert np.allclose(config.motion.home_position("right"), left * (1, -1, 1))
+
+
+def test_a_plan_that_never_comes_fails_the_job_after_its_timeout():
+    config = pick_place.Config(motion=pick_place.Motion(plan_timeout=2.0))
+    job = pick_place.Job(config, "cup", ("right",), (0.35, -0.2, -0.1), (0.5, -0.35, -0.1), readings())
+    job.take_request()
+    t = 0.0
+    while job.outcome is None and t < 5.0:
+        job.tick(t, readings())
+        t += 0.01
+    assert "no plan within 2 s" in job.outcome and t == pytest.approx(2.0, abs=0.02)
+
+
+def test_a_plan_asked_by_an_earlier_job_is_not_taken_by_the_next():
+    config = pick_place.Config()
+    first = pick_place.Job(config, "apple", ("left",), (0.35, 0.2, -0.1), (0.5, 0.15, -0.1), readings())
+    old = first.take_request()
+    second = pick_place.Job(config, "burger", ("left",), (0.7, 0.25, -0.1), (0.5, 0.35, -0.1), readings())
+    second.planned(old.id, ("left", plan_of("approach")))
+    assert second.run is None and second.take_request().id != old.id

@@ -48,7 +48,7 @@ from std_srvs.srv import SetBool, SetBoolResponse
 
 from hrc_tree import pick_place
 from hrc_tree.msg import ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
-from hrc_tree.pick_place import ARMS, GRIP, GripperReading, Planner, Run, joint_names
+from hrc_tree.pick_place import ARMS, CANCELLED, GRIP, ArmReading, GripperReading, Job, Planner, joint_names
 from hrc_tree.ros import convert
 from hrc_tree.ros.task_tree import package_file
 from hrc_tree.tree import load_tree
@@ -116,22 +116,6 @@ class Arms:
                 and set(self.gripper) >= set(ARMS) and self.robot is not None)
 
 
-class Goal:
-    """The goal being carried out: its handle, the plan running for it and how it ends."""
-
-    def __init__(self, handle: Any, name: str, arm: str, pick: np.ndarray, place: np.ndarray) -> None:
-        self.handle = handle
-        self.name = name
-        self.arm = arm
-        self.pick = pick                     # where it stood, table frame (bottom centre)
-        self.place = place                   # where it is to stand, table frame
-        self.run: Optional[Run] = None
-        self.planning = 0                    # the job id of the plan awaited (0: none)
-        self.cancelled = False
-        self.failure = ""                    # why the goal failed (its recovery then runs)
-        self.grasped = False
-
-
 class PickPlaceNode:
     """The PickPlace action over Baxter's API."""
 
@@ -146,11 +130,13 @@ class PickPlaceNode:
         self.planner = Planner(self.config, self.ik)
         self.log = convert.LogOnce()
         self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
-        self.jobs: "queue.SimpleQueue[Tuple[int, Any]]" = queue.SimpleQueue()
-        self.job_count = 0
+        self.plans: "queue.SimpleQueue[pick_place.Request]" = queue.SimpleQueue()
         self.arms = Arms()
         self.poses: Dict[str, Tuple[float, np.ndarray, Tuple[float, ...]]] = {}   # name -> (stamp, bottom, q)
-        self.goal: Optional[Goal] = None
+        self.job: Optional[Job] = None               # the goal being carried out ...
+        self.handle: Any = None                      # ... its action goal handle ...
+        self.place = np.zeros(3)                     # ... where its object is to stand (table) ...
+        self.phase = ""                              # ... and its phase, for the log
         self.pending: Optional[Any] = None
         self.pending_since = 0.0
         self.held = False
@@ -183,7 +169,7 @@ class PickPlaceNode:
                                              lambda gh: put(("cancel", gh)), auto_start=False)
         self.hold_service = action.rstrip("/") + "/hold"
         self.action = action
-        convert.serve(self.jobs, self._plan_job, "pick_place planner")
+        convert.serve(self.plans, self._plan, "pick_place planner")
         rate = self.config.motion.rate
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), convert.timer_callback(self._tick))
         rospy.loginfo("pick_place: waiting for Baxter (/robot/state, joint states, endpoints, grippers, tf %s -> %s)",
@@ -265,8 +251,8 @@ class PickPlaceNode:
                 self._on_cancel(item, now)
             elif what == "hold":
                 self._on_hold(item)
-            elif what == "plan":
-                self._on_plan(*item)
+            elif what == "plan" and self.job is not None:
+                self.job.planned(*item)
 
     def _on_joints(self, msg: JointState) -> None:
         if len(msg.position) != len(msg.name):
@@ -298,10 +284,12 @@ class PickPlaceNode:
     def _on_cancel(self, handle: Any, now: float) -> None:
         goal_id = handle.get_goal_id().id
         if self.pending is not None and goal_id == self.pending.get_goal_id().id:
-            self.pending.set_canceled(PickPlaceResult(False, "cancelled before it started", ""), "cancelled")
+            self.pending.set_canceled(PickPlaceResult(False, "cancelled before it started", ""), CANCELLED)
             self.pending = None
-        elif self.goal is not None and goal_id == self.goal.handle.get_goal_id().id:
-            self._cancel(now)
+        elif self.job is not None and goal_id == self.handle.get_goal_id().id:
+            rospy.loginfo("pick_place: %s cancelled", self.job.name)
+            self.held = False                            # a cancel ends a hold
+            self.job.cancel(self._readings())
 
     def _refuse(self, handle: Any, why: str) -> None:
         rospy.logwarn("pick_place: %s refused: %s", handle.get_goal().object or "a goal", why)
@@ -311,56 +299,41 @@ class PickPlaceNode:
         """Start the waiting goal once the arm is free (or the cancelled goal is going home)."""
         if self.pending is None:
             return
-        if self.goal is not None:
-            if not self.goal.cancelled:
+        job = self.job
+        if job is not None:
+            if not job.cancelled:
                 if now - self.pending_since > self.busy_grace:
-                    self._refuse(self.pending, "busy with %s: cancel it first" % self.goal.name)
+                    self._refuse(self.pending, "busy with %s: cancel it first" % job.name)
                     self.pending = None
                 return
-            if self.goal.run is None or self.goal.run.phase != "home":
+            if not job.winding_down:
                 return                                   # the cancelled goal is still putting down
-            self._end(self.goal.failure or "cancelled")   # the next goal starts from here
+            self._end(job.failure or CANCELLED)          # the next goal starts from here
         handle, self.pending = self.pending, None
         goal = handle.get_goal()
         handle.set_accepted()
-        why, arms, pick, place = self._check(goal)
+        name = goal.object
+        here = self._where(name) if name in self.tree.objects else np.zeros(3)
+        place = self._place(goal)
+        why = pick_place.refusal(self.config.checks, name, list(self.tree.objects), goal.arm, here, place)
         if why:
-            rospy.logwarn("pick_place: %s refused: %s", goal.object, why)
+            rospy.logwarn("pick_place: %s refused: %s", name, why)
             handle.set_aborted(PickPlaceResult(False, why, goal.arm), why)
             return
-        self.goal = Goal(handle, goal.object, arms[0], pick, place)
-        self.held = False
-        self._submit(("pick", goal.object, arms, self._to_base(pick), self._to_base(place),
-                      {arm: self.arms.q(arm) for arm in arms}))
-        rospy.loginfo("pick_place: %s: planning (%s)", goal.object, " or ".join(arms))
+        pick = self._to_base(here)
+        arms = pick_place.arms_for(goal.arm, pick)
+        self.handle, self.place = handle, place
+        self.job = Job(self.config, name, arms, pick, self._to_base(place), self._readings())
+        self.held = False                                # a goal for another object ends a hold
+        rospy.loginfo("pick_place: %s: planning (%s)", name, " or ".join(arms))
 
-    def _check(self, goal: Any) -> Tuple[str, List[str], np.ndarray, np.ndarray]:
-        """(why the goal is refused or '', the arms to try, where the object stands and where it goes)."""
-        name = goal.object
-        none = np.zeros(3)
-        if name not in self.tree.objects:
-            return "unknown object %r (known: %s)" % (name, ", ".join(sorted(self.tree.objects))), [], none, none
-        if goal.arm and goal.arm not in ARMS:
-            return "unknown arm %r (left or right)" % goal.arm, [], none, none
-        checks = self.config.checks
-        here = self._where(name)
-        spec = self.tree.objects[name]
+    def _place(self, goal: Any) -> np.ndarray:
+        """Where the goal's object is to stand (table frame)."""
         if goal.use_goal_pose:
-            place = np.asarray(spec.goal, dtype=float)
-        else:
-            p = goal.place_pose.position
-            place = np.array([p.x, p.y, p.z])
-        if abs(here[2]) > checks.on_table:
-            return "%s is not on the table (someone holds it)" % name, [], here, place
-        if not checks.on_the_table(here):
-            return "%s is not on the table (at %.2f, %.2f)" % (name, here[0], here[1]), [], here, place
-        if np.linalg.norm(here[:2] - place[:2]) <= checks.goal_tolerance:
-            return "%s is already at its goal" % name, [], here, place
-        if not checks.on_the_table(place):
-            return "the place pose (%.2f, %.2f) is not on the table" % (place[0], place[1]), [], here, place
-        in_base = self._to_base(here)
-        arms = [goal.arm] if goal.arm else sorted(ARMS, key=lambda a: -in_base[1] if a == "left" else in_base[1])
-        return "", arms, here, place
+            spec = self.tree.objects.get(goal.object)
+            return np.asarray(spec.goal if spec is not None else (0.0, 0.0, 0.0), dtype=float)
+        p = goal.place_pose.position
+        return np.array([p.x, p.y, p.z])
 
     def _where(self, name: str) -> np.ndarray:
         """Where the object stands (table frame): its latest pose, else the task file's start."""
@@ -372,138 +345,74 @@ class PickPlaceNode:
         """A table-frame point in Baxter's base frame (tf; the transform is static)."""
         t = self.tf_buffer.lookup_transform(self.base_frame, self.frame, rospy.Time(0)).transform
         q = t.rotation
-        rotation = _rotation(q.x, q.y, q.z, q.w)
-        return rotation @ np.asarray(point, dtype=float) + (t.translation.x, t.translation.y, t.translation.z)
+        turned = pick_place.rotation((q.x, q.y, q.z, q.w)) @ np.asarray(point, dtype=float)
+        return turned + (t.translation.x, t.translation.y, t.translation.z)
+
+    def _readings(self) -> Dict[str, ArmReading]:
+        """Each arm as its topics last told."""
+        out = {}
+        for arm in ARMS:
+            at, orientation = self.arms.endpoint[arm]
+            out[arm] = ArmReading(self.arms.q(arm), tuple(at), orientation, self._gripper_reading(arm))
+        return out
 
     # ------------------------------------------------------------- planning (worker thread)
 
-    def _submit(self, job: Tuple[Any, ...]) -> None:
-        self.job_count += 1
-        self.jobs.put((self.job_count, job))
-        if self.goal is not None:
-            self.goal.planning = self.job_count
-
-    def _plan_job(self, item: Tuple[int, Tuple[Any, ...]]) -> None:
+    def _plan(self, request: pick_place.Request) -> None:
         """On the worker thread: solve a plan with the IK service; the loop collects it."""
-        job_id, job = item
-        kind = job[0]
-        if kind == "pick":
-            _, name, arms, pick, place, qs = job
-            result: Any = "no arm"
-            for arm in arms:
-                result = self.planner.pick_and_place(arm, name, pick, place, qs[arm])
-                if not isinstance(result, str):
-                    result = (arm, result)
-                    break
-        elif kind == "put_down":
-            _, arm, name, where, at, orientation, q = job
-            result = self.planner.put_down(arm, name, where, at, orientation, q)
-            if isinstance(result, str):                  # cannot go back: put it down right below
-                below = np.array([at[0], at[1], where[2]])
-                result = self.planner.put_down(arm, name, below, at, orientation, q)
-            if isinstance(result, str):
-                result = self.planner.retreat(arm, at, orientation, q, release=True)
-            result = (arm, result)
-        else:                                            # retreat
-            _, arm, at, orientation, q, release = job
-            result = (arm, self.planner.retreat(arm, at, orientation, q, release))
-        self.inbox.put(("plan", (job_id, result)))
-
-    def _on_plan(self, job_id: int, result: Any) -> None:
-        goal = self.goal
-        if goal is None or job_id != goal.planning:
-            return                                       # a plan for a goal that has ended
-        goal.planning = 0
-        if isinstance(result, str):
-            self._end(result)
-            return
-        arm, phases = result
-        goal.arm = arm
-        goal.run = Run(phases, self.config.motion, self.config.gripper)
-        if not goal.cancelled and not goal.failure:
-            rospy.loginfo("pick_place: %s with the %s arm", goal.name, arm)
-            if self.held:
-                goal.run.hold(True, self.arms.q(arm))
-
-    def _cancel(self, now: float) -> None:
-        """Preempt the goal: retreat, or put the object back down first if it is held."""
-        goal = self.goal
-        if goal is None or goal.cancelled:
-            return
-        goal.cancelled = True
-        self.held = False                                # a cancelled goal winds down even if held
-        rospy.loginfo("pick_place: %s cancelled", goal.name)
-        self._recover(goal, put_back=True)
-
-    def _recover(self, goal: Goal, put_back: bool) -> None:
-        """Replace the running plan by the way out: put the held object down (back where it was
-        picked when `put_back`), or release and retreat."""
-        arm = goal.arm
-        q = self.arms.q(arm)
-        at, orientation = self.arms.endpoint[arm]
-        holding = self.arms.gripper[arm].gripping == EndEffectorState.STATE_TRUE
-        goal.run = None
-        if holding and put_back:
-            self._submit(("put_down", arm, goal.name, self._to_base(goal.pick), at, orientation, q))
-        else:
-            self._submit(("retreat", arm, at, orientation, q, holding or goal.grasped))
+        self.inbox.put(("plan", (request.id, self.planner.solve(request))))
 
     # ------------------------------------------------------------- running
 
     def _step(self, now: float) -> None:
-        goal = self.goal
-        if goal is None:
+        job = self.job
+        if job is None:
             return
-        run = goal.run
-        if run is None:                                   # planning: the arm stays where it is
-            return
-        q = self.arms.q(goal.arm)
-        step = run.tick(now, q, self._reading(goal.arm))
+        request = job.take_request()
+        if request is not None:
+            self.plans.put(request)
+        step = job.tick(now, self._readings())
+        if step.phase != self.phase:
+            self.phase = step.phase
+            rospy.loginfo("pick_place: %s %s%s", job.name, step.phase,
+                          " (the %s arm)" % job.arm if step.phase == "approach" else "")
         if step.target is not None:
-            self._command(goal.arm, step.target)
+            self._command(job.arm, step.target)
         if step.gripper:
-            self._gripper_go(goal.arm, step.gripper, now)
-        if step.phase == "lift" and not goal.grasped:
-            goal.grasped = True
+            self._gripper_go(job.arm, step.gripper, now)
         if now - self.last_feedback >= 0.1:
             self.last_feedback = now
-            goal.handle.publish_feedback(PickPlaceFeedback(phase=step.phase, progress=step.progress))
-        if step.failure and not (goal.cancelled or goal.failure):
-            goal.failure = step.failure if goal.name in step.failure else "%s: %s" % (goal.name, step.failure)
-            rospy.logwarn("pick_place: %s", goal.failure)
-            self._recover(goal, put_back=False)
-        elif step.finished:
-            self._end(goal.failure or ("cancelled" if goal.cancelled else self._placement(goal)))
+            self.handle.publish_feedback(PickPlaceFeedback(phase=step.phase, progress=step.progress))
+        if step.failure and job.outcome is None and not job.cancelled:
+            self.log.warn("failure-" + job.name, "pick_place: %s" % job.failure)
+        if job.outcome is not None:
+            self._end(job.outcome or self._placement(job))
 
-    def _placement(self, goal: Goal) -> str:
+    def _placement(self, job: Job) -> str:
         """'' when the object stands at its goal (or no fresh pose says otherwise), else why not."""
-        if goal.name not in self.poses:
+        if job.name not in self.poses:
             return ""
-        stamp, bottom, orientation = self.poses[goal.name]
+        stamp, bottom, orientation = self.poses[job.name]
         if rospy.get_time() - stamp > self.config.checks.pose_timeout:
             return ""
-        off = float(np.linalg.norm(bottom[:2] - goal.place[:2]))
-        upright = not self.config.objects.get(goal.name, pick_place.Grasp()).upright or _upright(orientation)
-        if off <= self.config.checks.goal_tolerance and upright:
-            return ""
-        return "%s placed %.3f m from its goal%s" % (goal.name, off, "" if upright else ", tipped over")
+        return pick_place.placement(self.config, job.name, bottom, orientation, self.place)
 
     def _end(self, why: str) -> None:
         """Report the goal's outcome to its client; the arm is free."""
-        goal, self.goal = self.goal, None
-        if goal is None:
+        job, self.job = self.job, None
+        if job is None:
             return
-        result = PickPlaceResult(not why, why, goal.arm)
+        result = PickPlaceResult(not why, why, job.arm)
         if not why:
-            goal.handle.set_succeeded(result)
-            rospy.loginfo("pick_place: %s placed", goal.name)
-        elif why == "cancelled":
-            goal.handle.set_canceled(result, why)
+            self.handle.set_succeeded(result)
+            rospy.loginfo("pick_place: %s placed", job.name)
+        elif why == CANCELLED:
+            self.handle.set_canceled(result, why)
         else:
-            rospy.logwarn("pick_place: %s failed: %s", goal.name, why)
-            goal.handle.set_aborted(result, why)
+            rospy.logwarn("pick_place: %s failed: %s", job.name, why)
+            self.handle.set_aborted(result, why)
 
-    def _reading(self, arm: str) -> GripperReading:
+    def _gripper_reading(self, arm: str) -> GripperReading:
         state = self.arms.gripper[arm]
         sent = self.gripper_sent.get(arm)
         acknowledged = (sent is not None and state.command_sender == SENDER
@@ -518,11 +427,10 @@ class PickPlaceNode:
 
     def _gripper_go(self, arm: str, what: str, now: float) -> None:
         """Ask the gripper to close (GRIP) or open; repeated until its state acknowledges it."""
-        position = 0.0 if what == GRIP else 100.0
+        args = {"position": 0.0 if what == GRIP else 100.0}
         sent = self.gripper_sent.get(arm)
-        args = {"position": position}
         if sent is not None and sent[0] == json.dumps(args):
-            if self._reading(arm).acknowledged or now - sent[2] < GRIPPER_RESEND:
+            if self._gripper_reading(arm).acknowledged or now - sent[2] < GRIPPER_RESEND:
                 return
             self._publish_gripper(arm, EndEffectorCommand.CMD_GO, args, sent[1], now)
             return
@@ -549,22 +457,8 @@ class PickPlaceNode:
         if on != self.held:
             rospy.loginfo("pick_place: %s", "hold" if on else "resume")
         self.held = on
-        goal = self.goal
-        if goal is not None and goal.run is not None and not goal.cancelled:
-            goal.run.hold(on, self.arms.q(goal.arm))
-
-
-def _rotation(x: float, y: float, z: float, w: float) -> np.ndarray:
-    """The rotation matrix of a unit quaternion (x, y, z, w)."""
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
-
-
-def _upright(orientation: Sequence[float], tolerance: float = 0.2) -> bool:
-    """Whether the z axis of an (x, y, z, w) orientation is within `tolerance` rad of vertical."""
-    z_axis_z = _rotation(*orientation)[2, 2]
-    return math.acos(max(-1.0, min(1.0, float(z_axis_z)))) <= tolerance
+        if self.job is not None:
+            self.job.hold(on, self._readings())
 
 
 def main(argv: Optional[List[str]] = None) -> int:
