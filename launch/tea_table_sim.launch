@@ -1,9 +1,11 @@
 <launch>
   <!-- The paper's tea-table run in simulation (§4, §5, Fig. 5): Baxter and the person in PyBullet
-       (baxter_sim, sim_human), the robot's tree and its model of the human's tree, the robot's view
-       of the person's hand from the simulated Kinect (intention), and the spoken dialogue (dialogue:
-       the person answers by voice, the recogniser decides). The robot knows the person only through
-       the camera and the microphone. Everything runs on sim time.
+       (baxter_sim, which serves Baxter's own SDK API, and sim_human), and the collaboration's nodes
+       exactly as on the real robot (collaboration.launch: the robot's tree, pick_place over the
+       Baxter API, the model of the human's tree, the robot's view of the person's hand from the
+       simulated Kinect, and the spoken dialogue: the person answers by voice, the recogniser
+       decides). The robot knows the person only through the camera and the microphone. Everything
+       runs on sim time.
          roslaunch hrc_tree tea_table_sim.launch                  (headless)
          roslaunch hrc_tree tea_table_sim.launch gui:=true view:=true
        human: paper (config/scenarios/paper.yaml) | random (seed:=N) | none (the robot alone). -->
@@ -42,47 +44,21 @@
     <arg name="start_after" value="2.0"/>
   </include>
 
-  <node pkg="hrc_tree" type="task_tree" name="robot_tree" output="$(arg output)">
-    <param name="agent" value="robot"/>
-    <param name="kind" value="robot"/>
-    <param name="index" value="0"/>
-    <param name="peers" value="$(eval '' if human == 'none' else 'human')"/>
-    <param name="tree" value="$(arg tree)"/>
-    <param name="rate" value="$(arg rate)"/>
-    <param name="autostart" value="true"/>
-    <param name="server_timeout" value="60"/>
-  </node>
-
-  <group unless="$(eval human == 'none')">
-    <node pkg="hrc_tree" type="task_tree" name="human_tree" output="$(arg output)">
-      <param name="agent" value="human"/>
-      <param name="kind" value="human"/>
-      <param name="index" value="1"/>
-      <param name="peers" value="robot"/>
-      <param name="tree" value="$(arg tree)"/>
-      <param name="rate" value="$(arg rate)"/>
-      <param name="autostart" value="true"/>
-    </node>
-
-    <node pkg="hrc_tree" type="intention" name="intention" output="$(arg output)">
-      <param name="tree" value="$(arg tree)"/>
-      <param name="frame_rate" value="$(arg camera_rate)"/>
-    </node>
-
-    <node pkg="hrc_tree" type="dialogue" name="dialogue" output="$(arg output)">
-      <param name="tree" value="$(arg tree)"/>
-      <param name="tts" value="$(arg tts)"/>
-      <param name="asr" value="$(arg asr)"/>
-    </node>
-  </group>
-
-  <node if="$(arg view)" pkg="hrc_tree" type="tree_view" name="tree_view" output="screen"
-        args="--tree $(arg tree)"/>
-  <node if="$(arg report)" pkg="hrc_tree" type="run_report" name="run_report" output="screen" required="true">
-    <param name="tree" value="$(arg tree)"/>
-    <param name="out" value="$(arg out)"/>
-    <param name="human" value="$(arg human)"/>
-    <param name="max_time" value="$(arg max_time)"/>
-  </node>
-  <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="-O $(arg bag).bag $(arg record_topics)"/>
+  <include file="$(find hrc_tree)/launch/collaboration.launch">
+    <arg name="output" value="$(arg output)"/>
+    <arg name="human" value="$(eval human != 'none')"/>
+    <arg name="run_name" value="$(arg human)"/>
+    <arg name="tree" value="$(arg tree)"/>
+    <arg name="rate" value="$(arg rate)"/>
+    <arg name="camera_rate" value="$(arg camera_rate)"/>
+    <arg name="asr" value="$(arg asr)"/>
+    <arg name="tts" value="$(arg tts)"/>
+    <arg name="view" value="$(arg view)"/>
+    <arg name="report" value="$(arg report)"/>
+    <arg name="out" value="$(arg out)"/>
+    <arg name="max_time" value="$(arg max_time)"/>
+    <arg name="record" value="$(arg record)"/>
+    <arg name="bag" value="$(arg bag)"/>
+    <arg name="record_topics" value="$(arg record_topics)"/>
+  </include>
 </launch>

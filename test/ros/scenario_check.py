@@ -125,6 +125,7 @@ class ScenarioCheck(unittest.TestCase):
         self.check_paper()
         self.check_objects_at_goals()
         self.check_no_ground_truth()
+        self.check_baxter_api_only()
 
     def check_sim_random(self) -> None:
         rec = self.rec
@@ -154,12 +155,30 @@ class ScenarioCheck(unittest.TestCase):
     def check_no_ground_truth(self) -> None:
         """The robot's nodes subscribe no /sim/human/* topic: they see the person through the camera."""
         _, subscribers, _ = rosgraph.Master("/scenario_check").getSystemState()
-        robot_side = {"/robot_tree", "/human_tree", "/intention", "/dialogue"}
+        robot_side = {"/robot_tree", "/human_tree", "/intention", "/dialogue", "/pick_place"}
         for topic, nodes in subscribers:
             if topic.startswith("/sim/human/"):
                 self.assertFalse(robot_side & set(nodes), "%s reads %s" % (robot_side & set(nodes), topic))
         intention = {topic for topic, nodes in subscribers if "/intention" in nodes}
         self.assertIn("/camera/rgb/image_color", intention)
+
+    def check_baxter_api_only(self) -> None:
+        """The arm (pick_place) and the robot's tree connect to nothing of the simulator's but
+        Baxter's own API, /hrc/*, tf and /clock: the same nodes run on a real Baxter."""
+        publishers, subscribers, services = rosgraph.Master("/scenario_check").getSystemState()
+        allowed = ("/robot/", "/ExternalTools/", "/hrc/", "/pick_place/", "/robot_tree/", "/tf", "/tf_static",
+                   "/clock", "/rosout")
+        for node in ("/pick_place", "/robot_tree"):
+            used = {topic for topic, nodes in publishers + subscribers if node in nodes}
+            self.assertTrue(used, "%s has no topics" % node)
+            other = sorted(t for t in used if not t.startswith(allowed))
+            self.assertEqual(other, [], "%s uses %s" % (node, other))
+            served = sorted(s for s, nodes in services if node in nodes and not s.startswith(node + "/")
+                            and not s.startswith(("/pick_place/", "/robot_tree/")))
+            self.assertEqual(served, [], "%s serves %s" % (node, served))
+        arm = {topic for topic, nodes in publishers if "/pick_place" in nodes}
+        self.assertIn("/robot/limb/left/joint_command", arm)
+        self.assertIn("/robot/end_effector/right_gripper/command", arm)
 
     def start_together(self, services: List[str]) -> None:
         """Start several trees in the same tick: call their ~start services just after a tick
