@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
 """Benchmark of pick-and-place through Baxter's SDK API: each object's time with the pick_place
-node (IK service, joint commands, gripper) on the simulated Baxter, beside the simulator's own
-internal pick-and-place in the same run.
+node (IK service, joint commands streamed at 100 Hz, the gripper's acknowledged state) on the
+simulated Baxter, beside the same plans run in-process on the same world with no ROS between them
+(hrc_tree.sim.direct_arm: the IK service's solver called directly, targets straight into the
+motors), measured in the same run. Until the simulator's internal pick-and-place went (issue [G]),
+the peer was that path: bench/README.md keeps those figures.
 
 Starts its own roscore on a free port and bench/pick_place.launch (baxter_sim with no person and
-no camera, and the pick_place node serving `pick_place_api`). Each object is moved four times,
-between its start and its goal, alternating the two paths and the directions, so that both paths
-carry each object both ways from the same places: internal start -> goal, API goal -> start, API
-start -> goal, internal goal -> start. Times are in sim seconds from the goal's sending to its
-result (planning included), and in wall seconds. Prints figures, asserts nothing. Usage:
+no camera, and the pick_place node). Each object is moved from its start to its goal and back by
+each path. Times are in sim seconds from the goal's sending to its result (planning included).
+Prints figures, asserts nothing. Usage:
     tools/with-env python bench/pick_place.py [--json] [--rtf R]
 """
 
@@ -30,7 +31,6 @@ except ImportError:  # run from a checkout: use src/ next to bench/
 from latency import Graph  # noqa: E402
 
 LAUNCH = str(HERE / "pick_place.launch")
-PATHS = {"api": "pick_place_api", "internal": "pick_place"}
 
 
 def move(client: Any, name: str, to: Any) -> Dict[str, Any]:
@@ -49,55 +49,81 @@ def move(client: Any, name: str, to: Any) -> Dict[str, Any]:
             "sim_s": rospy.get_time() - sim0, "wall_s": time.monotonic() - wall0}
 
 
-def bench(rtf: str) -> Dict[str, Any]:
-    """Every object moved by both paths; per object and path: the times and successes."""
+def over_ros(rtf: str, tree: Any) -> Dict[str, List[Dict[str, Any]]]:
+    """Every object moved to its goal and back by the pick_place node, over Baxter's API."""
     with tempfile.TemporaryDirectory() as logs:
         graph = Graph(logs)
         try:
-            graph.start([LAUNCH, "action:=" + PATHS["api"], "real_time_factor:=" + rtf])
+            graph.start([LAUNCH, "real_time_factor:=" + rtf])
             import actionlib
             import rospy
             from hrc_tree.msg import PickPlaceAction
-            from hrc_tree.tree import config_file, load_tree
             rospy.init_node("pick_place_bench", anonymous=True)
-            clients = {path: actionlib.SimpleActionClient(action, PickPlaceAction) for path, action in PATHS.items()}
-            for path, client in clients.items():
-                if not client.wait_for_server(rospy.Duration(120.0)):
-                    raise RuntimeError("no %s server within 120 s (see the launch log)" % PATHS[path])
-            tree = load_tree(config_file("tea_table.yaml"))
-            rows: Dict[str, Dict[str, List[Dict[str, Any]]]] = {}
-            for name, spec in sorted(tree.objects.items()):
-                rows[name] = {"api": [], "internal": []}
-                for path, to in (("internal", spec.goal), ("api", spec.start), ("api", spec.goal),
-                                 ("internal", spec.start)):
-                    rows[name][path].append(move(clients[path], name, to))
-            return {"rtf": rtf, "objects": rows}
+            client = actionlib.SimpleActionClient("pick_place", PickPlaceAction)
+            if not client.wait_for_server(rospy.Duration(120.0)):
+                raise RuntimeError("no pick_place server within 120 s (see the launch log)")
+            return {name: [move(client, name, spec.goal), move(client, name, spec.start)]
+                    for name, spec in sorted(tree.objects.items())}
         finally:
             graph.stop()
 
 
+def in_process(tree: Any) -> Dict[str, List[Dict[str, Any]]]:
+    """The same: the same plans on the same world, in this process (hrc_tree.sim.direct_arm)."""
+    from hrc_tree.sim.direct_arm import DirectArm
+    from hrc_tree.sim.scene import load_scene
+    from hrc_tree.sim.world import World
+    world = World(load_scene())
+    arm = DirectArm(world)
+    out: Dict[str, List[Dict[str, Any]]] = {}
+    try:
+        for name, spec in sorted(tree.objects.items()):
+            out[name] = []
+            for to in (spec.goal, spec.start):
+                sim0, wall0 = world.time, time.monotonic()
+                why = arm.start(name, place=to)
+                while not why and arm.job is not None and world.time - sim0 < 120.0:
+                    arm.update(world.dt)
+                    world.step()
+                outcome = why or arm.outcome or ""
+                out[name].append({"success": outcome == "", "reason": outcome, "sim_s": world.time - sim0,
+                                  "wall_s": time.monotonic() - wall0})
+    finally:
+        arm.close()
+        world.close()
+    return out
+
+
+def bench(rtf: str) -> Dict[str, Any]:
+    """Every object moved by both paths; per object and path: the times and successes."""
+    from hrc_tree.tree import config_file, load_tree
+    tree = load_tree(config_file("tea_table.yaml"))
+    api, direct = over_ros(rtf, tree), in_process(tree)
+    return {"rtf": rtf, "objects": {name: {"api": api[name], "direct": direct[name]} for name in api}}
+
+
 def print_text(r: Dict[str, Any]) -> None:
     print("hrc_tree pick-and-place bench: baxter_sim (real-time factor %s), each object moved start -> goal and "
-          "goal -> start by each path" % r["rtf"])
-    print("%-8s %-26s %-26s %s" % ("object", "API (pick_place node) s", "internal (baxter_sim) s", "API / internal"))
+          "back by each path" % r["rtf"])
+    print("%-8s %-28s %-28s %s" % ("object", "API (pick_place node) s", "in-process (DirectArm) s", "API / in-process"))
     ratios = []
     for name, paths in r["objects"].items():
         cells = []
         means = {}
-        for path in ("api", "internal"):
+        for path in ("api", "direct"):
             runs = paths[path]
             ok = sum(run["success"] for run in runs)
             means[path] = statistics.mean(run["sim_s"] for run in runs)
             cells.append("%5.2f, %5.2f (%d/%d ok)" % (runs[0]["sim_s"], runs[1]["sim_s"], ok, len(runs)))
-        ratio = means["api"] / means["internal"]
+        ratio = means["api"] / means["direct"]
         ratios.append(ratio)
-        print("%-8s %-26s %-26s %.2f" % (name, cells[0], cells[1], ratio))
-        for path in ("api", "internal"):
-            for run in r["objects"][name][path]:
+        print("%-8s %-28s %-28s %.2f" % (name, cells[0], cells[1], ratio))
+        for path in ("api", "direct"):
+            for run in paths[path]:
                 if not run["success"]:
                     print("         %s failed: %s" % (path, run["reason"]))
-    print("mean ratio API / internal: %.2f (sim seconds, planning through the IK service included)"
-          % statistics.mean(ratios))
+    print("mean ratio API / in-process: %.2f (sim seconds, planning included: the IK service over ROS, or the same"
+          " solver called directly)" % statistics.mean(ratios))
 
 
 def main(argv: Optional[List[str]] = None) -> int:

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Benchmark of the simulator (hrc_tree.sim): real-time factor of the PyBullet world.
 
-Runs the world headless with the robot doing pick-and-places, for a span of sim time: physics
+Runs the world headless with the robot doing pick-and-places (the pick_place node's plans, run
+in-process by hrc_tree.sim.direct_arm), for a span of sim time: physics
 only, then with the camera rendered at 320×240 and 640×480, 15 and 30 Hz of sim time. The peer,
 measured in the same run: the same world with Rethink's official Baxter model (meshes) in place
 of the package's, when ../shared/reference/baxter_description is there. Prints figures, asserts
@@ -22,7 +23,7 @@ try:
     import hrc_tree  # noqa: F401
 except ImportError:  # run from a checkout: use src/ next to bench/
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "src"))
-from hrc_tree.sim.pick_place import PickPlace  # noqa: E402
+from hrc_tree.sim.direct_arm import DirectArm  # noqa: E402
 from hrc_tree.sim.scene import load_scene  # noqa: E402
 from hrc_tree.sim.world import World  # noqa: E402
 
@@ -38,7 +39,7 @@ def real_time_factor(urdf: str, seconds: float, camera: Optional[Sequence[float]
         scene = replace(scene, camera=replace(scene.camera, width=int(camera[0]), height=int(camera[1]),
                                               rate=float(camera[2])))
     world = World(scene, urdf=urdf)
-    pick = PickPlace(world)
+    pick = DirectArm(world)
     order = [name for name in ("cup", "apple", "teapot", "burger") if name in scene.objects]
     period = 1.0 / scene.camera.rate
     next_frame = 0.0
@@ -46,8 +47,7 @@ def real_time_factor(urdf: str, seconds: float, camera: Optional[Sequence[float]
     render_time = 0.0
     start = time.perf_counter()
     while world.time < seconds:
-        if not pick.busy and order:
-            pick.outcome = None
+        if pick.job is None and order:
             pick.start(order.pop(0))
         pick.update(world.dt)
         world.step()

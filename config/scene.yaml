@@ -23,12 +23,7 @@ robot:
   yaw: 0.0                  # facing +x, towards the person
   urdf: ""                  # "": an official baxter_description when found, else urdf/baxter.urdf
   rest: [-0.25, 0.40, 0.25] # the left gripper's rest position (the right one's: y mirrored), pointing down
-  approach_height: 0.12     # m above the grasp point: approach and retreat
-  lift_height: 0.15         # m the object is lifted before carrying
-  speed_scale: 0.6          # share of Baxter's joint velocity limits a move may use
-  ik_tolerance: 0.01        # m: IK solutions farther than this from the target are unreachable
   grasp_force: 20.0         # N of each finger (Baxter's electric gripper: 20 N)
-  goal_tolerance: 0.02      # m: a placed object this close to its goal (and upright) is placed well
 
 camera:                     # a Kinect v1 on a tall tripod next to Baxter (on its left, at the table's side),
   eye: [0.05, 0.95, 1.35]   # aimed at the person's side: it sees the person's hand, and Baxter's arms when

@@ -10,7 +10,7 @@ p = pytest.importorskip("pybullet")
 from hrc_tree.sim.baxter import ARM_JOINTS, ARMS, GRIPPER_FRAME, Kinematics  # noqa: E402
 from hrc_tree.sim.endpoint import endpoint_state, hand_links  # noqa: E402
 from hrc_tree.sim.frames import FrameTree  # noqa: E402
-from hrc_tree.sim.pick_place import GRASP_BELOW, down  # noqa: E402
+from hrc_tree.pick_place import Motion, down  # noqa: E402
 from hrc_tree.sim.scene import load_scene  # noqa: E402
 from hrc_tree.sim.world import World  # noqa: E402
 
@@ -59,7 +59,7 @@ def test_the_twist_is_the_rate_of_change_of_the_pose(world):
 
 def test_holding_the_cup_the_wrench_is_its_weight(world):
     arm, cup = "right", world.scene.objects["cup"]
-    target = np.asarray(cup.start) + (0.0, 0.0, cup.grasp_height - GRASP_BELOW)
+    target = np.asarray(cup.start) + (0.0, 0.0, cup.grasp_height - Motion().grasp_below)
     q = world.kinematics.ik(arm, target, down(), seed=world.robot.arm_positions(arm))
     world.robot.reset_arm(arm, q)
     grasp = world.grasps[arm]

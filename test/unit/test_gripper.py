@@ -170,7 +170,7 @@ def test_stop_holds_where_it_is_and_reboot_forgets_the_calibration(gripper, fing
 def test_on_the_simulated_robot_the_gripper_holds_the_cup():
     pytest.importorskip("pybullet")
     from hrc_tree.sim.baxter import ARM_JOINTS
-    from hrc_tree.sim.pick_place import GRASP_BELOW, down
+    from hrc_tree.pick_place import Motion, down
     from hrc_tree.sim.scene import load_scene
     from hrc_tree.sim.world import World
 
@@ -187,7 +187,7 @@ def test_on_the_simulated_robot_the_gripper_holds_the_cup():
         steps(3.0)
         cup = world.scene.objects["cup"]
         target = list(cup.start)
-        target[2] += cup.grasp_height - GRASP_BELOW
+        target[2] += cup.grasp_height - Motion().grasp_below
         q = world.kinematics.ik("right", target, down(), seed=world.robot.arm_positions("right"))
         assert q is not None
         world.robot.reset_arm("right", q)

@@ -1,5 +1,6 @@
-"""The PyBullet world: the scene's poses are reachable, pick_place places every object, cancel and
-hold behave, bad requests are refused with a reason, the camera sees the hand with metric depth."""
+"""The PyBullet world: the scene's poses are reachable, the pick_place node's plans (run in-process
+by DirectArm) place every object, cancel and hold behave, bad requests are refused with a reason,
+the camera sees the hand with metric depth."""
 
 import math
 
@@ -8,8 +9,9 @@ import pytest
 
 pytest.importorskip("pybullet")
 
+from hrc_tree.pick_place import Motion, down  # noqa: E402
 from hrc_tree.sim.baxter import ARM_JOINTS, ARMS  # noqa: E402
-from hrc_tree.sim.pick_place import GRASP_BELOW, PickPlace, down  # noqa: E402
+from hrc_tree.sim.direct_arm import DirectArm  # noqa: E402
 from hrc_tree.sim.scene import load_scene  # noqa: E402
 from hrc_tree.sim.world import World  # noqa: E402
 
@@ -38,9 +40,8 @@ def run(world, pick, until, limit=60.0):
 
 
 def finish(world, pick, limit=60.0):
-    run(world, pick, lambda: pick.outcome is not None, limit)
-    outcome, pick.outcome = pick.outcome, None
-    return outcome
+    run(world, pick, lambda: pick.job is None, limit)
+    return pick.outcome
 
 
 def test_both_arms_reach_every_start_and_goal(world, scene):
@@ -48,7 +49,7 @@ def test_both_arms_reach_every_start_and_goal(world, scene):
     for arm in ARMS:
         for name, obj in scene.objects.items():
             for point in (obj.start, obj.goal):
-                target = np.asarray(point) + (0, 0, obj.grasp_height - GRASP_BELOW)
+                target = np.asarray(point) + (0, 0, obj.grasp_height - Motion().grasp_below)
                 q = None
                 for yaw in (0.0, math.pi / 2, -math.pi / 2):
                     q = kin.ik(arm, target, down(yaw), tolerance=0.01)
@@ -63,13 +64,12 @@ def test_both_arms_reach_every_start_and_goal(world, scene):
 
 
 @pytest.mark.parametrize("name", ["cup", "teapot", "apple", "burger"])
-def test_pick_place_puts_each_object_on_its_goal_upright(world, scene, name):
-    pick = PickPlace(world)
+def test_the_plans_put_each_object_on_its_goal_upright(world, scene, name):
+    pick = DirectArm(world)
     assert pick.start(name) == ""
     phases = set()
-    run(world, pick, lambda: (phases.add(pick.phase), pick.outcome is not None)[1])
-    outcome, pick.outcome = pick.outcome, None
-    assert outcome is not None and outcome.success, outcome
+    run(world, pick, lambda: (phases.add(pick.phase), pick.job is None)[1])
+    assert pick.outcome == "", pick.outcome
     assert {"approach", "descend", "grasp", "lift", "carry", "place", "release", "retreat", "home"} <= phases
     rest = world.object_resting_position(name)
     assert np.linalg.norm(rest[:2] - np.asarray(scene.objects[name].goal[:2])) <= 0.02
@@ -79,58 +79,69 @@ def test_pick_place_puts_each_object_on_its_goal_upright(world, scene, name):
 
 
 def test_cancel_before_the_grasp_retreats_and_leaves_the_object(world, scene):
-    pick = PickPlace(world)
+    pick = DirectArm(world)
     assert pick.start("cup") == ""
+    arm = pick.arm
     run(world, pick, lambda: pick.phase == "descend")
     pick.cancel()
-    outcome = finish(world, pick)
-    assert outcome is not None and not outcome.success and outcome.reason == "cancelled"
+    assert finish(world, pick) == "cancelled"
     rest = world.object_resting_position("cup")
     assert np.linalg.norm(rest[:2] - np.asarray(scene.objects["cup"].start[:2])) < 0.01
     assert world.upright("cup")
-    home = world.robot.rest_pose[outcome.arm]
-    assert np.max(np.abs(np.asarray(world.robot.arm_positions(outcome.arm)) - home)) < 0.05
+    home, _ = world.robot.link_pose("%s_gripper" % arm)
+    base = np.asarray(world.base_pose()[0])
+    assert np.linalg.norm(np.asarray(home) - base - Motion().home_position(arm)) < 0.02
 
 
-def test_cancel_after_the_grasp_puts_the_object_down_then_retreats(world, scene):
-    pick = PickPlace(world)
+def test_cancel_after_the_grasp_puts_the_object_back_then_retreats(world, scene):
+    pick = DirectArm(world)
     assert pick.start("apple") == ""
+    arm = pick.arm
     run(world, pick, lambda: pick.phase == "carry")
     assert world.robot_holds("apple")
     pick.cancel()
-    outcome = finish(world, pick)
-    assert outcome is not None and outcome.reason == "cancelled"
+    assert finish(world, pick) == "cancelled"
     assert not world.robot_holds("apple")
     rest = world.object_resting_position("apple")
-    assert abs(rest[2]) < 0.01 and abs(rest[0]) < scene.table.size[0] / 2     # on the table
-    gripper, _ = world.robot.link_pose("%s_gripper" % outcome.arm)
+    assert abs(rest[2]) < 0.01 and np.linalg.norm(rest[:2] - np.asarray(scene.objects["apple"].start[:2])) < 0.03
+    gripper, _ = world.robot.link_pose("%s_gripper" % arm)
     assert np.linalg.norm(np.asarray(gripper) - rest) > 0.10                   # the arm went away
 
 
 def test_hold_freezes_the_joints_and_resume_finishes(world):
-    pick = PickPlace(world)
+    pick = DirectArm(world)
     assert pick.start("burger") == ""
-    run(world, pick, lambda: pick.phase == "approach" and pick.phases[pick.index].elapsed > 0.5)
-    pick.set_hold(True)
+    arm = pick.arm
+    run(world, pick, lambda: pick.phase == "approach" and pick.job.run.elapsed > 0.5)
+    pick.hold(True)
     run(world, pick, lambda: False, limit=0.3)                                 # let it stop
-    before = np.asarray(world.robot.arm_positions(pick.arm))
+    before = np.asarray(world.robot.arm_positions(arm))
     run(world, pick, lambda: False, limit=2.0)
-    assert np.max(np.abs(np.asarray(world.robot.arm_positions(pick.arm)) - before)) < 0.01
+    assert np.max(np.abs(np.asarray(world.robot.arm_positions(arm)) - before)) < 0.01
     assert pick.phase == "approach"
-    pick.set_hold(False)
-    outcome = finish(world, pick)
-    assert outcome is not None and outcome.success
+    pick.hold(False)
+    assert finish(world, pick) == ""
 
 
 def test_bad_requests_are_refused_with_a_reason(world):
-    pick = PickPlace(world)
+    pick = DirectArm(world)
     assert "unknown object 'plate'" in pick.start("plate")
     assert "unknown arm" in pick.start("cup", arm="middle")
     assert "not on the table" in pick.start("cup", place=(2.0, 0.0, 0.0))
     assert pick.start("cup") == ""
     assert pick.start("apple").startswith("busy with cup")
     world.person_grasp("teapot")
-    assert "someone holds it" in PickPlace(world).start("teapot")
+    assert "someone holds it" in DirectArm(world).start("teapot")
+
+
+def test_closing_on_nothing_is_missed_and_the_arm_goes_home(world, scene):
+    pick = DirectArm(world)
+    assert pick.start("cup") == ""
+    run(world, pick, lambda: pick.phase == "grasp")
+    world.person_grasp("cup")                                                  # taken from under the fingers
+    outcome = finish(world, pick)
+    assert outcome.startswith("cup: missed"), outcome
+    assert not world.robot_holds("cup")
 
 
 def test_the_camera_sees_the_hand_at_the_cup_with_metric_depth(world, scene):

@@ -19,7 +19,7 @@ commands that would move it; every dropped command is logged once per cause.
 
 import math
 import queue
-from typing import Any, Dict, List, Optional, Set, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 import pybullet as p
 import rospy
@@ -63,7 +63,6 @@ class BaxterApi:
         self.ik = IkProcess(world.urdf)                  # solving beside the physics loop, not in it
         self.snapshot: Dict[str, float] = {}          # joint -> rad, for the IK's SEED_CURRENT (replaced whole)
         self.inbox: "queue.SimpleQueue[Tuple[Any, ...]]" = queue.SimpleQueue()
-        self.internal: Set[str] = set()                 # arms driven by the internal pick_place
         self.schedules = {"state": convert.Schedule(rate), "tf": convert.Schedule(tf_rate)}
         self.tf_buffer = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
@@ -101,10 +100,8 @@ class BaxterApi:
 
     # ------------------------------------------------------------- before each step
 
-    def control(self, now: float, dt: float, internal_arm: str = "") -> None:
-        """Apply the queued commands, then drive the arms (all but `internal_arm`, which the
-        internal pick_place drives), the grippers and the head for the next step."""
-        self._internal(internal_arm)
+    def control(self, now: float, dt: float) -> None:
+        """Apply the queued commands, then drive the arms, the grippers and the head for the next step."""
         while True:
             try:
                 item = self.inbox.get_nowait()
@@ -113,8 +110,6 @@ class BaxterApi:
             self._handle(item, now)
         robot = self.robot
         for arm in ARMS:
-            if arm in self.internal:
-                continue
             limb = self.limbs[arm]
             if limb.expire(now, robot.arm_positions(arm)):
                 rospy.logdebug("baxter_sim: %s arm: no velocity or torque command for %.2f s: holding its position",
@@ -130,19 +125,13 @@ class BaxterApi:
             gripper.update(dt)
         robot.set_head(*self.head.motor())
 
-    def _internal(self, arm: str) -> None:
-        """Track the arm the internal pick_place drives; an arm it let go holds where it is."""
-        for released in self.internal - {arm}:
-            self.limbs[released].hold(self.robot.arm_positions(released))
-        self.internal = {arm} if arm else set()
-
     def _handle(self, item: Tuple[Any, ...], now: float) -> None:
         what = item[0]
         if what in ("enable", "reset", "stop"):
             self._assembly(what, item[1] if what == "enable" else None)
         elif what == "joint":
             arm, msg = item[1], item[2]
-            if self._allowed(arm, "joint_command"):
+            if self._enabled("joint_command"):
                 self._logged(self.limbs[arm].command(msg.mode, list(msg.names), list(msg.command), now,
                                                      self.robot.arm_positions(arm)), "joint_command")
         elif what == "speed":
@@ -151,15 +140,14 @@ class BaxterApi:
             self._logged(self.limbs[item[1]].set_timeout(item[2]), "timeout")
         elif what == "gripper":
             arm, msg = item[1], item[2]
-            if self._allowed(arm, "gripper", needs_enable=False):
-                self._logged(self.grippers[arm].command(msg.id, msg.command, msg.args, msg.sender, msg.sequence,
-                                                        self.assembly.ready), "gripper-" + arm)
+            self._logged(self.grippers[arm].command(msg.id, msg.command, msg.args, msg.sender, msg.sequence,
+                                                    self.assembly.ready), "gripper-" + arm)
         elif what == "pan":
             msg = item[1]
-            if self._allowed("", "command_head_pan"):
+            if self._enabled("command_head_pan"):
                 self._logged(self.head.command_pan(msg.target, msg.speed_ratio, msg.enable_pan_request,
                                                    self.robot.head_pan()), "head")
-        elif what == "nod" and self._allowed("", "command_head_nod"):
+        elif what == "nod" and self._enabled("command_head_nod"):
             self.head.nod(bool(item[1]), now)
 
     def _assembly(self, what: str, on: Optional[bool]) -> None:
@@ -175,20 +163,15 @@ class BaxterApi:
             rospy.loginfo("baxter_sim: robot %s", "enabled" if self.assembly.enabled else "disabled")
         if what != "enable" or self.assembly.enabled != before:      # the joints hold where they are
             for arm in ARMS:
-                if arm not in self.internal:
-                    self.limbs[arm].hold(self.robot.arm_positions(arm))
+                self.limbs[arm].hold(self.robot.arm_positions(arm))
             self.head.hold(self.robot.head_pan())
 
-    def _allowed(self, arm: str, topic: str, needs_enable: bool = True) -> bool:
-        """Whether a command may act now (the robot enabled, the arm not in the internal pick_place)."""
-        if needs_enable and not self.assembly.ready:
+    def _enabled(self, topic: str) -> bool:
+        """Whether a motion command may act now: the robot is enabled (else logged once)."""
+        if not self.assembly.ready:
             self.log.warn("disabled-" + topic, "baxter_sim: %s ignored: the robot is disabled (publish true on "
                           "/robot/set_super_enable, as baxter_interface's RobotEnable.enable() does)"
                           % MOVES.get(topic, topic))
-            return False
-        if arm in self.internal:
-            self.log.warn("internal-%s-%s" % (arm, topic), "baxter_sim: %s arm: %s ignored while the internal "
-                          "pick_place goal drives it" % (arm, topic))
             return False
         return True
 

@@ -6,11 +6,8 @@ Publishes /clock (sim time), /robot/joint_states (Baxter's names; position, velo
 /camera/rgb/camera_info. Serves Baxter's own SDK API, as the real robot does
 (hrc_tree.ros.baxter_api: /robot/*, the IK service, tf of the robot's links; the robot starts
 disabled). The calibration (table -> base, table -> camera) is launch/calibration.launch's.
-Serves the internal `pick_place` (hrc_tree/PickPlace) and `pick_place/hold` (std_srvs/SetBool),
-which drive the arm directly, whether the robot is enabled or not. A goal while another runs
-waits for it to be cancelled (then starts as the cancelled one goes home), and is rejected
-("busy") if no cancel comes within ~busy_grace. The
-simulated person (sim_human) moves the hand with /sim/human/hand_command
+The simulator keeps the robot and the world, nothing else: pick-and-place is the pick_place
+node's, over that API, as on the real robot. The simulated person (sim_human) moves the hand with /sim/human/hand_command
 (geometry_msgs/PointStamped) and grasps with /sim/human/grasp (std_msgs/String: an object, '' to
 let go); nothing of the robot reads /sim/human/*.
 
@@ -21,8 +18,7 @@ Parameters: ~scene (config/scene.yaml), ~gui (false), ~real_time_factor (the sce
 ~urdf ("": an official baxter_description when found, else the package's), ~camera (true),
 ~camera_rate, ~camera_width / ~camera_height (the scene's), ~frame (table), ~joint_state_rate
 (100 Hz), ~api_rate (100 Hz: robot/state, endpoint_state, the grippers' and the head's states),
-~pose_rate (30 Hz), ~tf_rate (50 Hz: the robot's moving links), ~action (pick_place), ~busy_grace
-(0.5 s of sim time).
+~pose_rate (30 Hz), ~tf_rate (50 Hz: the robot's moving links).
 """
 
 import math
@@ -32,25 +28,22 @@ import time
 from dataclasses import replace
 from typing import Any, List, Optional, Tuple
 
-import actionlib
 import rospy
 from cv_bridge import CvBridge
 from geometry_msgs.msg import PointStamped
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image, JointState
 from std_msgs.msg import String
-from std_srvs.srv import SetBool, SetBoolResponse
 
-from hrc_tree.msg import ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
+from hrc_tree.msg import ObjectPoses
 from hrc_tree.ros import convert
 from hrc_tree.ros.baxter_api import BaxterApi
-from hrc_tree.sim.pick_place import PickPlace
 from hrc_tree.sim.scene import load_scene
 from hrc_tree.sim.world import World
 
 
 class BaxterSim:
-    """The world, its publishers and the pick-and-place server."""
+    """The world, its publishers and Baxter's API."""
 
     def __init__(self) -> None:
         scene = load_scene(rospy.get_param("~scene", ""))
@@ -69,21 +62,15 @@ class BaxterSim:
         else:
             raise ValueError("parameter ~real_time_factor must be a number > 0 or \"max\", got %r" % (rtf,))
         self.world = World(scene, gui=bool(rospy.get_param("~gui", False)), urdf=rospy.get_param("~urdf", ""))
-        self.pick = PickPlace(self.world)
         self.frame = rospy.get_param("~frame", "table")
         self.camera_on = bool(rospy.get_param("~camera", True))
         self.bridge = CvBridge()
         self.log = convert.LogOnce()
         self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
-        self.goal: Optional[Any] = None              # the running goal's handle
-        self.pending: Optional[Any] = None           # a goal waiting for the running one to end
-        self.pending_since = 0.0
-        self.busy_grace = convert.number_param("~busy_grace", 0.5)   # s of sim time (a duration > 0)
         self.schedules = {"clock": convert.Schedule(scene.physics.clock_rate),
                           "joints": convert.Schedule(convert.number_param("~joint_state_rate", 100.0)),
                           "poses": convert.Schedule(convert.number_param("~pose_rate", 30.0)),
-                          "camera": convert.Schedule(camera.rate),
-                          "feedback": convert.Schedule(10.0)}
+                          "camera": convert.Schedule(camera.rate)}
         self.clock_pub = rospy.Publisher("/clock", Clock, queue_size=10)
         self.joints_pub = rospy.Publisher("/robot/joint_states", JointState, queue_size=10)
         self.poses_pub = rospy.Publisher("/hrc/object_poses", ObjectPoses, queue_size=10)
@@ -95,19 +82,10 @@ class BaxterSim:
         rospy.Subscriber("/sim/human/hand_command", PointStamped, lambda m: self.inbox.put(("hand", m)),
                          queue_size=10)
         rospy.Subscriber("/sim/human/grasp", String, lambda m: self.inbox.put(("grasp", m)), queue_size=10)
-        action = rospy.get_param("~action", "pick_place")
-        self.server = actionlib.ActionServer(action, PickPlaceAction, lambda gh: self.inbox.put(("goal", gh)),
-                                             lambda gh: self.inbox.put(("cancel", gh)), auto_start=False)
-        rospy.Service(action.rstrip("/") + "/hold", SetBool, self._hold)
-        self.server.start()
-        rospy.loginfo("baxter_sim: %s (%s), camera %s, real-time factor %s, serving %s",
+        rospy.loginfo("baxter_sim: %s (%s), camera %s, real-time factor %s, serving Baxter's API (the robot is disabled)",
                       self.world.urdf, self.world.urdf_origin,
                       "%d×%d at %g Hz" % (camera.width, camera.height, camera.rate) if self.camera_on else "off",
-                      "max" if math.isinf(self.rtf) else "%g" % self.rtf, rospy.resolve_name(action))
-
-    def _hold(self, request: Any) -> SetBoolResponse:
-        self.inbox.put(("hold", bool(request.data)))
-        return SetBoolResponse(success=True, message="held" if request.data else "resumed")
+                      "max" if math.isinf(self.rtf) else "%g" % self.rtf)
 
     # ------------------------------------------------------------- the loop
 
@@ -117,13 +95,8 @@ class BaxterSim:
         wall0, sim0 = time.monotonic(), self.world.time
         while not rospy.is_shutdown():
             self._drain()
-            phase = self.pick.phase
-            self.pick.update(self.world.dt)
-            if self.pick.phase != phase and self.pick.busy:
-                rospy.loginfo("baxter_sim: %s %s", self.pick.object, self.pick.phase)
-            self.api.control(self.world.time, self.world.dt, self.pick.arm if self.pick.busy else "")
+            self.api.control(self.world.time, self.world.dt)
             self.world.step()
-            self._results()
             self._publish(self.world.time)
             self.api.publish(self.world.time)
             if not math.isinf(self.rtf):
@@ -153,81 +126,6 @@ class BaxterSim:
                         self.log.warn("grasp-" + item.data, "/sim/human/grasp %s: %s" % (item.data, why))
                 else:
                     self.world.person_release()
-            elif what == "goal":
-                self._goal(item)
-            elif what == "cancel":
-                self._cancel(item)
-            elif what == "hold":
-                if item != self.pick.held:
-                    rospy.loginfo("baxter_sim: %s", "hold" if item else "resume")
-                self.pick.set_hold(item)
-
-    def _goal(self, handle: Any) -> None:
-        """A new goal waits (pending) for the running one to end; it starts once the running goal
-        was cancelled and is going home, and is rejected if the running goal is not cancelled
-        within ~busy_grace (a client's cancel and its next goal race on two topics)."""
-        if self.pending is not None:
-            self._refuse(self.pending, "replaced by a newer goal")
-        self.pending, self.pending_since = handle, self.world.time
-        self._start_pending()
-
-    def _refuse(self, handle: Any, why: str) -> None:
-        rospy.logwarn("baxter_sim: pick_place %s refused: %s", handle.get_goal().object, why)
-        handle.set_rejected(PickPlaceResult(False, why, ""), why)
-
-    def _start_pending(self) -> None:
-        if self.pending is None:
-            return
-        if self.pick.busy:
-            if not self.pick.cancelled:
-                if self.world.time - self.pending_since > self.busy_grace:
-                    self._refuse(self.pending, "busy with %s: cancel it first" % self.pick.object)
-                    self.pending = None
-                return
-            if self.pick.phase != "home":
-                return                                 # the cancelled goal is still putting down
-            self.pick.stop_homing()                    # the next goal starts from here
-            self._report()
-        handle, self.pending = self.pending, None
-        goal = handle.get_goal()
-        place = None
-        if not goal.use_goal_pose:                     # place_pose: where the object is to stand
-            place = (goal.place_pose.position.x, goal.place_pose.position.y, goal.place_pose.position.z)
-        handle.set_accepted()
-        why = self.pick.start(goal.object, goal.arm, place)
-        if why:
-            rospy.logwarn("baxter_sim: pick_place %s refused: %s", goal.object, why)
-            handle.set_aborted(PickPlaceResult(False, why, goal.arm), why)
-            return
-        rospy.loginfo("baxter_sim: pick_place %s with the %s arm", goal.object, self.pick.arm)
-        self.goal = handle
-
-    def _cancel(self, handle: Any) -> None:
-        if self.pending is not None and handle.get_goal_id().id == self.pending.get_goal_id().id:
-            self.pending.set_canceled(PickPlaceResult(False, "cancelled before it started", ""), "cancelled")
-            self.pending = None
-        elif self.goal is not None and handle.get_goal_id().id == self.goal.get_goal_id().id:
-            self.pick.cancel()
-
-    def _results(self) -> None:
-        """After each step: report a finished goal, start a waiting one."""
-        self._report()
-        self._start_pending()
-
-    def _report(self) -> None:
-        """The finished goal's result to its client (nothing finished: nothing happens)."""
-        outcome, self.pick.outcome = self.pick.outcome, None
-        handle, self.goal = (self.goal, None) if outcome is not None else (None, self.goal)
-        if handle is None or outcome is None:
-            return
-        result = PickPlaceResult(outcome.success, outcome.reason, outcome.arm)
-        if outcome.success:
-            handle.set_succeeded(result)
-        elif outcome.reason == "cancelled":
-            handle.set_canceled(result, "cancelled")
-        else:
-            rospy.logwarn("baxter_sim: pick_place failed: %s", outcome.reason)
-            handle.set_aborted(result, outcome.reason)
 
     # ------------------------------------------------------------- publishing
 
@@ -246,8 +144,6 @@ class BaxterSim:
             msg.header.stamp, msg.header.frame_id = stamp, self.frame
             msg.poses = [convert.pose_msg(*self._resting(name)) for name in msg.names]
             self.poses_pub.publish(msg)
-        if self.goal is not None and s["feedback"].due(now):
-            self.goal.publish_feedback(PickPlaceFeedback(phase=self.pick.phase, progress=self.pick.progress))
         if self.camera_on and s["camera"].due(now):
             self._publish_camera(stamp)
 

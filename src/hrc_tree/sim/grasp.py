@@ -4,9 +4,9 @@ and a speed, and the rigid hold.
 While the fingers close, every object that a finger touches is noted; once both fingers have
 touched the same object, a fixed constraint between the gripper frame and the object, at their
 relative pose of that moment, makes the hold rigid (the fingers alone would let it slip in
-PyBullet). Driving the fingers wider than they are lets go. Both the electric gripper of Baxter's
-API (hrc_tree.sim.gripper) and the simulator's internal pick-and-place (hrc_tree.sim.pick_place)
-grasp through this class; `update()` runs after every physics step (World.step does it).
+PyBullet). Driving the fingers wider than they are lets go. The electric gripper of Baxter's API
+(hrc_tree.sim.gripper) grasps through this class; `update()` runs after every physics step
+(World.step does it).
 
     grasp = world.grasps["left"]
     grasp.drive(0.0, force=8.0)     # close with 8 N per finger

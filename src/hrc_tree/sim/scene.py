@@ -40,18 +40,13 @@ class TableSpec:
 
 @dataclass
 class RobotSpec:
-    """Where Baxter stands and how it moves."""
+    """Where Baxter stands, where its arms rest, its grippers' force."""
 
     base: Point = (-0.50, 0.0, 0.10)
     yaw: float = 0.0
     urdf: str = ""
     rest: Point = (-0.25, 0.40, 0.25)
-    approach_height: float = 0.12
-    lift_height: float = 0.15
-    speed_scale: float = 0.6
-    ik_tolerance: float = 0.01
     grasp_force: float = 20.0
-    goal_tolerance: float = 0.02
 
 
 @dataclass
