@@ -17,10 +17,11 @@
   <arg name="scenario" default="$(find hrc_tree)/config/scenarios/paper.yaml"/>
   <arg name="answers" default="resolution"/>     <!-- resolution | voice | topic -->
   <arg name="start_after" default="0"/>          <!-- s of sim time before the person starts -->
+  <arg name="calibration" default="true"/>       <!-- false: the including launch publishes the calibration -->
 
   <param name="/use_sim_time" value="true"/>
 
-  <include file="$(find hrc_tree)/launch/calibration.launch"/>
+  <include if="$(arg calibration)" file="$(find hrc_tree)/launch/calibration.launch"/>
 
   <node pkg="hrc_tree" type="baxter_sim" name="baxter_sim" output="$(arg output)" required="true">
     <param name="gui" value="$(arg gui)"/>
