@@ -253,6 +253,20 @@ def readings(q=None, gripper=OPEN):
                                        gripper) for arm in pick_place.ARMS}
 
 
+def drive(job, arm, t, until):
+    """Tick `job` every 10 ms on the ideal `arm` until `until()`; the time reached."""
+    while not until():
+        step = job.tick(t, readings(arm.q, arm.gripper))
+        if step.target is not None:
+            arm.q = list(step.target)
+        if step.gripper == GRIP:
+            arm.gripper = HOLDING if arm.holds else GripperReading(True, False, True, False, 0.0)
+        elif step.gripper == RELEASE:
+            arm.gripper = OPEN
+        t += 0.01
+    return t
+
+
 def test_a_job_asks_for_its_plan_then_runs_it_to_its_end():
     config = pick_place.Config()
     job = pick_place.Job(config, "cup", ("right", "left"), (0.35, -0.2, -0.1), (0.5, -0.35, -0.1), readings())
@@ -261,12 +275,7 @@ def test_a_job_asks_for_its_plan_then_runs_it_to_its_end():
     assert job.tick(0.0, readings()).target is None and job.phase == "planning"   # nothing commanded meanwhile
     job.planned(request.id, ("left", plan_of("approach", "home")))
     assert job.arm == "left"
-    arm, t = IdealArm(), 0.0
-    while job.outcome is None:
-        step = job.tick(t, readings(arm.q))
-        if step.target is not None:
-            arm.q = list(step.target)
-        t += 0.01
+    drive(job, IdealArm(), 0.0, lambda: job.outcome is not None)
     assert job.outcome == ""
 
 
@@ -280,49 +289,27 @@ def test_cancelling_a_held_object_asks_to_put_it_back_and_a_stale_plan_is_ignore
     job = pick_place.Job(pick_place.Config(), "cup", ("right",), (0.35, -0.2, -0.1), (0.5, -0.35, -0.1), readings())
     first = job.take_request()
     job.planned(first.id, ("right", plan_of("approach", "grasp", "lift", "carry")))
-    arm, t = IdealArm(), 0.0
-    while job.phase != "carry":
-        step = job.tick(t, readings(arm.q, arm.gripper))
-        if step.target is not None:
-            arm.q = list(step.target)
-        if step.gripper == GRIP:
-            arm.gripper = HOLDING
-        t += 0.01
+    arm = IdealArm()
+    t = drive(job, arm, 0.0, lambda: job.phase == "carry")
     job.cancel(readings(arm.q, HOLDING))
     back = job.take_request()
     assert back.kind == pick_place.PUT_DOWN and back.pick == (0.35, -0.2, -0.1)
     job.planned(first.id, ("right", plan_of("approach")))        # an old plan: ignored
     assert job.run is None
     job.planned(back.id, ("right", plan_of("release", "home")))
-    while job.outcome is None:
-        step = job.tick(t, readings(arm.q, arm.gripper))
-        if step.target is not None:
-            arm.q = list(step.target)
-        if step.gripper == RELEASE:
-            arm.gripper = OPEN
-        t += 0.01
+    drive(job, arm, t, lambda: job.outcome is not None)
     assert job.outcome == pick_place.CANCELLED
 
 
 def test_a_failed_plan_releases_and_retreats_and_reports_the_failure():
     job = pick_place.Job(pick_place.Config(), "cup", ("right",), (0.35, -0.2, -0.1), (0.5, -0.35, -0.1), readings())
     job.planned(job.take_request().id, ("right", plan_of("approach", "grasp", "lift")))
-    arm, t = IdealArm(holds=False), 0.0
-    while job.run is not None:                  # until the failure replaces the plan by the way out
-        step = job.tick(t, readings(arm.q, arm.gripper))
-        if step.target is not None:
-            arm.q = list(step.target)
-        if step.gripper == GRIP:
-            arm.gripper = GripperReading(True, False, True, False, 0.0)
-        t += 0.01
+    arm = IdealArm(holds=False)
+    t = drive(job, arm, 0.0, lambda: job.run is None)      # until the failure replaces the plan by the way out
     way_out = job.take_request()
     assert way_out.kind == pick_place.RETREAT and not way_out.release    # nothing was ever lifted
     job.planned(way_out.id, ("right", plan_of("home")))
-    while job.outcome is None:
-        step = job.tick(t, readings(arm.q, arm.gripper))
-        if step.target is not None:
-            arm.q = list(step.target)
-        t += 0.01
+    drive(job, arm, t, lambda: job.outcome is not None)
     assert job.outcome.startswith("cup: missed")
 
 
