@@ -1,8 +1,9 @@
 """Activation-spreading controller: one per agent, ticked at a fixed rate (DESIGN §3).
 
 The controller is plain Python driven by method calls with explicit time stamps. Inputs are queued
-(`on_peer_status`, `on_exec_result`, `on_object_status`, `on_resolution`) and consumed by `tick(now)`,
-which returns the agent's whole tree status, executor commands, new issues and the state changes.
+(`on_peer_status`, `on_exec_result`, `on_object_status`, `on_resolution`, `on_world`, `set_paused`,
+`adopt`) and consumed by `tick(now)`, which returns the agent's whole tree status, executor commands,
+new issues and the state changes.
 
 Agent kinds: ``robot`` (selects and executes leaves through an injected executor) and ``human`` (the
 robot's model of a person: driven by the intention tracker's object statuses, never selects).
@@ -10,7 +11,7 @@ robot's model of a person: driven by the intention tracker's object statuses, ne
 
 import math
 from dataclasses import dataclass, field
-from typing import Callable, Dict, List, NamedTuple, Optional, Sequence, Set, Tuple
+from typing import Callable, Dict, Iterable, List, NamedTuple, Optional, Sequence, Set, Tuple
 
 from hrc_tree.tree import AND, LEAF, OR, THEN, Node, Tree
 
@@ -204,7 +205,7 @@ class Controller:
 
     def __init__(self, tree: Tree, agent: str, kind: str = ROBOT, index: int = 0,
                  efficiency: Optional[Efficiency] = None, executor: Optional[Executor] = None,
-                 params: Optional[EngineParams] = None) -> None:
+                 params: Optional[EngineParams] = None, issue_prefix: str = "") -> None:
         if kind not in AGENT_KINDS:
             raise ValueError("agent kind must be one of %s, got %r" % (", ".join(AGENT_KINDS), kind))
         self.tree = tree
@@ -214,6 +215,7 @@ class Controller:
         self.efficiency: Efficiency = efficiency or (lambda leaf: 1.0)
         self.executor = executor
         self.params = params or EngineParams()
+        self.issue_prefix = issue_prefix or agent   # issue ids: "<prefix>-<n>" (unique per incarnation)
         nodes = tree.nodes
         self._names = tuple(n.name for n in nodes)
         self._kinds = tuple(n.kind for n in nodes)
@@ -244,6 +246,9 @@ class Controller:
         self._spread_cache: Tuple[List[float], List[bool]] = ([], [])
         self._own_done: Set[int] = set()
         self._peer_done: Set[int] = set()
+        self._world_done: Set[int] = set()    # leaves whose object the world shows resting at its goal
+        self._unavailable: Set[int] = set()   # leaves whose object is at its goal or in a hand: not started
+        self._paused = False                  # robot: start no new leaf (perception silent, arm busy)
         self._level = [0.0] * n
         self._potential = [0.0] * n
         self._best = [""] * n
@@ -256,6 +261,7 @@ class Controller:
         self._attempts: Dict[int, int] = {}
         self._yielded: Dict[int, float] = {}   # leaf -> time until which the robot stays off it
         self._open: Optional[_OpenIssue] = None
+        self._settled: Dict[str, Tuple[int, str]] = {}   # issue id -> (leaf, winner), robot
         self._agreed: Set[Tuple[int, str]] = set()   # (leaf, peer) collisions settled for the robot
         self._issue_count = 0
         self._observations: Dict[str, ObjectObservation] = {}
@@ -284,6 +290,23 @@ class Controller:
         """Queue the answer to an Issue."""
         self._inbox.append(("resolution", resolution))
 
+    def on_world(self, unavailable: Iterable[str], resting: Iterable[str]) -> None:
+        """Queue what the world shows: the objects at their goals or in someone's hand now (their
+        leaves are never started) and those resting at their goals (their leaves are DONE, whoever
+        placed them)."""
+        self._inbox.append(("world", (frozenset(unavailable), frozenset(resting))))
+
+    def set_paused(self, paused: bool) -> None:
+        """Queue whether this robot may start a new leaf (a leaf under way goes on)."""
+        self._inbox.append(("paused", paused))
+
+    def adopt(self, leaf: str, held: bool = False, peer: str = "") -> None:
+        """Queue, for a restarted robot, the leaf its arm is already working on: it becomes this
+        robot's execution (a START, which the arm continues). `held`: the arm is held for a question
+        a previous incarnation raised with `peer`; it stays open until a Resolution on that leaf
+        comes (or issue_timeout passes)."""
+        self._inbox.append(("adopt", (leaf, held, peer)))
+
     # ------------------------------------------------------------------ the tick
 
     def tick(self, now: float) -> TickResult:
@@ -298,6 +321,12 @@ class Controller:
                 self._ingest_result(item, out)  # type: ignore[arg-type]
             elif what == "object":
                 self._ingest_object(item, out)  # type: ignore[arg-type]
+            elif what == "world":
+                self._ingest_world(*item)  # type: ignore[misc]
+            elif what == "paused":
+                self._paused = bool(item)
+            elif what == "adopt":
+                self._adopt(*item, now, out)  # type: ignore[misc]
             else:
                 self._ingest_resolution(item, now, out)  # type: ignore[arg-type]
         timeout = self.params.peer_timeout
@@ -306,17 +335,15 @@ class Controller:
         for peer in live:
             for i in peer.working:
                 peer_working.setdefault(i, []).append(peer)
-        if self._open is not None and self._open.peer not in {p.agent for p in live}:
-            self._close_issue(out, resume=True)        # the human's model went silent: its claim lapses
 
         if self.kind == HUMAN:
             self._update_human_done()
-        done_count = len(self._own_done) + len(self._peer_done)
+        done_count = len(self._own_done) + len(self._peer_done) + len(self._world_done)
         if done_count != self._done_count:      # DONE only grows: the count tells when to redo it
             self._done_count = done_count
             self._compute_done()
         if self._executing >= 0 and self._done[self._executing]:
-            self._stop_executing(out, CANCEL)           # a peer finished it first
+            self._stop_executing(out, CANCEL)           # a peer (or the world) says it is done
         if self.kind == HUMAN and self._has_or:
             # what the task's order allows, whatever the agents' claims: a person going for an OR
             # alternative that another agent has claimed is a collision, not something to ignore
@@ -400,6 +427,25 @@ class Controller:
             return
         self._observations[observation.object] = observation
 
+    def _ingest_world(self, unavailable: Set[str], resting: Set[str]) -> None:
+        of = self._leaves_of_object
+        self._unavailable = {i for obj in unavailable for i in of.get(obj, ())}
+        self._world_done.update(i for obj in resting for i in of.get(obj, ()))
+
+    def _adopt(self, leaf: str, held: bool, peer: str, now: float, out: TickResult) -> None:
+        i = self._index_of.get(leaf, -1)
+        if (self.kind != ROBOT or i < 0 or self._kinds[i] != LEAF or self._executing >= 0 or self._done[i]
+                or i in self._world_done or i in self._peer_done or i in self._own_done):
+            return
+        self._executing = i
+        self._claim_potential = max(float(self.efficiency(self.tree.nodes[i])), 1e-6)
+        self._held = held
+        self._command(out, START, i)
+        if held:                # a question of a previous incarnation: its id is not known here
+            self._command(out, HOLD, i)
+            obj = self._objects[i]
+            self._open = _OpenIssue(Issue("", leaf, obj, leaf, obj, (self.agent, peer)), i, peer, now)
+
     def _ingest_resolution(self, resolution: Resolution, now: float, out: TickResult) -> None:
         i = self._index_of.get(resolution.node, -1)
         if i < 0:
@@ -412,12 +458,22 @@ class Controller:
                         self._conceded.add(leaf)
             return
         issue = self._open
-        if issue is None or issue.issue.id != resolution.issue_id:
+        inherited = (issue is not None and issue.issue.id == "" and issue.leaf == i
+                     and resolution.issue_id.startswith(self.agent + "-"))
+        if issue is None or (issue.issue.id != resolution.issue_id and not inherited):
+            settled = self._settled.get(resolution.issue_id)
             # the follow-up of a "no" ("Should I place the X?" - "yes"): the yielded leaf is ours again
             if (resolution.winner == self.agent and resolution.issue_id.startswith(self.agent + "-")
                     and i in self._yielded):
                 del self._yielded[i]
+            # a question asked again (a restarted dialogue) and answered otherwise: the person's word
+            elif (settled is not None and settled == (i, self.agent) and resolution.winner != self.agent
+                  and self._executing == i):
+                self._settled[resolution.issue_id] = (i, resolution.winner)
+                self._yielded[i] = now + self.params.yield_hold
+                self._stop_executing(out, CANCEL)
             return                                         # another robot's, or one already settled
+        self._settled[resolution.issue_id] = (issue.leaf, resolution.winner)
         self._agreed.add((issue.leaf, issue.peer))
         if resolution.winner == self.agent:
             self._close_issue(out, resume=True)
@@ -452,7 +508,7 @@ class Controller:
     def _compute_done(self) -> None:
         done = self._done
         for i in self._leaves:
-            if not done[i] and (i in self._own_done or i in self._peer_done):
+            if not done[i] and (i in self._own_done or i in self._peer_done or i in self._world_done):
                 done[i] = True
         kinds, children = self._kinds, self._children
         for i in self._inner_bottom_up:
@@ -546,7 +602,9 @@ class Controller:
                 value = self._claim_potential
             elif eligible[i] and i not in peer_working:
                 if robot:
-                    if ((not attempts or attempts.get(i, 0) < max_attempts)
+                    if i in self._unavailable:
+                        pass                        # at its goal or in a hand: never started
+                    elif ((not attempts or attempts.get(i, 0) < max_attempts)
                             and (not yielded or yielded.get(i, -1.0) < now)):
                         value = float(eff(nodes[i]))
                         if value < 0.0:
@@ -605,12 +663,13 @@ class Controller:
                                 % (self._open.issue.id, self.params.issue_timeout,
                                    self._names[self._open.leaf], self._open.peer))
             self._agreed.add((self._open.leaf, self._open.peer))
+            self._settled[self._open.issue.id] = (self._open.leaf, self._open.peer)
             self._yielded[self._open.leaf] = now + self.params.yield_hold
             self._close_issue(out, resume=False)
 
     def _raise_issue(self, leaf: int, theirs: int, peer: _Peer, now: float, out: TickResult) -> None:
         self._issue_count += 1
-        issue = Issue(id="%s-%d" % (self.agent, self._issue_count), node=self._names[leaf],
+        issue = Issue(id="%s-%d" % (self.issue_prefix, self._issue_count), node=self._names[leaf],
                       object=self._objects[leaf], other_node=self._names[theirs],
                       other_object=self._objects[theirs], agents=(self.agent, peer.agent))
         self._open = _OpenIssue(issue, leaf, peer.agent, now)
@@ -639,7 +698,7 @@ class Controller:
         self._command(out, action, leaf)
 
     def _select(self, eligible: List[bool], out: TickResult) -> None:
-        if not self.running or self._executing >= 0:
+        if not self.running or self._executing >= 0 or self._paused:
             return
         best = self._best[0]
         if not best:

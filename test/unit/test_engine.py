@@ -466,13 +466,24 @@ def test_a_collision_on_alternatives_under_an_or_names_both():
     assert out["human"].status.state_of("bean") != WORKING
 
 
-def test_the_human_going_silent_ends_the_issue_and_the_robot_resumes():
+def test_a_silent_human_never_releases_an_open_issue():
     r, h, team, out = collide()
     r.params.peer_timeout = 0.3
-    resumes = []
-    for _ in range(12):
-        resumes += [c for c in team.step(silent=("human",))["robot"].commands if c.action == RESUME]
-    assert resumes == [Command(RESUME, "cup", "cup")] and r.open_issue is None
+    commands = []
+    for _ in range(40):                                      # 2 s of silence: the arm stays held
+        commands += team.step(silent=("human",))["robot"].commands
+    assert commands == [] and r.open_issue is not None and r.executing == "cup"
+    answer(out, "human", "no", r)                           # only the answer settles it
+    assert Command(CANCEL, "cup", "cup") in team.step(silent=("human",))["robot"].commands
+
+
+def test_a_silent_humans_issue_still_yields_after_the_issue_timeout():
+    r, h, team, out = collide()
+    r.params.peer_timeout, r.params.issue_timeout = 0.3, 1.0
+    cancels = []
+    for _ in range(30):
+        cancels += [c for c in team.step(silent=("human",))["robot"].commands if c.action == CANCEL]
+    assert cancels == [Command(CANCEL, "cup", "cup")]
 
 
 def test_a_resolution_for_someone_elses_issue_is_ignored():
@@ -488,3 +499,116 @@ def test_reset_forgets_progress():
     c.tick(0.0)
     c.reset()
     assert set(c.tick(0.05).status.states) == {INACTIVE}
+
+
+# ----------------------------------------------------------------------------- the world, restarts
+
+
+def test_an_object_resting_at_its_goal_is_done_whoever_placed_it():
+    tree = build_tree(TEA)
+    r, h = robot(tree), human(tree)
+    for c in (r, h):
+        c.tick(0.0)
+        c.on_world(["cup"], ["cup"])
+        out = c.tick(0.05)
+        assert out.status.state_of("cup") == DONE          # no Started, no Done was ever seen
+    h.on_world(["cup", "teapot"], ["cup", "teapot"])
+    h.tick(0.1)
+    assert h.tick(0.15).status.state_of("apple") == ACTIVE  # the food opens on the world's word
+
+
+def test_a_leaf_whose_object_is_at_its_goal_is_never_started():
+    tree = build_tree(TEA)
+    r = robot(tree, eff={"cup": 0.9, "teapot": 0.5})
+    r.on_world(["cup"], [])                                  # there, not yet resting: not DONE either
+    starts = []
+    for k in range(5):
+        starts += [c.leaf for c in r.tick(0.05 * k).commands if c.action == START]
+    assert starts == ["teapot"] and r.state("cup") == ACTIVE
+
+
+def test_the_world_finishing_the_robots_own_leaf_cancels_nothing_it_needs():
+    tree = build_tree(TEA)
+    r = robot(tree, eff={"cup": 0.9, "teapot": 0.5})
+    r.tick(0.0)
+    r.tick(0.05)
+    assert r.executing == "cup"
+    r.on_world(["cup"], ["cup"])                             # e.g. the person placed it meanwhile
+    out = r.tick(0.1)
+    assert Command(CANCEL, "cup", "cup") in out.commands and r.state("cup") == DONE
+
+
+def test_a_paused_robot_starts_nothing_and_goes_on_with_what_it_does():
+    tree = build_tree(TEA)
+    r = robot(tree, eff={"cup": 0.9, "teapot": 0.5})
+    r.tick(0.0)
+    r.tick(0.05)
+    r.set_paused(True)
+    r.on_exec_result(ExecResult("cup", True))
+    commands = []
+    for k in range(10):
+        commands += r.tick(0.1 + 0.05 * k).commands
+    assert commands == [] and r.state("cup") == DONE
+    r.set_paused(False)
+    assert Command(START, "teapot", "teapot") in r.tick(1.0).commands
+
+
+def test_a_restarted_robot_adopts_what_its_arm_is_doing():
+    tree = build_tree(TEA)
+    r = robot(tree, eff={"cup": 0.1, "teapot": 0.9})
+    r.adopt("cup")                                           # the arm carries the cup
+    out = r.tick(0.0)
+    assert out.commands == [Command(START, "cup", "cup")] and r.executing == "cup"
+    assert r.tick(0.05).status.state_of("cup") == WORKING
+    r.on_exec_result(ExecResult("cup", True))
+    assert r.tick(0.1).status.state_of("cup") == DONE
+
+
+def test_a_restarted_robot_adopts_nothing_the_world_shows_done():
+    r = robot(build_tree(TEA), eff={"cup": 0.9, "teapot": 0.5})
+    r.on_world(["cup"], ["cup"])
+    r.adopt("cup")
+    starts = [c.leaf for k in range(3) for c in r.tick(0.05 * k).commands if c.action == START]
+    assert starts == ["teapot"]
+
+
+def test_an_inherited_question_keeps_the_arm_held_until_its_answer():
+    tree = build_tree(TEA)
+    r = robot(tree, eff={"cup": 0.9, "teapot": 0.5})
+    h = human(tree)
+    team = Team(r, h)
+    r.adopt("cup", held=True, peer="human")                  # the old tree asked; the arm is held
+    see(h, "cup", started=True, chance=5.0)
+    commands, issues = [], []
+    for _ in range(20):
+        out = team.step()
+        commands += out["robot"].commands
+        issues += out["robot"].issues
+    assert commands == [Command(START, "cup", "cup"), Command(HOLD, "cup", "cup")]
+    assert issues == [] and r.open_issue is not None
+    r.on_resolution(Resolution("robot-7", "teapot", "robot", "yes"))   # another leaf: not this one
+    assert team.step()["robot"].commands == []
+    r.on_resolution(Resolution("robot-7", "cup", "human", "no"))       # the old question's answer
+    assert Command(CANCEL, "cup", "cup") in team.step()["robot"].commands
+
+
+def test_issue_ids_carry_the_incarnations_prefix():
+    tree = build_tree(TEA)
+    r = Controller(tree, "robot", ROBOT, 0, lambda leaf: 0.9, issue_prefix="robot-3f2a")
+    r.start()
+    h = human(tree)
+    team = Team(r, h)
+    team.step(2)
+    see(h, "cup", started=True, chance=5.0)
+    team.step()
+    assert [i.id for i in team.step()["robot"].issues] == ["robot-3f2a-1"]
+
+
+def test_a_question_answered_again_otherwise_follows_the_persons_last_word():
+    r, h, team, out = collide()
+    answer(out, "robot", "yes", r, h)
+    team.step()
+    assert r.executing == "cup"
+    answer(out, "human", "no", r)                            # asked again (a restarted dialogue): "no"
+    out2 = team.step()
+    assert Command(CANCEL, "cup", "cup") in out2["robot"].commands and r.executing != "cup"
