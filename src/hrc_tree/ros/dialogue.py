@@ -24,7 +24,7 @@ from std_msgs.msg import String
 
 from hrc_tree import dialogue, speech
 from hrc_tree.msg import Audio, Issue, ObjectStatus, Resolution
-from hrc_tree.ros import convert
+from hrc_tree.ros import checks, convert
 from hrc_tree.ros.executor import HoldCaller
 from hrc_tree.ros.task_tree import package_file
 from hrc_tree.tree import config_file, load_tree
@@ -63,10 +63,14 @@ class DialogueNode:
         self.dialogue_pub = rospy.Publisher("/hrc/dialogue", String, queue_size=20)
         rospy.Subscriber("/hrc/issue", Issue, lambda msg: self.inbox.put(("issue", msg)), queue_size=10)
         tree = load_tree(rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml"))
+        self.tree = tree
         self.objects = {leaf.name: leaf.object for leaf in tree.leaves}
+        self.inbound = checks.Inbound("dialogue")            # [J] messages checked against their claims
+        self.senders = {kind: checks.senders(kind) for kind in ("issue", "object_status")}
+        self.agents = checks.run_agents()
         for obj in sorted(tree.objects):
             rospy.Subscriber("/hrc/objects/%s/status" % obj, ObjectStatus,
-                             lambda msg: self.inbox.put(("object", msg)), queue_size=10)
+                             lambda msg, obj=obj: self.inbox.put(("object", (msg, obj))), queue_size=10)
         if asr == "speech":
             rospy.Subscriber(rospy.get_param("~audio", "/hrc/audio"), Audio,
                              lambda msg: self.inbox.put(("audio", msg)), queue_size=100)
@@ -101,6 +105,8 @@ class DialogueNode:
             except queue.Empty:
                 break
             if what == "issue":
+                if not self._trusted_issue(item):
+                    continue
                 if 0.0 < item.header.stamp.to_sec() < self.oldest_issue:     # (0: unstamped, taken as new)
                     rospy.loginfo("dialogue: issue %s was raised well before this node started: not asked", item.id)
                     continue
@@ -109,7 +115,8 @@ class DialogueNode:
                 except ValueError as err:
                     self.log.warn("issue", "dialogue: issue dropped: %s" % err)
             elif what == "object":
-                n.on_object_status(item.object, item.started, item.done, now)
+                if self._trusted_status(*item):
+                    n.on_object_status(item[0].object, item[0].started, item[0].done, now)
             elif what == "words":
                 if self.listening:
                     n.on_heard(item, now)
@@ -119,6 +126,23 @@ class DialogueNode:
             n.on_speech_done(now)
         for action in n.tick(now):
             self._act(action, now)
+
+    def _trusted_issue(self, msg: Issue) -> bool:
+        if not self.inbound.allowed("/hrc/issue", msg, self.senders["issue"]):
+            return False
+        cause, reason = checks.issue_problem(msg, self.tree, self.agents)
+        if cause:
+            self.inbound.drop("/hrc/issue", msg, cause, reason)
+        return not cause
+
+    def _trusted_status(self, msg: ObjectStatus, obj: str) -> bool:
+        topic = "/hrc/objects/%s/status" % obj
+        if not self.inbound.allowed(topic, msg, self.senders["object_status"]):
+            return False
+        cause, reason = checks.object_status_problem(msg, obj)
+        if cause:
+            self.inbound.drop(topic, msg, cause, reason)
+        return not cause
 
     def _hear(self, msg: Audio, now: float) -> None:
         if msg.sample_rate != speech.RATE:

@@ -30,7 +30,7 @@ from sensor_msgs.msg import CameraInfo, Image
 
 from hrc_tree import hand, intention
 from hrc_tree.msg import ObjectPoses, ObjectStatus, Resolution
-from hrc_tree.ros import convert
+from hrc_tree.ros import checks, convert
 from hrc_tree.ros.task_tree import package_file
 from hrc_tree.tree import config_file, load_tree
 
@@ -60,6 +60,9 @@ class IntentionNode:
         if rospy.has_param("~frame_rate"):          # the camera's rate: margin_s counts its frames
             settings = replace(settings, frame_rate=convert.number_param("~frame_rate", settings.frame_rate))
         self.tracker = intention.IntentionTracker(tree.objects, settings)
+        self.tracker.new_episode(convert.start_time())   # (re)started mid-reach: score from the hand seen
+        self.inbound = checks.Inbound("intention")
+        self.resolution_senders = checks.senders("resolution")
         self.positions = {name: spec.start for name, spec in tree.objects.items()}
         self.frame = rospy.get_param("~frame", "table")
         self.agent = rospy.get_param("~agent", "human")
@@ -118,6 +121,8 @@ class IntentionNode:
         if poses is not None:
             self._update_objects(poses, now)
         for msg in resolutions:          # the robot keeps the object: a new episode from here
+            if not self.inbound.allowed("/hrc/resolution", msg, self.resolution_senders):
+                continue
             if msg.winner != self.agent and msg.object == self.tracker.started:
                 self.tracker.new_episode(now)
         if frame is None:

@@ -1,0 +1,148 @@
+"""Incoming messages checked against what they claim (ROS 1 has no authentication).
+
+Each check returns why a message is dropped ('' when it is fine). What a message may claim:
+- a Resolution answers an issue of this run (its id, its node), names a winner among that issue's
+  agents, and comes from a node allowed to answer (/hrc/senders/resolution, default [/dialogue]);
+- an Issue names leaves of the tree with their objects and two agents of the run (/hrc/agents),
+  and comes from a robot's tree (/hrc/senders/issue, default [/robot_tree]);
+- an ObjectStatus names its topic's object, with a finite chance >= 0, a sim_score in [-1, 1], not
+  started and done at once, from the intention tracker (/hrc/senders/object_status, default
+  [/intention]).
+`Inbound` logs a dropped message once per topic, sender and cause, with the reason, and counts
+the rest. The sender is the publisher's caller id from the connection header: unique in a ROS
+graph (the master shuts down a node whose name is taken), but not proof against a forger that
+bypasses the master (README: security).
+"""
+
+import math
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import rospy
+
+from hrc_tree.tree import Tree
+
+DEFAULT_SENDERS = {"resolution": ["/dialogue"], "issue": ["/robot_tree"], "object_status": ["/intention"]}
+DEFAULT_AGENTS = ["robot", "human"]
+
+
+def caller_of(msg: Any) -> str:
+    """The publisher's caller id of a received message ('' when unknown, e.g. a local call)."""
+    return (getattr(msg, "_connection_header", None) or {}).get("callerid", "")
+
+
+def _names(param: str, default: List[str], absolute: bool) -> List[str]:
+    value = rospy.get_param(param, default)
+    if isinstance(value, str):
+        value = [v.strip() for v in value.split(",") if v.strip()]
+    if not isinstance(value, list) or not all(isinstance(v, str) and v for v in value):
+        raise ValueError("parameter %s must be a list of names, got %r" % (param, value))
+    return ["/" + v.lstrip("/") for v in value] if absolute else value
+
+
+def senders(kind: str) -> List[str]:
+    """Caller ids allowed to publish `kind` (resolution, issue, object_status): /hrc/senders/<kind>."""
+    return _names("/hrc/senders/" + kind, DEFAULT_SENDERS[kind], absolute=True)
+
+
+def run_agents() -> List[str]:
+    """The agents of the run (/hrc/agents, default robot and human)."""
+    return _names("/hrc/agents", DEFAULT_AGENTS, absolute=False)
+
+
+class Inbound:
+    """Drops bad messages: one log line per topic, sender and cause; the rest are counted."""
+
+    def __init__(self, node: str) -> None:
+        self.node = node
+        self.counts: Dict[Tuple[str, str, str], int] = {}
+
+    def drop(self, topic: str, msg: Any, cause: str, reason: str) -> None:
+        """Log (once per cause) and count a dropped message."""
+        sender = caller_of(msg) or "an unknown sender"
+        key = (topic, sender, cause)
+        count = self.counts.get(key, 0)
+        self.counts[key] = count + 1
+        if count == 0:
+            rospy.logwarn("%s: dropped %s from %s: %s (logged once per cause; later ones are counted)",
+                          self.node, topic, sender, reason)
+
+    def allowed(self, topic: str, msg: Any, allowed: Sequence[str]) -> bool:
+        """Whether the sender is one of `allowed`; drops (and logs) the message otherwise."""
+        if caller_of(msg) in allowed:
+            return True
+        self.drop(topic, msg, "sender", "only %s may publish it" % ", ".join(allowed))
+        return False
+
+    def total(self) -> int:
+        """How many messages were dropped."""
+        return sum(self.counts.values())
+
+
+def issue_problem(msg: Any, tree: Tree, agents: Sequence[str]) -> Tuple[str, str]:
+    """(cause, reason) for an Issue that is not one this run can raise; ('', '') when fine."""
+    leaves = {leaf.name: leaf.object for leaf in tree.leaves}
+    if not msg.id:
+        return "id", "an issue without an id"
+    for field, obj_field in (("node", "object"), ("other_node", "other_object")):
+        node = getattr(msg, field)
+        if node not in leaves:
+            return field, "%s %r is not a leaf of the task (leaves: %s)" % (field, node, ", ".join(sorted(leaves)))
+        obj = getattr(msg, obj_field)
+        if obj and obj != leaves[node]:
+            return obj_field, "%s %r is not the object of %s (%s)" % (obj_field, obj, node, leaves[node])
+    if len(msg.agents) != 2 or msg.agents[0] == msg.agents[1]:
+        return "agents", "agents must be a robot and a person, got %s" % list(msg.agents)
+    unknown = [a for a in msg.agents if a not in agents]
+    if unknown:
+        return "agents", "agent %r is not in this run (agents: %s)" % (unknown[0], ", ".join(agents))
+    if msg.kind not in ("", "collision"):
+        return "kind", "unknown kind %r" % msg.kind
+    return "", ""
+
+
+def object_status_problem(msg: Any, topic_object: str) -> Tuple[str, str]:
+    """(cause, reason) for an ObjectStatus that does not hold for its topic; ('', '') when fine."""
+    if msg.object != topic_object:
+        return "object", "it names %r on the topic of %r" % (msg.object, topic_object)
+    if not (math.isfinite(msg.chance) and msg.chance >= 0.0):
+        return "chance", "chance %r is not a finite number >= 0" % msg.chance
+    if not (math.isfinite(msg.sim_score) and -1.0 <= msg.sim_score <= 1.0):
+        return "sim_score", "sim_score %r is not in [-1, 1]" % msg.sim_score
+    if msg.started and msg.done:
+        return "flags", "started and done at once"
+    return "", ""
+
+
+class IssueBook:
+    """The issues of this run one tree knows (its own, or those naming its agent), to check the
+    Resolutions that claim to answer them."""
+
+    def __init__(self) -> None:
+        self.issues: Dict[str, Any] = {}
+        self.inherited: Optional[Tuple[str, str]] = None   # (id prefix, node): a previous incarnation's
+
+    def add(self, issue_id: str, node: str, agents: Sequence[str]) -> None:
+        """An issue raised (by this tree) or seen (naming this tree's agent)."""
+        self.issues[issue_id] = (node, tuple(agents))
+
+    def inherit(self, prefix: str, node: str) -> None:
+        """An open question of a previous incarnation of this robot on `node`, id unknown: its ids
+        start with `prefix` ("<agent>-")."""
+        self.inherited = (prefix, node)
+
+    def problem(self, msg: Any, own_prefix: str = "") -> Tuple[str, str]:
+        """(cause, reason) for a Resolution that answers none of these issues; ('', '') when fine."""
+        known = self.issues.get(msg.issue_id)
+        if known is None and self.inherited is not None:
+            prefix, node = self.inherited
+            if (msg.issue_id.startswith(prefix) and not (own_prefix and msg.issue_id.startswith(own_prefix))
+                    and msg.node == node):
+                return "", ""
+        if known is None:
+            return "issue", "issue %r was never raised in this run" % msg.issue_id
+        node, agents = known
+        if msg.node != node:
+            return "node", "issue %s is about %s, not %r" % (msg.issue_id, node, msg.node)
+        if msg.winner not in agents:
+            return "winner", "winner %r is not one of the issue's agents (%s)" % (msg.winner, ", ".join(agents))
+        return "", ""

@@ -1,0 +1,113 @@
+"""Incoming messages against what they claim (hrc_tree.ros.checks): senders, issues, answers,
+object statuses; each cause of a drop logged once."""
+
+import math
+
+import pytest
+
+rospy = pytest.importorskip("rospy")
+msg = pytest.importorskip("hrc_tree.msg")
+checks = pytest.importorskip("hrc_tree.ros.checks")
+
+from hrc_tree.tree import build_tree  # noqa: E402
+
+TEA = build_tree(("THEN", "tea", [("AND", "drinks", [("LEAF", "cup"), ("LEAF", "teapot")]),
+                                  ("AND", "food", [("LEAF", "apple"), ("LEAF", "burger")])]))
+AGENTS = ["robot", "human"]
+
+
+def sent(message, caller):
+    message._connection_header = {"callerid": caller}
+    return message
+
+
+def issue(**fields):
+    base = dict(id="robot-1a2b-1", node="cup", object="cup", other_node="cup", other_object="cup",
+                agents=["robot", "human"], kind="collision")
+    base.update(fields)
+    return msg.Issue(**base)
+
+
+@pytest.fixture
+def warnings(monkeypatch):
+    lines = []
+    monkeypatch.setattr(rospy, "logwarn", lambda text, *args: lines.append(text % args))
+    return lines
+
+
+def test_a_well_formed_issue_passes():
+    assert checks.issue_problem(issue(), TEA, AGENTS) == ("", "")
+
+
+@pytest.mark.parametrize("fields, cause", [
+    (dict(id=""), "id"),
+    (dict(node="spoon", object="spoon"), "node"),
+    (dict(other_node="kettle"), "other_node"),
+    (dict(object="teapot"), "object"),
+    (dict(agents=["robot", "bob"]), "agents"),
+    (dict(agents=["robot"]), "agents"),
+    (dict(agents=["robot", "robot"]), "agents"),
+    (dict(kind="riot"), "kind"),
+])
+def test_an_issue_claiming_what_the_run_does_not_have_is_dropped(fields, cause):
+    assert checks.issue_problem(issue(**fields), TEA, AGENTS)[0] == cause
+
+
+@pytest.mark.parametrize("fields, cause", [
+    (dict(object="teapot"), "object"),
+    (dict(chance=-1.0), "chance"),
+    (dict(chance=math.nan), "chance"),
+    (dict(chance=math.inf), "chance"),
+    (dict(sim_score=5.0), "sim_score"),
+    (dict(sim_score=math.nan), "sim_score"),
+    (dict(started=True, done=True), "flags"),
+])
+def test_an_object_status_must_hold_for_its_topic(fields, cause):
+    base = dict(object="cup", chance=3.0, sim_score=0.5)
+    base.update(fields)
+    assert checks.object_status_problem(msg.ObjectStatus(**base), "cup")[0] == cause
+    assert checks.object_status_problem(msg.ObjectStatus(object="cup", chance=3.0, sim_score=-1.0), "cup") == ("", "")
+
+
+def test_a_resolution_must_answer_an_issue_of_the_run_with_its_node_and_one_of_its_agents():
+    book = checks.IssueBook()
+    book.add("robot-1a2b-1", "cup", ["robot", "human"])
+    ok = msg.Resolution(issue_id="robot-1a2b-1", node="cup", winner="human")
+    assert book.problem(ok) == ("", "")
+    assert book.problem(msg.Resolution(issue_id="robot-9999-1", node="cup", winner="robot"))[0] == "issue"
+    assert book.problem(msg.Resolution(issue_id="robot-1a2b-1", node="teapot", winner="robot"))[0] == "node"
+    assert book.problem(msg.Resolution(issue_id="robot-1a2b-1", node="cup", winner="nobody"))[0] == "winner"
+
+
+def test_an_inherited_question_takes_an_earlier_incarnations_answer_on_its_node_only():
+    book = checks.IssueBook()
+    book.inherit("robot-", "cup")
+    own = "robot-beef-"
+    assert book.problem(msg.Resolution(issue_id="robot-1a2b-3", node="cup", winner="robot"), own) == ("", "")
+    assert book.problem(msg.Resolution(issue_id="robot-1a2b-3", node="apple", winner="robot"), own)[0] == "issue"
+    assert book.problem(msg.Resolution(issue_id="robot-beef-9", node="cup", winner="robot"), own)[0] == "issue"
+    assert book.problem(msg.Resolution(issue_id="r2-1a2b-3", node="cup", winner="robot"), own)[0] == "issue"
+
+
+def test_only_allowed_senders_pass_and_each_cause_is_logged_once(warnings):
+    inbound = checks.Inbound("robot")
+    allowed = ["/dialogue"]
+    assert inbound.allowed("/hrc/resolution", sent(msg.Resolution(), "/dialogue"), allowed)
+    for _ in range(50):
+        assert not inbound.allowed("/hrc/resolution", sent(msg.Resolution(), "/forger"), allowed)
+        assert not inbound.allowed("/hrc/resolution", msg.Resolution(), allowed)     # no header at all
+    assert inbound.total() == 100
+    assert len(warnings) == 2
+    assert "dropped /hrc/resolution from /forger: only /dialogue may publish it" in warnings[0]
+    assert "from an unknown sender" in warnings[1]
+
+
+def test_the_senders_and_agents_come_from_parameters(monkeypatch):
+    params = {"/hrc/senders/resolution": "/dialogue, /human_script", "/hrc/agents": ["r1", "human"]}
+    monkeypatch.setattr(rospy, "get_param", lambda name, default=None: params.get(name, default))
+    assert checks.senders("resolution") == ["/dialogue", "/human_script"]
+    assert checks.senders("issue") == ["/robot_tree"]
+    assert checks.run_agents() == ["r1", "human"]
+    params["/hrc/senders/issue"] = [3]
+    with pytest.raises(ValueError, match="/hrc/senders/issue must be a list of names"):
+        checks.senders("issue")
