@@ -13,6 +13,7 @@ find_package(catkin REQUIRED COMPONENTS
 catkin_python_setup()
 
 add_message_files(DIRECTORY msg FILES
+  ArmState.msg
   Audio.msg
   Issue.msg
   NodeStatus.msg
@@ -40,6 +41,7 @@ catkin_install_python(PROGRAMS
   scripts/fake_arm
   scripts/human_script
   scripts/intention
+  scripts/launch_check
   scripts/run_report
   scripts/sim_human
   scripts/task_tree
