@@ -101,21 +101,51 @@ def start_time(timeout: float = 10.0) -> float:
     return rospy.get_time()
 
 
+LAUNCH_CHECK = "/hrc/launch_check"   # a launch's verdict on its arguments: pending | ok | failed
+FATAL = "/hrc/fatal"                 # the first node's FATAL: launch_check ends the launch
+
+
+def launch_verdict(timeout: float = 30.0) -> bool:
+    """Start-up only: wait (at most `timeout` s of wall time) for launch_check's verdict on the
+    launch's arguments, when the launch has one; False when they failed (launch_check said why)."""
+    deadline = time.monotonic() + timeout
+    while not rospy.is_shutdown():
+        verdict = rospy.get_param(LAUNCH_CHECK, "ok")
+        if verdict != "pending" or time.monotonic() > deadline:
+            return verdict != "failed"
+        time.sleep(0.05)
+    return False
+
+
 def run_node(name: str, make: Callable[[], Any], argv: Optional[List[str]] = None,
              spin: Optional[Callable[[Any], None]] = None) -> int:
     """init_node, build the node with `make`, spin (rospy.spin, or `spin(node)` for a node with a
     loop of its own); the exit status is the node's `exit_status` (0 without one). A user's
-    mistake (bad file, parameter) is one fatal log line and exit status 2, never a traceback."""
+    mistake (bad file, parameter) is one fatal log line and exit status 2, never a traceback;
+    it also ends a launch that runs launch_check (/hrc/fatal). A node whose launch's arguments
+    failed their check exits 2 quietly, and a shutdown while it starts is no error."""
     rospy.init_node(name, argv=argv)
+    if not launch_verdict():
+        return 2
     try:
         node = make()
     except (TreeError, ValueError) as err:
-        rospy.logfatal("%s: %s", name, err)
+        if not rospy.is_shutdown():
+            rospy.logfatal("%s: %s", name, err)
+            if not rospy.get_param(FATAL, ""):
+                rospy.set_param(FATAL, "%s: %s" % (rospy.get_name(), err))
         return 2
-    if spin is None:
-        rospy.spin()
-    else:
-        spin(node)
+    except rospy.ROSInterruptException:
+        return 0
+    if rospy.is_shutdown():
+        return 0
+    try:
+        if spin is None:
+            rospy.spin()
+        else:
+            spin(node)
+    except rospy.ROSInterruptException:
+        pass
     return int(getattr(node, "exit_status", 0))      # a node may tell how it ended
 
 
@@ -149,6 +179,14 @@ def number_param(name: str, default: float, zero_ok: bool = False) -> float:
         raise ValueError("parameter %s must be a number %s 0, got %r"
                          % (rospy.resolve_name(name), ">=" if zero_ok else ">", value))
     return float(value)
+
+
+def int_param(name: str, default: int) -> int:
+    """An integer parameter (a seed, an index); ValueError naming the parameter otherwise."""
+    value = rospy.get_param(name, default)
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise ValueError("parameter %s must be an integer, got %r" % (rospy.resolve_name(name), value))
+    return value
 
 
 class LogOnce:

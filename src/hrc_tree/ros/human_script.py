@@ -12,13 +12,16 @@ it hears the dialogue node's question on /hrc/dialogue and says its answer with 
 Parameters: ~agent (human), ~robots ([robot]), ~tree (default config/tea_table.yaml), ~scenario
 (default config/scenarios/paper.yaml; empty with ~random), ~random (false), ~seed (0), ~config
 (default config/dry_run.yaml: `person:` and `talk:`), ~rate (20 Hz), ~answers (resolution | voice |
-topic), ~voice (en-us), ~speed (150), ~pitch (50).
+topic), ~voice (en-us), ~speed (150), ~pitch (50), ~wait_for_robots (true: the person starts once
+every robot's tree runs). It takes Issues and Resolutions only from their allowed senders
+(hrc_tree.ros.checks), as a person hears only the robot's voice. Ground truth for tests, never read
+by the robot's nodes: /sim/human/action (std_msgs/String, "<phase> <object>" on every change).
 """
 
 import queue
 import random
 import sys
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Set, Tuple
 
 import numpy as np
 import rospy
@@ -27,7 +30,7 @@ from std_msgs.msg import String
 from hrc_tree import dryrun, speech
 from hrc_tree.engine import DONE, WORKING, Resolution
 from hrc_tree.msg import Audio, Issue, ObjectPoses, ObjectStatus, Resolution as ResolutionMsg, TreeStatus
-from hrc_tree.ros import convert
+from hrc_tree.ros import checks, convert
 from hrc_tree.ros.task_tree import list_param, package_file
 from hrc_tree.tree import Node, load_tree
 
@@ -49,7 +52,7 @@ class HumanScript:
         steps = None
         rng = None
         if rospy.get_param("~random", False):
-            rng = random.Random(int(rospy.get_param("~seed", 0)))
+            rng = random.Random(convert.int_param("~seed", 0))
         else:
             script = rospy.get_param("~scenario", "") or package_file("config", "scenarios", "paper.yaml")
             steps, person = dryrun.load_script(script, self.tree)
@@ -57,10 +60,17 @@ class HumanScript:
                 config = dryrun.with_person(config, person, script)
         self.world = dryrun.World(self.tree)
         self.robots = {name: RobotView() for name in list_param("~robots", ["robot"])}
+        self.waiting = set(self.robots) if rospy.get_param("~wait_for_robots", True) else set()
+        self.inbound = checks.Inbound(rospy.get_name().lstrip("/"))
+        self.senders = {kind: checks.senders(kind) for kind in ("issue", "resolution")}
+        self.run_agents = checks.run_agents()
+        self.book = checks.IssueBook()
+        self.action = ""
         self.person = dryrun.SimPerson(self.agent, config.person, self.world, steps, rng, list(self.robots.values()),
                                        self._motion())
         self.talk = dryrun.SimTalk(config.talk)
         self.asked: Dict[str, str] = {}                 # issue id -> object
+        self.answered: Set[str] = set()                 # issue ids settled (an open one is published again)
         self.answers = rospy.get_param("~answers", "resolution")
         if self.answers not in ("resolution", "voice", "topic"):
             raise ValueError("parameter ~answers must be resolution, voice or topic, got %r" % (self.answers,))
@@ -69,8 +79,8 @@ class HumanScript:
         self.due: List[Tuple[float, str]] = []            # (when, words) to say
         self.audio: List[Any] = []                        # 50 ms chunks still to publish
         self.rng = np.random.default_rng(0)
-        self.voice = (rospy.get_param("~voice", "en-us"), int(rospy.get_param("~speed", 150)),
-                      int(rospy.get_param("~pitch", 50)))
+        self.voice = (rospy.get_param("~voice", "en-us"), convert.int_param("~speed", 150),
+                      convert.int_param("~pitch", 50))
         self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
         self.voiced: Dict[str, np.ndarray] = {}              # words -> their audio, once synthesised
         self.to_voice: "queue.SimpleQueue[str]" = queue.SimpleQueue()
@@ -109,7 +119,8 @@ class HumanScript:
     def _update(self, _event: Any) -> None:
         now = rospy.get_time()
         self._drain(now)
-        self.person.update(max(0.0, now - self.last), now)
+        if not self.waiting:                              # (until the robots' trees run)
+            self.person.update(max(0.0, now - self.last), now)
         self.last = now
         stamp = rospy.Time.from_sec(now)
         self._publish_person(now, stamp)
@@ -128,12 +139,23 @@ class HumanScript:
         return None
 
     def _publishers(self) -> None:
-        """The ideal tracker's per-object status topics."""
+        """The ideal tracker's per-object status topics, and the person's actions (ground truth)."""
         self.status_pubs = {obj: rospy.Publisher("/hrc/objects/%s/status" % obj, ObjectStatus, queue_size=10)
                             for obj in sorted(self.tree.objects)}
+        self.action_pub = rospy.Publisher("/sim/human/action", String, queue_size=10, latch=True)
+
+    def _publish_action(self, now: float) -> None:
+        """The person's phase and target on /sim/human/action, on every change (ground truth)."""
+        person = self.person
+        action = ("%s %s" % (person.phase, person.target.object if person.target is not None else "")).strip()
+        if action != self.action:
+            self.action = action
+            self.action_pub.publish(String(action))
+            rospy.logdebug("%s: %s at %.2f", rospy.get_name(), action, now)
 
     def _publish_person(self, now: float, stamp: rospy.Time) -> None:
         """What an ideal intention tracker sees, for every object on every tick."""
+        self._publish_action(now)
         self.person.observations(now)
         for obj, obs in self.person.reported.items():
             msg = ObjectStatus(object=obj, sim_score=obs.sim_score, chance=obs.chance, started=obs.started,
@@ -147,13 +169,16 @@ class HumanScript:
                 what, msg = self.inbox.get_nowait()
             except queue.Empty:
                 return
+            if what in ("issue", "resolution") and not self._believed(what, msg):
+                continue
             if what == "robot":
                 self._see_robot(msg, now)
             elif what == "poses":
                 for name, pose in zip(msg.names, msg.poses):
                     if name in self.world.position and self.world.holder.get(name) != self.agent:
                         self.world.position[name] = (pose.position.x, pose.position.y, pose.position.z)
-            elif what == "issue" and self.agent in msg.agents and msg.id not in self.asked:
+            elif (what == "issue" and self.agent in msg.agents and msg.id not in self.asked
+                  and msg.id not in self.answered):
                 self.asked[msg.id] = msg.object
                 self.person.listening += 1
                 answers = self.person.answers_for(convert.issue_from_msg(msg))
@@ -173,8 +198,24 @@ class HumanScript:
                 self.voiced[words] = samples if samples is not None else np.zeros(0, np.int16)
             elif what == "resolution" and msg.issue_id in self.asked:
                 del self.asked[msg.issue_id]
+                self.answered.add(msg.issue_id)
                 self.person.listening -= 1
                 self.person.on_resolution(convert.resolution_from_msg(msg), now)
+
+    def _believed(self, what: str, msg: Any) -> bool:
+        """An Issue or Resolution from its allowed sender, consistent with the run (checks)."""
+        topic = "/hrc/" + what
+        if not self.inbound.allowed(topic, msg, self.senders[what]):
+            return False
+        if what == "issue":
+            cause, reason = checks.issue_problem(msg, self.tree, self.run_agents)
+            if not cause:
+                self.book.add(msg.id, msg.node, msg.agents)
+        else:
+            cause, reason = self.book.problem(msg)
+        if cause:
+            self.inbound.drop(topic, msg, cause, reason)
+        return not cause
 
     def _speak(self, now: float, stamp: rospy.Time) -> None:
         """Say what is due: as audio, one tick's worth a tick (real time), or typed on /hrc/answer."""
@@ -199,6 +240,8 @@ class HumanScript:
         view = self.robots.get(msg.agent)
         if view is None:
             return
+        if msg.nodes and msg.nodes[0].state != "INACTIVE":
+            self.waiting.discard(msg.agent)
         view.leaf = None
         for node in msg.nodes:
             leaf = self.tree.by_name.get(node.name)

@@ -5,7 +5,9 @@ collision (Issue) and its answer (Resolution), every line of the dialogue, and a
 every ~progress_every seconds. When every watched root is DONE (or after ~max_time of sim time) it
 prints the summary — who did which object, the collisions and answers, the makespan in sim and
 wall time — writes it to <~out>/summary.json and the log to <~out>/events.log, and exits (0 when
-the task is done, 1 when not), which ends a launch that marks it required.
+the task is done, 1 when not), which ends a launch that marks it required. A run ended before
+that (Ctrl-C, another required node) still writes both, marked "interrupted". Issues and answers
+count only from their allowed senders (hrc_tree.ros.checks).
 
 Parameters: ~tree (config/tea_table.yaml), ~agents ([robot, human]; [robot] with ~human none),
 ~human (paper | random | none: for the summary), ~out (~/.ros/hrc_tree_demo), ~max_time (300 s),
@@ -23,7 +25,7 @@ import rospy
 from std_msgs.msg import String
 
 from hrc_tree.msg import Issue, ObjectPoses, Resolution, TreeStatus
-from hrc_tree.ros import convert
+from hrc_tree.ros import checks, convert
 from hrc_tree.ros.task_tree import list_param, package_file
 from hrc_tree.tree import load_tree
 
@@ -51,6 +53,8 @@ class RunReport:
         self.next_progress = 0.0
         self.finished = False
         self.exit_status = 1                             # 0 once the task is done
+        self.inbound = checks.Inbound("run_report")
+        self.senders = {kind: checks.senders(kind) for kind in ("issue", "resolution")}
         for agent in self.agents:
             rospy.Subscriber("/hrc/%s/tree_status" % agent, TreeStatus, lambda m: self.inbox.put(("status", m)),
                              queue_size=50)
@@ -59,6 +63,7 @@ class RunReport:
         rospy.Subscriber("/hrc/dialogue", String, lambda m: self.inbox.put(("line", m)), queue_size=50)
         rospy.Subscriber("/hrc/object_poses", ObjectPoses, lambda m: self.inbox.put(("poses", m)), queue_size=5)
         self.timer = rospy.Timer(rospy.Duration(0.1), convert.timer_callback(self._update))
+        rospy.on_shutdown(self._interrupted)
         self.say("run_report: watching %s; the log and the summary go to %s" % (", ".join(self.agents), self.out))
 
     def say(self, text: str, t: Optional[float] = None) -> None:
@@ -102,12 +107,22 @@ class RunReport:
             if node.kind == "LEAF" and old == "WORKING" and node.state == "DONE":
                 self.did[node.name] = msg.agent
 
+    def _interrupted(self) -> None:
+        """The run ends before the task (Ctrl-C, another required node): the summary all the same."""
+        if not self.finished:
+            self._update(None)
+            self._finish(rospy.get_time(), False, interrupted=True)
+
     def _on_issue(self, msg: Issue) -> None:
+        if not self.inbound.allowed("/hrc/issue", msg, self.senders["issue"]):
+            return
         if msg.id not in self.issues:
             self.issues[msg.id] = msg
             self.say("collision %s on %s: %s" % (msg.id, msg.node, " and ".join(msg.agents)), msg.header.stamp.to_sec())
 
     def _on_resolution(self, msg: Resolution) -> None:
+        if not self.inbound.allowed("/hrc/resolution", msg, self.senders["resolution"]):
+            return
         if msg.issue_id in self.issues and all(a["issue"] != msg.issue_id for a in self.answers):
             self.answers.append({"issue": msg.issue_id, "node": msg.node, "heard": msg.heard, "winner": msg.winner})
             self.say("answer to %s: heard %r, %s keeps %s" % (msg.issue_id, msg.heard, msg.winner, msg.node),
@@ -132,7 +147,9 @@ class RunReport:
         root = self.tree.root.name
         return all(self.states.get(a, {}).get(root) == "DONE" for a in self.agents)
 
-    def _finish(self, now: float, done: bool) -> None:
+    def _finish(self, now: float, done: bool, interrupted: bool = False) -> None:
+        if self.finished:
+            return
         self.finished = True
         makespan = now - (self.start_sim or now)
         wall = time.monotonic() - self.start_wall
@@ -141,14 +158,15 @@ class RunReport:
             if name in self.poses:
                 x, y, _ = self.poses[name]
                 at_goal[name] = round(((x - spec.goal[0]) ** 2 + (y - spec.goal[1]) ** 2) ** 0.5, 3)
-        summary = {"completed": done, "human": self.human, "makespan_sim_s": round(makespan, 2),
+        summary = {"completed": done, "interrupted": interrupted, "human": self.human, "makespan_sim_s": round(makespan, 2),
                    "wall_s": round(wall, 1), "real_time_factor": round(makespan / wall, 2) if wall > 0 else None,
                    "did": {leaf.name: self.did.get(leaf.name, "") for leaf in self.tree.leaves},
                    "collisions": [{"id": i.id, "node": i.node, "agents": list(i.agents)} for i in self.issues.values()],
                    "answers": self.answers, "off_goal_m": at_goal}
         self.say("")
         self.say("summary: %s after %.1f s of sim time (%.1f s wall, real-time factor %.2f)" % (
-            "task DONE" if done else "task NOT done", makespan, wall, summary["real_time_factor"] or 0.0))
+            "task DONE" if done else "run interrupted, task NOT done" if interrupted else "task NOT done",
+            makespan, wall, summary["real_time_factor"] or 0.0))
         for agent in self.agents:
             mine = [leaf for leaf, who in summary["did"].items() if who == agent]
             self.say("  %-6s did %s" % (agent, ", ".join(mine) if mine else "nothing"))
@@ -162,7 +180,8 @@ class RunReport:
         with open(os.path.join(self.out, "events.log"), "w", encoding="utf-8") as stream:
             stream.write("\n".join(self.lines) + "\n")
         self.exit_status = 0 if done else 1
-        rospy.signal_shutdown("run finished" if done else "run not finished")
+        if not interrupted:
+            rospy.signal_shutdown("run finished" if done else "run not finished")
 
 
 def main(argv: Optional[List[str]] = None) -> int:

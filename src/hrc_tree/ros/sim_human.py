@@ -34,11 +34,10 @@ class SimHuman(HumanScript):
     """A human_script person with a body in the simulator."""
 
     def __init__(self) -> None:
-        self.motion = reach.PersonMotion(np.random.default_rng(int(rospy.get_param("~seed", 0)) + 1))
+        self.motion = reach.PersonMotion(np.random.default_rng(convert.int_param("~seed", 0) + 1))
         self.tremor = convert.number_param("~tremor", 0.002, zero_ok=True)
-        self.noise = np.random.default_rng(int(rospy.get_param("~seed", 0)) + 2)
+        self.noise = np.random.default_rng(convert.int_param("~seed", 0) + 2)
         self.holding = ""
-        self.action = ""
         self.start_after = convert.number_param("~start_after", 0.0, zero_ok=True)
         if not rospy.has_param("~rate"):
             rospy.set_param("~rate", 60.0)
@@ -74,11 +73,7 @@ class SimHuman(HumanScript):
                 self.motion.carry_offset = np.asarray(self.world.position[holding], dtype=float) - position
             self.grasp_pub.publish(String(holding))
             self.holding = holding
-        action = "%s %s" % (person.phase, person.target.object if person.target is not None else "")
-        if action.strip() != self.action:
-            self.action = action.strip()
-            self.action_pub.publish(String(self.action))
-            rospy.logdebug("sim_human: %s at %.2f", self.action, now)
+        self._publish_action(now)
         shaken = position + self.noise.normal(0.0, self.tremor, 3) if self.tremor > 0 else position
         for publisher, point in ((self.hand_pub, shaken), (self.truth_pub, position)):
             msg = PointStamped()
