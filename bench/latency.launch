@@ -5,6 +5,10 @@
   <arg name="tree" default="$(find hrc_tree)/config/tea_table.yaml"/>
   <arg name="rate" default="20"/>
 
+  <!-- The bench is the person's perception and the dialogue (hrc_tree.ros.checks). -->
+  <param name="/hrc/senders/object_status" value="/latency_bench"/>
+  <param name="/hrc/senders/resolution" value="/latency_bench"/>
+
   <node pkg="hrc_tree" type="fake_arm" name="fake_arm">
     <param name="tree" value="$(arg tree)"/>
   </node>
@@ -18,6 +22,7 @@
     <param name="rate" value="$(arg rate)"/>
     <param name="ee_frames" value="right_gripper"/>
     <param name="autostart" value="false"/>
+    <param name="person" value=""/>   <!-- the bench's person is seen only while it measures: not careful -->
   </node>
 
   <node pkg="hrc_tree" type="task_tree" name="human_tree">

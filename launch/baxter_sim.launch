@@ -15,8 +15,29 @@
   <arg name="scenario" default="$(find hrc_tree)/config/scenarios/paper.yaml"/>
   <arg name="answers" default="resolution"/>     <!-- resolution | voice | topic -->
   <arg name="start_after" default="0"/>          <!-- s of sim time before the person starts -->
+  <arg name="wait_for_robots" default="false"/>  <!-- [J] and only once the robot's tree runs -->
 
   <param name="/use_sim_time" value="true"/>
+
+  <!-- [J] Alone, this launch checks its arguments once (one line naming a bad one, then it ends). -->
+  <arg name="check_args" default="true"/>
+  <group if="$(arg check_args)">
+    <param name="/hrc/launch_check" value="pending"/>
+    <node pkg="hrc_tree" type="launch_check" name="launch_check" required="true" output="screen">
+      <rosparam subst_value="true">
+        args:
+          human: ["$(arg human)", "one of paper random none"]
+          seed: ["$(arg seed)", "int"]
+          real_time_factor: ["$(arg real_time_factor)", "number > 0 or max"]
+          camera_rate: ["$(arg camera_rate)", "number > 0"]
+          answers: ["$(arg answers)", "one of resolution voice topic"]
+          start_after: ["$(arg start_after)", "number >= 0"]
+          gui: ["$(arg gui)", "bool"]
+          tree: ["$(arg tree)", "tree"]
+          scenario: ["$(arg scenario)", "scenario"]
+      </rosparam>
+    </node>
+  </group>
 
   <node pkg="hrc_tree" type="baxter_sim" name="baxter_sim" output="$(arg output)" required="true">
     <param name="gui" value="$(arg gui)"/>
@@ -35,5 +56,6 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="answers" value="$(arg answers)"/>
     <param name="start_after" value="$(arg start_after)"/>
+    <param name="wait_for_robots" value="$(arg wait_for_robots)"/>
   </node>
 </launch>

@@ -23,12 +23,38 @@
        /hrc/dialogue /hrc/hand /hrc/object_poses /hrc/objects/cup/status /hrc/objects/teapot/status
        /hrc/objects/apple/status /hrc/objects/burger/status"/>
 
-  <node pkg="hrc_tree" type="fake_arm" name="fake_arm" output="screen">
+  <!-- [J] The arguments checked once: one line naming a bad one, then the launch ends (and it ends
+       on any node's FATAL: launch_check). -->
+  <param name="/hrc/launch_check" value="pending"/>
+  <node pkg="hrc_tree" type="launch_check" name="launch_check" required="true" output="screen">
+    <rosparam subst_value="true">
+      args:
+        tree: ["$(arg tree)", "tree"]
+        scenario: ["$(arg scenario)", "scenario"]
+        random: ["$(arg random)", "bool"]
+        seed: ["$(arg seed)", "int"]
+        rate: ["$(arg rate)", "number > 0"]
+        config: ["$(arg config)", "file"]
+        dialogue_delay: ["$(arg dialogue_delay)", "number >= 0"]
+        tts: ["$(arg tts)", "one of espeak none"]
+        asr: ["$(arg asr)", "one of speech topic keyboard"]
+    </rosparam>
+  </node>
+
+  <!-- [J] Who may publish what the trees and the dialogue believe (README "Security"). -->
+  <rosparam param="/hrc/agents">[robot, human]</rosparam>
+  <param name="/hrc/senders/issue" value="/robot_tree"/>
+  <param name="/hrc/senders/object_status" value="/human_script"/>
+  <param name="/hrc/senders/resolution" value="$(eval '/dialogue' if arg('dialogue') else '/human_script')"/>
+
+  <!-- [J] respawn: these nodes come back and rebuild their state from the world and their peers
+       (README "Faults"); human_script is the person and is not restarted. -->
+  <node pkg="hrc_tree" type="fake_arm" name="fake_arm" output="screen" respawn="true" respawn_delay="1">
     <param name="tree" value="$(arg tree)"/>
     <param name="config" value="$(arg config)"/>
   </node>
 
-  <node pkg="hrc_tree" type="task_tree" name="robot_tree" output="screen">
+  <node pkg="hrc_tree" type="task_tree" name="robot_tree" output="screen" respawn="true" respawn_delay="1">
     <param name="agent" value="robot"/>
     <param name="kind" value="robot"/>
     <param name="index" value="0"/>
@@ -39,7 +65,7 @@
     <param name="autostart" value="true"/>
   </node>
 
-  <node pkg="hrc_tree" type="task_tree" name="human_tree" output="screen">
+  <node pkg="hrc_tree" type="task_tree" name="human_tree" output="screen" respawn="true" respawn_delay="1">
     <param name="agent" value="human"/>
     <param name="kind" value="human"/>
     <param name="index" value="1"/>
@@ -59,10 +85,12 @@
   </node>
 
   <node if="$(arg dialogue)" pkg="hrc_tree" type="dialogue" name="dialogue" output="screen"
+        respawn="true" respawn_delay="1"
         launch-prefix="bash -c 'sleep $(arg dialogue_delay); exec &quot;$0&quot; &quot;$@&quot;'">
     <param name="tree" value="$(arg tree)"/>
     <param name="tts" value="$(arg tts)"/>
     <param name="asr" value="$(arg asr)"/>
+    <param name="late_issue" value="2.0"/>   <!-- [J] an open issue is published again every second -->
   </node>
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="-O $(arg bag).bag $(arg record_topics)"/>

@@ -29,7 +29,33 @@
        /hrc/dialogue /hrc/hand /hrc/object_poses /hrc/objects/cup/status /hrc/objects/teapot/status
        /hrc/objects/apple/status /hrc/objects/burger/status /sim/human/action"/>
 
+  <!-- [J] The arguments checked once: one line naming a bad one, then the launch ends (and it ends
+       on any node's FATAL: launch_check). Who may publish what the trees believe (README "Security"). -->
+  <param name="/hrc/launch_check" value="pending"/>
+  <node pkg="hrc_tree" type="launch_check" name="launch_check" required="true" output="screen">
+    <rosparam subst_value="true">
+      args:
+        human: ["$(arg human)", "one of paper random none"]
+        seed: ["$(arg seed)", "int"]
+        real_time_factor: ["$(arg real_time_factor)", "number > 0 or max"]
+        camera_rate: ["$(arg camera_rate)", "number > 0"]
+        asr: ["$(arg asr)", "one of speech topic keyboard"]
+        tts: ["$(arg tts)", "one of espeak none"]
+        answers: ["$(arg answers)", "one of voice topic resolution"]
+        gui: ["$(arg gui)", "bool"]
+        max_time: ["$(arg max_time)", "number > 0"]
+        rate: ["$(arg rate)", "number > 0"]
+        tree: ["$(arg tree)", "tree"]
+        scenario: ["$(arg scenario)", "scenario"]
+    </rosparam>
+  </node>
+  <rosparam param="/hrc/agents">[robot, human]</rosparam>
+  <param name="/hrc/senders/issue" value="/robot_tree"/>
+  <param name="/hrc/senders/object_status" value="/intention"/>
+  <param name="/hrc/senders/resolution" value="/dialogue"/>
+
   <include file="$(find hrc_tree)/launch/baxter_sim.launch">
+    <arg name="check_args" value="false"/>   <!-- [J] checked above -->
     <arg name="gui" value="$(arg gui)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -40,9 +66,12 @@
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="answers" value="$(arg answers)"/>
     <arg name="start_after" value="2.0"/>
+    <arg name="wait_for_robots" value="true"/>   <!-- [J] the person starts with the robot -->
   </include>
 
-  <node pkg="hrc_tree" type="task_tree" name="robot_tree" output="$(arg output)">
+  <!-- [J] respawn: these nodes come back and rebuild their state from the world, their peers and the
+       arm (README "Faults"); baxter_sim is the world and sim_human the person: not restarted. -->
+  <node pkg="hrc_tree" type="task_tree" name="robot_tree" output="$(arg output)" respawn="true" respawn_delay="1">
     <param name="agent" value="robot"/>
     <param name="kind" value="robot"/>
     <param name="index" value="0"/>
@@ -54,7 +83,7 @@
   </node>
 
   <group unless="$(eval human == 'none')">
-    <node pkg="hrc_tree" type="task_tree" name="human_tree" output="$(arg output)">
+    <node pkg="hrc_tree" type="task_tree" name="human_tree" output="$(arg output)" respawn="true" respawn_delay="1">
       <param name="agent" value="human"/>
       <param name="kind" value="human"/>
       <param name="index" value="1"/>
@@ -64,15 +93,16 @@
       <param name="autostart" value="true"/>
     </node>
 
-    <node pkg="hrc_tree" type="intention" name="intention" output="$(arg output)">
+    <node pkg="hrc_tree" type="intention" name="intention" output="$(arg output)" respawn="true" respawn_delay="1">
       <param name="tree" value="$(arg tree)"/>
       <param name="frame_rate" value="$(arg camera_rate)"/>
     </node>
 
-    <node pkg="hrc_tree" type="dialogue" name="dialogue" output="$(arg output)">
+    <node pkg="hrc_tree" type="dialogue" name="dialogue" output="$(arg output)" respawn="true" respawn_delay="1">
       <param name="tree" value="$(arg tree)"/>
       <param name="tts" value="$(arg tts)"/>
       <param name="asr" value="$(arg asr)"/>
+      <param name="late_issue" value="2.0"/>   <!-- [J] an open issue is published again every second -->
     </node>
   </group>
 
