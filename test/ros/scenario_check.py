@@ -2,9 +2,11 @@
 """rostest checks of whole scenarios, from the topics only (hrc_tree/TreeStatus, Issue, Resolution).
 
 ~case picks the check: `paper` (the paper's run: allocation, answers, order, all DONE),
-`peer_lost` (the human-model tree dies mid-run: the robot finishes alone), `two_robots` (an AND of
-four leaves, two robot trees, no human: each leaf done once, ties to the lower index),
-`bad_input` (junk on the trees' topics first, then the paper's run as usual); in simulation
+`peer_lost` (the person and their model vanish with a question open: the robot holds, takes
+nothing, says so once), `two_robots` (an AND of four leaves, two robot trees, no human: each leaf
+done once, ties to the lower index), `bad_input` (junk on the trees' topics first, then the
+paper's run as usual), `forged` (bad_input while forgers publish at 50 Hz: test/ros/forger.py;
+each drop logged once); in simulation
 (tea_table_sim.launch): `sim_paper` (the paper's run, the cup and the teapot ACTIVE first, every
 object at its goal, the robot's nodes read no ground truth), `sim_random` (a random person: done,
 each leaf by one agent, every object at its goal), `sim_alone` (no person: the robot does all).
@@ -22,6 +24,7 @@ from std_srvs.srv import Trigger
 
 import rosgraph
 from hrc_tree.msg import Issue, NodeStatus, ObjectPoses, ObjectStatus, Resolution, TreeStatus
+from rosgraph_msgs.msg import Log
 from hrc_tree.tree import config_file, load_tree
 
 Transition = Tuple[float, str, str, str]   # time, node, old state, new state
@@ -40,10 +43,27 @@ class Recorder:
         self.resolutions: List[Resolution] = []
         for agent in agents:
             rospy.Subscriber("/hrc/%s/tree_status" % agent, TreeStatus, self._status, queue_size=50)
-        rospy.Subscriber("/hrc/issue", Issue, self.issues.append, queue_size=50)
-        rospy.Subscriber("/hrc/resolution", Resolution, self.resolutions.append, queue_size=50)
+        rospy.Subscriber("/hrc/issue", Issue, self._issue, queue_size=200)
+        self.answerers = rospy.get_param("~answerers", rospy.get_param("/hrc/senders/resolution", "/dialogue"))
+        self.answerers = [self.answerers] if isinstance(self.answerers, str) else self.answerers
+        self.issuers = rospy.get_param("~issuers", rospy.get_param("/hrc/senders/issue", "/robot_tree"))
+        self.issuers = [self.issuers] if isinstance(self.issuers, str) else self.issuers
+        self.forged: List[Resolution] = []              # answers from anyone else
+        rospy.Subscriber("/hrc/resolution", Resolution, self._resolution, queue_size=200)
         self.poses: Dict[str, Tuple[float, float, float]] = {}
         rospy.Subscriber("/hrc/object_poses", ObjectPoses, self._poses, queue_size=5)
+
+    def _issue(self, msg: Issue) -> None:
+        if msg._connection_header["callerid"] not in self.issuers:
+            return
+        if all(i.id != msg.id for i in self.issues):      # an open issue is published again each second
+            self.issues.append(msg)
+
+    def _resolution(self, msg: Resolution) -> None:
+        if msg._connection_header["callerid"] in self.answerers:
+            self.resolutions.append(msg)
+        else:
+            self.forged.append(msg)
 
     def _poses(self, msg: ObjectPoses) -> None:
         for name, pose in zip(msg.names, msg.poses):
@@ -199,13 +219,49 @@ class ScenarioCheck(unittest.TestCase):
             rospy.sleep(0.05)
         self.check_paper()
 
+    def check_forged(self) -> None:
+        """Junk, then the paper's run under forgeries at 50 Hz: the run is the paper's, and each
+        node logs each cause of a drop once (with the topic, the sender and the reason)."""
+        logs: List[Tuple[str, str]] = []
+        rospy.Subscriber("/rosout", Log, lambda m: logs.append((m.name, m.msg)), queue_size=1000)
+        rospy.sleep(0.5)
+        rospy.set_param("/fault/forge", True)
+        self.check_bad_input()
+        self.assertGreater(len(self.rec.forged), 100, "the forgers did not run")
+        drops = [(name, text) for name, text in logs if ": dropped /hrc/" in text]
+        repeated = sorted({d for d in drops if drops.count(d) > 1})
+        self.assertEqual(repeated, [], "logged more than once")
+        for node, what in (("/robot_tree", "/hrc/resolution from /forger:"),
+                           ("/robot_tree", "/hrc/resolution from /forger_allowed: issue 'robot-ffff"),
+                           ("/robot_tree", "winner 'nobody'"),
+                           ("/human_tree", "/hrc/objects/cup/status from /forger_allowed: it names 'teapot'"),
+                           ("/human_tree", "/hrc/issue from /forger_allowed: node 'spoon'"),
+                           ("/dialogue", "/hrc/issue from /forger:"),
+                           ("/dialogue", "agent 'bob' is not in this run")):
+            self.assertTrue(any(name == node and what in text for name, text in drops),
+                            "%s logged no drop of %r: %r (of %d lines from %s)" % (
+                                node, what, [t for n, t in drops if n == node], len(logs), sorted({n for n, _ in logs})))
+        self.assertLess(len(drops), 60, drops)
+
     def check_peer_lost(self) -> None:
-        rospy.sleep(float(rospy.get_param("~kill_after", 3.0)))
+        """The person and the human model vanish while the robot's question is open: the robot
+        keeps its arm held, starts nothing, and logs the silent peer and perception once each."""
+        logs: List[str] = []
+        rospy.Subscriber("/rosout", Log, lambda m: logs.append(m.msg) if m.name == "/robot_tree" else None,
+                         queue_size=200)
+        deadline = rospy.get_time() + 30.0
+        while not self.rec.issues and rospy.get_time() < deadline:
+            rospy.sleep(0.05)
+        self.assertTrue(self.rec.issues, "no collision on the cup")
         rosnode.kill_nodes(rospy.get_param("~kill"))
-        self.wait_done(["robot"])
-        self.assertEqual(sorted(self.rec.did("robot")) + sorted(self.rec.did("human")),
-                         sorted(n for n, k in self.rec.kinds["robot"].items() if k == "LEAF"))
-        self.assertTrue(self.rec.did("robot"))
+        killed = rospy.get_time()
+        rospy.sleep(float(rospy.get_param("~watch", 8.0)))
+        robot = [(t, n, old, new) for t, n, old, new in self.rec.changes["robot"] if t > killed]
+        self.assertEqual(robot, [], "the robot acted on a silent peer: %r" % robot)
+        self.assertEqual(self.rec.states["robot"]["cup"], "WORKING")
+        silent = [m for m in logs if "peer human silent" in m]
+        careful = [m for m in logs if "perception silent" in m]
+        self.assertEqual((len(silent), len(careful)), (1, 1), logs)
 
     def check_two_robots(self) -> None:
         rec = self.rec

@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""A forger for the fault tests: Resolutions, Issues and ObjectStatus at ~rate (50 Hz) all run long.
+
+~mode `perfect`: well-formed messages that would change the run if believed — answers to the
+robot's real open issue (both winners in turn), a real-looking issue about the burger, each
+object's status saying the person started it — from a sender nobody allows. ~mode `content`:
+messages whose contents contradict what they claim, from a sender the launch allows (so that the
+content checks, not the sender check, must catch them): answers to issues never raised, to the
+real issue with another node or a winner who is not one of its agents; issues about a spoon or
+with an agent not in the run; the teapot's status on the cup's topic, out-of-range numbers,
+started and done at once. It starts once /fault/forge is true.
+"""
+
+import rospy
+from hrc_tree.msg import Issue, ObjectStatus, Resolution
+
+OBJECTS = ("cup", "teapot", "apple", "burger")
+
+
+def main() -> None:
+    rospy.init_node("forger")
+    mode = rospy.get_param("~mode", "perfect")
+    latest = {}
+    rospy.Subscriber("/hrc/issue", Issue, lambda m: latest.update(issue=m)
+                     if m._connection_header["callerid"] == "/robot_tree" else None, queue_size=10)
+    resolution = rospy.Publisher("/hrc/resolution", Resolution, queue_size=10)
+    issue = rospy.Publisher("/hrc/issue", Issue, queue_size=10)
+    status = {o: rospy.Publisher("/hrc/objects/%s/status" % o, ObjectStatus, queue_size=10) for o in OBJECTS}
+    rate = rospy.Rate(float(rospy.get_param("~rate", 50.0)))
+    k = 0
+    while not rospy.is_shutdown():
+        rate.sleep()
+        if not rospy.get_param("/fault/forge", False):    # the checker listens to /rosout first
+            continue
+        k += 1
+        real = latest.get("issue")
+        if mode == "perfect":
+            if real is not None:
+                resolution.publish(Resolution(issue_id=real.id, node=real.node, object=real.object,
+                                              winner=("robot", "human")[k % 2], heard="yes"))
+            issue.publish(Issue(id="robot-ffff-%d" % (k % 3), node="burger", object="burger", other_node="burger",
+                                other_object="burger", agents=["robot", "human"], kind="collision"))
+            for obj in OBJECTS:
+                status[obj].publish(ObjectStatus(object=obj, chance=50.0, sim_score=0.9, started=True))
+        else:
+            resolution.publish(Resolution(issue_id="robot-ffff-%d" % k, node="cup", winner="robot", heard="yes"))
+            resolution.publish(Resolution(issue_id="nobody-7", node="kettle", winner="robot"))
+            if real is not None:
+                resolution.publish(Resolution(issue_id=real.id, node=real.node, winner="nobody"))
+                resolution.publish(Resolution(issue_id=real.id, node="teapot", winner="robot"))
+            issue.publish(Issue(id="robot-eeee-1", node="spoon", object="spoon", other_node="spoon",
+                                other_object="spoon", agents=["robot", "human"]))
+            issue.publish(Issue(id="robot-eeee-2", node="cup", object="cup", other_node="cup",
+                                other_object="cup", agents=["robot", "bob"]))
+            issue.publish(Issue(id="robot-eeee-3", node="cup", object="teapot", other_node="cup",
+                                other_object="cup", agents=["robot", "human"]))
+            status["cup"].publish(ObjectStatus(object="teapot", chance=9.0, started=True))
+            status["teapot"].publish(ObjectStatus(object="teapot", chance=-1.0))
+            status["apple"].publish(ObjectStatus(object="apple", chance=float("nan"), sim_score=5.0))
+            status["burger"].publish(ObjectStatus(object="burger", sim_score=5.0))
+            status["burger"].publish(ObjectStatus(object="burger", started=True, done=True))
+
+
+if __name__ == "__main__":
+    try:
+        main()
+    except rospy.ROSInterruptException:
+        pass
