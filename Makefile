@@ -20,6 +20,7 @@ lint: build
 test: lint
 	cd $(ROOT) && HYPOTHESIS_PROFILE=ci $(ENV) python -m pytest test/unit -q
 	cd $(ROOT) && tools/rostests.sh
+	cd $(ROOT) && $(ENV) python -m pytest test/system -q -rs
 
 demo: build
 	cd $(ROOT) && tools/demo.sh
