@@ -43,10 +43,11 @@ def install(tmp_path_factory) -> Path:
     pkg = ws / "src" / "hrc_tree"
     files = subprocess.run(["git", "-C", str(ROOT), "ls-files", "--cached", "--others", "--exclude-standard"],
                            check=True, capture_output=True, text=True).stdout.split()
-    for name in files:                            # a clone: the repository's files, no build/
-        if (ROOT / name).is_file():
-            (pkg / name).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(ROOT / name, pkg / name)
+    for name in files:                            # a clone: the repository's files, no build/;
+        if (ROOT / name).is_file():               # its own baxter_core_msgs beside it (tools/build.sh)
+            target = ws / "src" / name if name.startswith("baxter_core_msgs/") else pkg / name
+            target.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / name, target)
     env = {k: v for k, v in os.environ.items() if k not in ("ROS_PACKAGE_PATH", "CMAKE_PREFIX_PATH",
                                                             "PYTHONPATH", "LD_LIBRARY_PATH", "PKG_CONFIG_PATH")}
     env["CMAKE_PREFIX_PATH"] = "/opt/ros/noetic" if Path("/opt/ros/noetic").is_dir() else ""

@@ -1,6 +1,6 @@
 """GoalWatch: at the goal now, and resting there (still for `settle` s), from positions over time."""
 
-from hypothesis import given, strategies as st
+from hypothesis import given, settings, strategies as st
 
 from hrc_tree.progress import GoalTolerance, GoalWatch
 
@@ -55,6 +55,7 @@ def test_unknown_and_non_finite_positions_change_nothing():
     assert w.at_goal == set() and w.seen
 
 
+@settings(max_examples=200)
 @given(st.lists(st.tuples(st.floats(-0.6, 0.6), st.floats(-0.6, 0.6), st.floats(0.0, 0.3)), min_size=1, max_size=30))
 def test_resting_implies_at_goal(path):
     w = watch(settle=0.2)
