@@ -154,6 +154,7 @@ def read_bag(path: str) -> Recording:
 
 def _recording(raw: List[Tuple[str, object, float]]) -> Recording:
     rec = Recording(origin=min(t for _topic, _msg, t in raw))
+    issues = set()                     # an open issue is published again each second: its first only
     for topic, msg, stamp in sorted(raw, key=lambda r: r[2]):
         t = stamp - rec.origin
         rec.end = max(rec.end, t)
@@ -166,7 +167,9 @@ def _recording(raw: List[Tuple[str, object, float]]) -> Recording:
                 kinds.setdefault(n.name, n.kind)
             rec.snapshots.append((t, agent, [(n.name, n.state) for n in msg.nodes]))
         elif topic == "/hrc/issue":
-            rec.markers.append(Marker(t, "issue", "collision: %s" % msg.node))
+            if msg.id not in issues:
+                issues.add(msg.id)
+                rec.markers.append(Marker(t, "issue", "collision: %s" % msg.node))
         else:
             heard = '"%s"' % msg.heard if msg.heard else "no answer"
             rec.markers.append(Marker(t, "resolution", "%s → %s" % (heard, msg.winner or "?")))

@@ -105,6 +105,8 @@ def write_bag(path):
                           agents=["robot", "human"], kind="collision")
         issue.header.stamp = rospy.Time.from_sec(t0 + 1.05)
         bag.write("/hrc/issue", issue, issue.header.stamp)
+        issue.header.stamp = rospy.Time.from_sec(t0 + 2.05)      # published again while open: one marker
+        bag.write("/hrc/issue", issue, issue.header.stamp)
         answer = msg.Resolution(issue_id="robot-1", node="cup", object="cup", winner="robot", heard="yes")
         answer.header.stamp = rospy.Time.from_sec(t0 + 3.0)
         bag.write("/hrc/resolution", answer, answer.header.stamp)

@@ -80,6 +80,9 @@ class TreeView:
 
     def _store(self, what: str) -> Any:
         def callback(msg: Any) -> None:
+            old = getattr(self, what)
+            if what == "issue" and old is not None and old.id == msg.id:
+                return                    # an open issue published again: keep when it was raised
             setattr(self, what, msg)
         return callback
 
