@@ -24,12 +24,21 @@
        /hrc/dialogue /hrc/hand /hrc/object_poses /hrc/objects/cup/status /hrc/objects/teapot/status
        /hrc/objects/apple/status /hrc/objects/burger/status"/>
 
-  <node pkg="hrc_tree" type="pick_place" name="pick_place" output="$(arg output)">
+  <!-- [J] Who may publish what the trees and the dialogue believe (README "Security"). -->
+  <rosparam if="$(arg human)" param="/hrc/agents">[robot, human]</rosparam>
+  <rosparam unless="$(arg human)" param="/hrc/agents">[robot]</rosparam>
+  <param name="/hrc/senders/issue" value="/robot_tree"/>
+  <param name="/hrc/senders/object_status" value="/intention"/>
+  <param name="/hrc/senders/resolution" value="/dialogue"/>
+
+  <!-- [J] respawn: these nodes come back and rebuild their state from the world, their peers and the
+       arm (README "Faults"). -->
+  <node pkg="hrc_tree" type="pick_place" name="pick_place" output="$(arg output)" respawn="true" respawn_delay="1">
     <param name="tree" value="$(arg tree)"/>
     <param name="config" value="$(arg pick_place)"/>
   </node>
 
-  <node pkg="hrc_tree" type="task_tree" name="robot_tree" output="$(arg output)">
+  <node pkg="hrc_tree" type="task_tree" name="robot_tree" output="$(arg output)" respawn="true" respawn_delay="1">
     <param name="agent" value="robot"/>
     <param name="kind" value="robot"/>
     <param name="index" value="0"/>
@@ -41,7 +50,7 @@
   </node>
 
   <group if="$(arg human)">
-    <node pkg="hrc_tree" type="task_tree" name="human_tree" output="$(arg output)">
+    <node pkg="hrc_tree" type="task_tree" name="human_tree" output="$(arg output)" respawn="true" respawn_delay="1">
       <param name="agent" value="human"/>
       <param name="kind" value="human"/>
       <param name="index" value="1"/>
@@ -51,15 +60,16 @@
       <param name="autostart" value="true"/>
     </node>
 
-    <node pkg="hrc_tree" type="intention" name="intention" output="$(arg output)">
+    <node pkg="hrc_tree" type="intention" name="intention" output="$(arg output)" respawn="true" respawn_delay="1">
       <param name="tree" value="$(arg tree)"/>
       <param name="frame_rate" value="$(arg camera_rate)"/>
     </node>
 
-    <node pkg="hrc_tree" type="dialogue" name="dialogue" output="$(arg output)">
+    <node pkg="hrc_tree" type="dialogue" name="dialogue" output="$(arg output)" respawn="true" respawn_delay="1">
       <param name="tree" value="$(arg tree)"/>
       <param name="tts" value="$(arg tts)"/>
       <param name="asr" value="$(arg asr)"/>
+      <param name="late_issue" value="2.0"/>   <!-- [J] an open issue is published again every second -->
     </node>
   </group>
 

@@ -31,7 +31,30 @@
        /hrc/dialogue /hrc/hand /hrc/object_poses /hrc/objects/cup/status /hrc/objects/teapot/status
        /hrc/objects/apple/status /hrc/objects/burger/status /sim/human/action"/>
 
+  <!-- [J] The arguments checked once: one line naming a bad one, then the launch ends (and it ends
+       on any node's FATAL: launch_check). -->
+  <param name="/hrc/launch_check" value="pending"/>
+  <node pkg="hrc_tree" type="launch_check" name="launch_check" required="true" output="screen">
+    <rosparam subst_value="true">
+      args:
+        human: ["$(arg human)", "one of paper random none"]
+        seed: ["$(arg seed)", "int"]
+        real_time_factor: ["$(arg real_time_factor)", "number > 0 or max"]
+        camera_rate: ["$(arg camera_rate)", "number > 0"]
+        asr: ["$(arg asr)", "one of speech topic keyboard"]
+        tts: ["$(arg tts)", "one of espeak none"]
+        answers: ["$(arg answers)", "one of voice topic resolution"]
+        gui: ["$(arg gui)", "bool"]
+        max_time: ["$(arg max_time)", "number > 0"]
+        rate: ["$(arg rate)", "number > 0"]
+        tree: ["$(arg tree)", "tree"]
+        scenario: ["$(arg scenario)", "scenario"]
+    </rosparam>
+  </node>
+
   <include file="$(find hrc_tree)/launch/baxter_sim.launch">
+    <arg name="check_args" value="false"/>   <!-- [J] checked above -->
+    <arg name="wait_for_robots" value="true"/>   <!-- [J] the person starts with the robot -->
     <arg name="gui" value="$(arg gui)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
