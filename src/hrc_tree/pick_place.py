@@ -36,7 +36,8 @@ JOINTS = ("s0", "s1", "e0", "e1", "w0", "w1", "w2")
 GRIP = "grip"
 RELEASE = "release"
 CARRYING = ("lift", "carry", "place")      # phases during which the gripper must keep its hold
-PICK, PUT_DOWN, RETREAT = "pick", "put_down", "retreat"      # the kinds of plans a Job asks for
+AT_PLACE = ("place", "release", "retreat", "home")   # the object is (being put) at its place: finish
+PICK, PLACE_HELD, PUT_DOWN, RETREAT = "pick", "place_held", "put_down", "retreat"   # plans a Job asks for
 CANCELLED = "cancelled"
 _REQUEST_IDS = itertools.count(1)          # every Request's id is unique in the process
 
@@ -209,9 +210,10 @@ class Planner:
         return why
 
     def put_down(self, arm: str, name: str, where: Sequence[float], gripper_at: Sequence[float],
-                 orientation: Sequence[float], q: Sequence[float]) -> Union[List[Phase], str]:
+                 orientation: Sequence[float], q: Sequence[float], as_place: bool = False) -> Union[List[Phase], str]:
         """The phases that put the held object down standing at `where` (base frame), then release,
-        retreat and go home; the gripper is now at `gripper_at` with `orientation`, the arm at `q`."""
+        retreat and go home; the gripper is now at `gripper_at` with `orientation`, the arm at `q`.
+        With `as_place` it is the goal's own place (phases carry and place, not put_down)."""
         grasp = self.config.objects.get(name, Grasp())
         m = self.motion
         spot = np.asarray(where, dtype=float) + (0.0, 0.0, grasp.grasp_height - m.grasp_below + m.place_above)
@@ -223,8 +225,9 @@ class Planner:
         home = self._home(arm, retreat[-1]) if retreat else None
         if q_over is None or lowering is None or retreat is None or home is None:
             return "cannot put %s down at (%.2f, %.2f)" % (name, where[0], where[1])
-        return [Phase("put_down", [q_over] + lowering), Phase("release", gripper=RELEASE),
-                Phase("retreat", retreat), Phase("home", [home])]
+        moves = ([Phase("carry", [q_over]), Phase("place", lowering)] if as_place
+                 else [Phase("put_down", [q_over] + lowering)])
+        return moves + [Phase("release", gripper=RELEASE), Phase("retreat", retreat), Phase("home", [home])]
 
     def retreat(self, arm: str, gripper_at: Sequence[float], orientation: Sequence[float], q: Sequence[float],
                 release: bool) -> List[Phase]:
@@ -254,6 +257,9 @@ class Planner:
             return why
         arm = request.arms[0]
         q, at, orientation = request.q[arm], request.at, request.orientation
+        if request.kind == PLACE_HELD:
+            plan = self.put_down(arm, request.name, request.place, at, orientation, q, as_place=True)
+            return plan if isinstance(plan, str) else (arm, plan)
         if request.kind == PUT_DOWN:
             for where in (request.pick, (at[0], at[1], request.pick[2])):
                 plan = self.put_down(arm, request.name, where, at, orientation, q)
@@ -501,14 +507,15 @@ def is_upright(orientation: Sequence[float], tolerance: float = 0.2) -> bool:
 
 class Job:
     """One goal, from its plan to its outcome. It asks for plans (`take_request`; the owner
-    solves them with Planner.solve and gives them back with `planned`), runs them, and when the
+    solves them with Planner.solve and gives them back with `planned`: a pick, or, when the
+    object is in the arm's gripper already, its place), runs them, and when the
     plan fails or the goal is cancelled, asks for the way out: put the held object back where it
     was picked (cancel), or release it and retreat (failure). While a plan is being solved the arm
     is commanded nothing (Baxter holds its last position command). `outcome` is None while the
     job runs, then '' (the plan ran to its end), CANCELLED, or why it failed."""
 
     def __init__(self, config: Config, name: str, arms: Sequence[str], pick: Sequence[float],
-                 place: Sequence[float], readings: Dict[str, ArmReading]) -> None:
+                 place: Sequence[float], readings: Dict[str, ArmReading], holding: bool = False) -> None:
         self.config = config
         self.name = name
         self.arm = arms[0]
@@ -523,12 +530,19 @@ class Job:
         self._request: Optional[Request] = None
         self._awaited = 0
         self._asked_at: Optional[float] = None      # when the awaited plan was first waited for
-        self._ask(PICK, tuple(arms), readings)
+        if holding:                                  # the object is in arms[0]'s gripper already
+            self.grasped = True
+            reading = readings[arms[0]]
+            self._ask(PLACE_HELD, (arms[0],), readings, at=reading.at, orientation=reading.orientation)
+        else:
+            self._ask(PICK, tuple(arms), readings)
 
     @property
     def phase(self) -> str:
-        """The running phase ('planning' while a plan is being solved)."""
-        return self.run.phase if self.run is not None else "planning"
+        """The running phase ('planning' until the plan's first move begins: also while held)."""
+        if self.run is None or (self.run.index == 0 and not self.run.begun):
+            return "planning"
+        return self.run.phase
 
     @property
     def winding_down(self) -> bool:
@@ -553,12 +567,17 @@ class Job:
         if self.held and not self.cancelled:
             self.run.hold(True, self._q)
 
-    def cancel(self, readings: Dict[str, ArmReading]) -> None:
-        """Preempt: put the object back where it was picked if the gripper holds it, else retreat."""
+    def cancel(self, readings: Dict[str, ArmReading]) -> bool:
+        """Preempt: put the object back where it was picked if the gripper holds it, else retreat.
+        Once the object is at its place pose (AT_PLACE) the place is finished instead, and the job
+        still succeeds: an object is never carried away from its goal again. Whether it cancelled."""
         if self.cancelled or self.outcome is not None:
-            return
+            return False
+        if self.run is not None and not self.failure and self.phase in AT_PLACE:
+            return False
         self.cancelled, self.held = True, False
         self._way_out(readings, put_back=True)
+        return True
 
     def hold(self, on: bool, readings: Dict[str, ArmReading]) -> None:
         """Freeze the arm where it is (True) or go on (False); a cancelled goal is not held."""
@@ -577,7 +596,7 @@ class Job:
                     self.name, self.config.motion.plan_timeout)
         if self.run is None or self.outcome is not None:
             return Step(None, "", self.phase, 0.0, self.outcome is not None, self.failure)
-        step = self.run.tick(now, reading.q, reading.gripper)
+        step = self.run.tick(now, reading.q, reading.gripper)._replace(phase=self.phase)
         if step.phase == "lift":
             self.grasped = True
         if step.failure and not (self.cancelled or self.failure):

@@ -350,3 +350,27 @@ def test_a_plan_asked_by_an_earlier_job_is_not_taken_by_the_next():
     second = pick_place.Job(config, "burger", ("left",), (0.7, 0.25, -0.1), (0.5, 0.35, -0.1), readings())
     second.planned(old.id, ("left", plan_of("approach")))
     assert second.run is None and second.take_request().id != old.id
+
+
+def test_a_job_for_an_object_already_in_the_gripper_asks_only_for_its_place(config, ik, kinematics):
+    q = rest_q(kinematics, "right")
+    at, orientation = kinematics.fk("right", q)
+    reading = {arm: pick_place.ArmReading(q, at, orientation, HOLDING) for arm in pick_place.ARMS}
+    job = pick_place.Job(config, "cup", ("right",), in_base((-0.15, -0.2, 0.0)), in_base((0.0, -0.35, 0.0)),
+                         reading, holding=True)
+    request = job.take_request()
+    assert request.kind == pick_place.PLACE_HELD and job.grasped
+    arm, phases = Planner(config, ik).solve(request)
+    assert arm == "right" and [p.name for p in phases] == ["carry", "place", "release", "retreat", "home"]
+    at_place = kinematics.fk("right", phases[1].waypoints[-1])[0]
+    assert np.linalg.norm(np.asarray(at_place)[:2] - in_base((0.0, -0.35, 0.0))[:2]) <= 0.005
+
+
+def test_a_cancel_once_the_object_is_at_its_place_finishes_the_place_and_succeeds():
+    job = pick_place.Job(pick_place.Config(), "cup", ("right",), (0.35, -0.2, -0.1), (0.5, -0.35, -0.1), readings())
+    job.planned(job.take_request().id, ("right", plan_of("approach", "grasp", "lift", "place", "release", "home")))
+    arm = IdealArm()
+    t = drive(job, arm, 0.0, lambda: job.phase == "place")
+    assert not job.cancel(readings(arm.q, HOLDING)) and job.take_request() is None
+    drive(job, arm, t, lambda: job.outcome is not None)
+    assert job.outcome == ""

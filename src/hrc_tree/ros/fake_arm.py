@@ -26,13 +26,9 @@ default config/dry_run.yaml, its `arm:` section), ~rate (50 Hz), ~frame (table),
 
 import queue
 import sys
-import threading
-import time
-import xmlrpc.client
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, List, Optional, Tuple
 
 import actionlib
-import rosgraph
 import rospy
 import tf2_ros
 from std_srvs.srv import SetBool, SetBoolResponse
@@ -41,59 +37,12 @@ from hrc_tree import dryrun
 from hrc_tree.engine import CANCEL, HOLD, RESUME, START, Command
 from hrc_tree.msg import ArmState, ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
 from hrc_tree.ros import convert
+from hrc_tree.ros.goal_client import ClientWatch, goal_client
 from hrc_tree.ros.task_tree import package_file
 from hrc_tree.tree import load_tree
 
 ARM = "right"
 REACHING = ("reach", "grasp")          # SimArm phases before the object is in the gripper
-
-
-def goal_client(goal_id: str) -> str:
-    """The caller id of the node that sent an actionlib goal (its id is "<caller>-<n>-<stamp>";
-    ROS names have no '-')."""
-    return goal_id.split("-", 1)[0]
-
-
-class ClientWatch:
-    """Whether an action client's node is still the one that sent the goal: on a worker thread,
-    every `period` s, the master's URI for it and a getPid call to it (a respawned node has a new
-    URI; a dead one does not answer)."""
-
-    def __init__(self, period: float, report: "queue.SimpleQueue[Tuple[str, Any]]") -> None:
-        self.period = period
-        self.report = report
-        self.watched: Optional[Tuple[str, str]] = None      # (goal id, caller)
-        self.lock = threading.Lock()
-        threading.Thread(target=self._loop, name="client_watch", daemon=True).start()
-
-    def watch(self, goal_id: str) -> None:
-        """Watch the client of this goal (replacing the one watched)."""
-        with self.lock:
-            self.watched = (goal_id, goal_client(goal_id)) if goal_id else None
-
-    def _loop(self) -> None:
-        master = rosgraph.Master(rospy.get_name())
-        uris: Dict[str, str] = {}                          # goal id -> client URI when first seen
-        while not rospy.is_shutdown():
-            time.sleep(self.period)                        # a worker's pace, not control logic
-            with self.lock:
-                watched = self.watched
-            if watched is None:
-                continue
-            goal_id, caller = watched
-            try:
-                uri = master.lookupNode(caller)
-                first = uris.setdefault(goal_id, uri)
-                alive = uri == first
-                if alive:
-                    xmlrpc.client.ServerProxy(uri).getPid(rospy.get_name())
-            except (rosgraph.MasterError, OSError, xmlrpc.client.Error):
-                alive = False
-            if not alive:
-                with self.lock:
-                    if self.watched == watched:
-                        self.watched = None
-                self.report.put(("client_gone", goal_id))
 
 
 class FakeArm:

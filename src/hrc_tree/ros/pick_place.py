@@ -22,10 +22,18 @@ was picked, release, retreat, home. A goal that comes while another runs waits f
 cancel (it starts as the cancelled one goes home) and is rejected ("busy") if no cancel comes
 within ~busy_grace. Hold freezes the arm and the plan's clock; a cancel ends a hold.
 
+The arm's side of a restart (README "Faults"): `<action>/state` (hrc_tree/ArmState, latched) says
+what the arm is doing; a goal whose client is gone (watched on the master, off the loop) is
+aborted, and the arm stops (before the grasp: back home, once a hold in force is released) or
+finishes the place (after it), then waits for a client; a goal for the object the arm is working
+on continues that work; a goal for another object waits for such a wind-down instead of being
+refused; a cancel once the object is at its place pose finishes the place (and succeeds).
+
 Callbacks only enqueue; one timer (ROS time) drains the queue, steps the running plan and
 publishes. Parameters: ~config (config/pick_place.yaml), ~tree (task file: objects' start and
 goal poses; default config/tea_table.yaml), ~action (pick_place), ~frame (table), ~base_frame
-(base), ~object_poses (/hrc/object_poses), ~enable (true), ~busy_grace (0.5 s), ~ik_timeout (2 s).
+(base), ~object_poses (/hrc/object_poses), ~enable (true), ~busy_grace (0.5 s), ~ik_timeout (2 s),
+~client_check (0.5 s).
 """
 
 import json
@@ -47,15 +55,18 @@ from std_msgs.msg import Bool, Float64
 from std_srvs.srv import SetBool, SetBoolResponse
 
 from hrc_tree import pick_place
-from hrc_tree.msg import ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
-from hrc_tree.pick_place import ARMS, CANCELLED, GRIP, ArmReading, GripperReading, Job, Planner, joint_names
+from hrc_tree.msg import ArmState, ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
+from hrc_tree.pick_place import AT_PLACE, ARMS, CANCELLED, GRIP, ArmReading, GripperReading, Job, Planner, joint_names
 from hrc_tree.ros import convert
+from hrc_tree.ros.goal_client import ClientWatch, goal_client
 from hrc_tree.ros.task_tree import package_file
 from hrc_tree.tree import load_tree
 
 SENDER = "hrc_tree_pick_place"
 GRIPPER_RESEND = 0.2        # s between repeats of a gripper command not yet acknowledged
 CALIBRATE_RESEND = 5.0      # s after which a calibration that has not ended is asked again
+HELD_DISTANCE = 0.15        # m: an object whose bottom is this close to a gripping gripper is in it
+POSES_WAIT = 3.0            # s the node waits at start-up for the first object poses (if any come)
 
 
 class ServiceIK:
@@ -134,13 +145,19 @@ class PickPlaceNode:
         self.arms = Arms()
         self.poses: Dict[str, Tuple[float, np.ndarray, Tuple[float, ...]]] = {}   # name -> (stamp, bottom, q)
         self.job: Optional[Job] = None               # the goal being carried out ...
-        self.handle: Any = None                      # ... its action goal handle ...
+        self.handle: Any = None                      # ... its action goal handle (None: its client is gone) ...
         self.place = np.zeros(3)                     # ... where its object is to stand (table) ...
         self.phase = ""                              # ... and its phase, for the log
         self.pending: Optional[Any] = None
         self.pending_since = 0.0
         self.held = False
+        self.stop_when_released = False              # an orphan held before its grasp: home once released
+        self.finishing = False                       # cancelled at its place pose: the place is finished
+        self.placed: set = set()                     # objects this node placed (a goal for one succeeds)
+        self.state: Optional[Tuple[Any, ...]] = None
+        self.next_state = 0.0
         self.started = False
+        self.ready_at: Optional[float] = None
         self.gripper_sent: Dict[str, Tuple[str, int, float]] = {}     # arm -> (command, sequence, sent at)
         self.sequence = 0
         self.last_feedback = 0.0
@@ -168,6 +185,8 @@ class PickPlaceNode:
         self.server = actionlib.ActionServer(action, PickPlaceAction, lambda gh: put(("goal", gh)),
                                              lambda gh: put(("cancel", gh)), auto_start=False)
         self.hold_service = action.rstrip("/") + "/hold"
+        self.state_pub = rospy.Publisher(action.rstrip("/") + "/state", ArmState, queue_size=10, latch=True)
+        self.clients = ClientWatch(convert.number_param("~client_check", 0.5), self.inbox)
         self.action = action
         convert.serve(self.plans, self._plan, "pick_place planner")
         rate = self.config.motion.rate
@@ -185,6 +204,7 @@ class PickPlaceNode:
             return
         self._step(now)
         self._start_pending(now)
+        self._publish_state(now)
 
     def _start_up(self, now: float) -> None:
         """Before serving: Baxter's states, the robot enabled, the grippers calibrated, tf."""
@@ -214,6 +234,13 @@ class PickPlaceNode:
         except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException):
             self.log.info("tf", "pick_place: waiting for tf %s -> %s (the calibration)" % (self.frame, self.base_frame))
             return
+        if not self.poses:
+            if self.ready_at is None:
+                self.ready_at = now
+            if now - self.ready_at < POSES_WAIT:
+                return                                   # where the objects are (a restart: one may be in a gripper)
+            self.log.info("no-poses", "pick_place: no object poses on %s: the task file's start poses are used"
+                          % rospy.resolve_name(rospy.get_param("~object_poses", "/hrc/object_poses")))
         for arm in ARMS:
             self.speed_pub[arm].publish(Float64(1.0))
             self._gripper_command(arm, EndEffectorCommand.CMD_CONFIGURE,
@@ -253,6 +280,8 @@ class PickPlaceNode:
                 self._on_hold(item)
             elif what == "plan" and self.job is not None:
                 self.job.planned(*item)
+            elif what == "client_gone":
+                self._orphan(item)
 
     def _on_joints(self, msg: JointState) -> None:
         if len(msg.position) != len(msg.name):
@@ -277,19 +306,64 @@ class PickPlaceNode:
     # ------------------------------------------------------------- goals
 
     def _on_goal(self, handle: Any, now: float) -> None:
+        job = self.job
+        goal = handle.get_goal()
+        if (job is not None and goal.object == job.name and not (job.cancelled or job.failure)
+                and job.outcome is None):
+            self._adopt(handle)
+            return
         if self.pending is not None:
             self._refuse(self.pending, "replaced by a newer goal")
         self.pending, self.pending_since = handle, now
+
+    def _adopt(self, handle: Any) -> None:
+        """A goal for the object the arm is working on continues that work (a restarted client)."""
+        job = self.job
+        if self.handle is not None:
+            self.handle.set_canceled(PickPlaceResult(False, "superseded by a new goal for the same object", job.arm),
+                                     "superseded")
+        handle.set_accepted()
+        self.handle = handle
+        self.stop_when_released = False
+        self.clients.watch(handle.get_goal_id().id)
+        rospy.loginfo("pick_place: a new goal for %s from %s: continuing (%s)", job.name,
+                      goal_client(handle.get_goal_id().id), job.phase)
+
+    def _orphan(self, goal_id: str) -> None:
+        """The client of the running goal is gone: abort it; stop before the grasp, finish the place
+        after it; a hold in force stays in force; then wait for a client."""
+        job = self.job
+        if job is None or self.handle is None or self.handle.get_goal_id().id != goal_id:
+            return
+        handle, self.handle = self.handle, None
+        client = goal_client(goal_id)
+        handle.set_aborted(PickPlaceResult(False, "client %s gone" % client, job.arm), "client gone")
+        gripping = self._gripper_reading(job.arm).gripping
+        if job.cancelled or job.failure or job.phase in AT_PLACE:
+            what = "winding down"
+        elif gripping or job.grasped:
+            what = "finishing its place"
+        elif self.held:
+            self.stop_when_released = True
+            what = "held; back home without it once released"
+        else:
+            job.cancel(self._readings())
+            what = "back home without it"
+        rospy.logwarn("pick_place: the client of the %s goal (%s) is gone: %s, then waiting for a client",
+                      job.name, client, what)
 
     def _on_cancel(self, handle: Any, now: float) -> None:
         goal_id = handle.get_goal_id().id
         if self.pending is not None and goal_id == self.pending.get_goal_id().id:
             self.pending.set_canceled(PickPlaceResult(False, "cancelled before it started", ""), CANCELLED)
             self.pending = None
-        elif self.job is not None and goal_id == self.handle.get_goal_id().id:
-            rospy.loginfo("pick_place: %s cancelled", self.job.name)
+        elif self.job is not None and self.handle is not None and goal_id == self.handle.get_goal_id().id:
             self.held = False                            # a cancel ends a hold
-            self.job.cancel(self._readings())
+            if self.job.cancel(self._readings()):
+                rospy.loginfo("pick_place: %s cancelled", self.job.name)
+            elif not self.job.cancelled:
+                self.finishing = True
+                rospy.loginfo("pick_place: %s cancelled at its place pose: the place is finished", self.job.name)
 
     def _refuse(self, handle: Any, why: str) -> None:
         rospy.logwarn("pick_place: %s refused: %s", handle.get_goal().object or "a goal", why)
@@ -301,31 +375,53 @@ class PickPlaceNode:
             return
         job = self.job
         if job is not None:
-            if not job.cancelled:
+            let_go = self.handle is None or self.finishing   # its client no longer waits on the arm
+            if not (job.cancelled or let_go):
                 if now - self.pending_since > self.busy_grace:
                     self._refuse(self.pending, "busy with %s: cancel it first" % job.name)
                     self.pending = None
                 return
-            if not job.winding_down:
-                return                                   # the cancelled goal is still putting down
-            self._end(job.failure or CANCELLED)          # the next goal starts from here
+            if not (job.winding_down or (let_go and job.phase == "home")):
+                return                                   # the cancelled or orphaned goal is still at work
+            self._end(job.failure or (CANCELLED if job.cancelled else ""))   # the next goal starts from here
         handle, self.pending = self.pending, None
         goal = handle.get_goal()
         handle.set_accepted()
         name = goal.object
         here = self._where(name) if name in self.tree.objects else np.zeros(3)
         place = self._place(goal)
-        why = pick_place.refusal(self.config.checks, name, list(self.tree.objects), goal.arm, here, place)
+        holder = self._held_by(name)                     # in one of our grippers (a restarted node)
+        if holder:
+            here = np.array([here[0], here[1], 0.0])     # ours to place, not someone else's
+        why = pick_place.refusal(self.config.checks, name, list(self.tree.objects), goal.arm or holder, here, place)
+        if why.endswith("already at its goal") and name in self.placed:
+            handle.set_succeeded(PickPlaceResult(True, "", goal.arm))     # this arm placed it: done
+            return
         if why:
             rospy.logwarn("pick_place: %s refused: %s", name, why)
             handle.set_aborted(PickPlaceResult(False, why, goal.arm), why)
             return
         pick = self._to_base(here)
-        arms = pick_place.arms_for(goal.arm, pick)
+        arms = (holder,) if holder else pick_place.arms_for(goal.arm, pick)
         self.handle, self.place = handle, place
-        self.job = Job(self.config, name, arms, pick, self._to_base(place), self._readings())
-        self.held = False                                # a goal for another object ends a hold
+        self.job = Job(self.config, name, arms, pick, self._to_base(place), self._readings(), holding=bool(holder))
+        if holder:
+            rospy.loginfo("pick_place: %s is in the %s gripper already: placing it", name, holder)
+        self.held = self.stop_when_released = self.finishing = False   # a goal for another object ends a hold
+        self.placed.discard(name)
+        self.clients.watch(handle.get_goal_id().id)
         rospy.loginfo("pick_place: %s: planning (%s)", name, " or ".join(arms))
+
+    def _held_by(self, name: str) -> str:
+        """The arm whose gripper holds `name` now (gripping, the object by its gripper), or ''."""
+        if name not in self.poses:
+            return ""
+        at = self._to_base(self.poses[name][1])
+        for arm in ARMS:
+            gripper = self._gripper_reading(arm)
+            if gripper.gripping and np.linalg.norm(at - self.arms.endpoint[arm][0]) < HELD_DISTANCE:
+                return arm
+        return ""
 
     def _place(self, goal: Any) -> np.ndarray:
         """Where the goal's object is to stand (table frame)."""
@@ -380,7 +476,7 @@ class PickPlaceNode:
             self._command(job.arm, step.target)
         if step.gripper:
             self._gripper_go(job.arm, step.gripper, now)
-        if now - self.last_feedback >= 0.1:
+        if now - self.last_feedback >= 0.1 and self.handle is not None:
             self.last_feedback = now
             self.handle.publish_feedback(PickPlaceFeedback(phase=step.phase, progress=step.progress))
         if step.failure and job.outcome is None and not job.cancelled:
@@ -398,19 +494,28 @@ class PickPlaceNode:
         return pick_place.placement(self.config, job.name, bottom, orientation, self.place)
 
     def _end(self, why: str) -> None:
-        """Report the goal's outcome to its client; the arm is free."""
+        """Report the goal's outcome to its client (if it is still there); the arm is free."""
         job, self.job = self.job, None
+        handle, self.handle = self.handle, None
+        self.finishing = False
+        self.clients.watch("")
         if job is None:
             return
+        if not why and job.grasped:
+            self.placed.add(job.name)
         result = PickPlaceResult(not why, why, job.arm)
         if not why:
-            self.handle.set_succeeded(result)
-            rospy.loginfo("pick_place: %s placed", job.name)
-        elif why == CANCELLED:
-            self.handle.set_canceled(result, why)
-        else:
+            rospy.loginfo("pick_place: %s placed%s", job.name, "" if handle else " (its client is gone)")
+        elif why != CANCELLED:
             rospy.logwarn("pick_place: %s failed: %s", job.name, why)
-            self.handle.set_aborted(result, why)
+        if handle is None:
+            return
+        if not why:
+            handle.set_succeeded(result)
+        elif why == CANCELLED:
+            handle.set_canceled(result, why)
+        else:
+            handle.set_aborted(result, why)
 
     def _gripper_reading(self, arm: str) -> GripperReading:
         state = self.arms.gripper[arm]
@@ -457,8 +562,28 @@ class PickPlaceNode:
         if on != self.held:
             rospy.loginfo("pick_place: %s", "hold" if on else "resume")
         self.held = on
-        if self.job is not None:
-            self.job.hold(on, self._readings())
+        if self.job is None:
+            return
+        if not on and self.stop_when_released:          # an orphan's hold released: it stops now
+            self.stop_when_released = False
+            self.job.cancel(self._readings())
+            return
+        self.job.hold(on, self._readings())
+
+    # ------------------------------------------------------------- the arm's state
+
+    def _publish_state(self, now: float) -> None:
+        """`<action>/state` on every change, and every 0.5 s."""
+        job = self.job
+        grasped = job is not None and self._gripper_reading(job.arm).gripping
+        state = (job.name if job else "", job.phase if job else "idle", grasped, self.held,
+                 goal_client(self.handle.get_goal_id().id) if job and self.handle is not None else "")
+        if state == self.state and now < self.next_state:
+            return
+        self.state, self.next_state = state, now + 0.5
+        msg = ArmState(object=state[0], phase=state[1], grasped=state[2], held=state[3], client=state[4])
+        msg.header.stamp = rospy.Time.from_sec(now)
+        self.state_pub.publish(msg)
 
 
 def main(argv: Optional[List[str]] = None) -> int:
