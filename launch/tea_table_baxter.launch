@@ -39,6 +39,36 @@
 
   <param name="/use_sim_time" value="$(arg sim_time)"/>
 
+  <!-- [J] The arguments checked once: one line naming a bad one, then the launch ends (and it ends
+       on any node's FATAL: launch_check). -->
+  <param name="/hrc/launch_check" value="pending"/>
+  <node pkg="hrc_tree" type="launch_check" name="launch_check" required="true" output="screen">
+    <rosparam subst_value="true">
+      args:
+        tree: ["$(arg tree)", "tree"]
+        pick_place: ["$(arg pick_place)", "file"]
+        kinect: ["$(arg kinect)", "bool"]
+        camera_rate: ["$(arg camera_rate)", "number > 0"]
+        microphone: ["$(arg microphone)", "bool"]
+        chunk: ["$(arg chunk)", "number > 0"]
+        gain: ["$(arg gain)", "number > 0"]
+        tts: ["$(arg tts)", "one of espeak none"]
+        max_time: ["$(arg max_time)", "number > 0"]
+        sim_time: ["$(arg sim_time)", "bool"]
+        base_x: ["$(arg base_x)", "number"]
+        base_y: ["$(arg base_y)", "number"]
+        base_z: ["$(arg base_z)", "number"]
+        base_yaw: ["$(arg base_yaw)", "number"]
+        camera_x: ["$(arg camera_x)", "number"]
+        camera_y: ["$(arg camera_y)", "number"]
+        camera_z: ["$(arg camera_z)", "number"]
+        camera_qx: ["$(arg camera_qx)", "number"]
+        camera_qy: ["$(arg camera_qy)", "number"]
+        camera_qz: ["$(arg camera_qz)", "number"]
+        camera_qw: ["$(arg camera_qw)", "number"]
+    </rosparam>
+  </node>
+
   <include file="$(find hrc_tree)/launch/calibration.launch">
     <arg name="base_x" value="$(arg base_x)"/>
     <arg name="base_y" value="$(arg base_y)"/>

@@ -21,6 +21,8 @@ SCENARIO = config_file("scenarios/paper.yaml")
     ("0", "number >= 0", ""),
     ("-1", "number >= 0", "a number >= 0, not '-1'"),
     ("nan", "number > 0", "a number > 0, not 'nan'"),
+    ("-0.52", "number", ""),
+    ("left", "number", "a number, not 'left'"),
     ("max", "number > 0 or max", ""),
     ("fast", "number > 0 or max", "a number > 0 or max, not 'fast'"),
     ("true", "bool", ""),

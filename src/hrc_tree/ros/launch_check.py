@@ -1,7 +1,7 @@
 """`launch_check` node: a launch's arguments checked once, and the launch ended on a node's FATAL.
 
 The package's launch files start it first, `required`, with their arguments and what each must be
-(~args: {name: [value, rule]}). Rules: `one of A B C`, `int`, `number > 0`, `number >= 0`,
+(~args: {name: [value, rule]}). Rules: `one of A B C`, `int`, `number` (any finite), `number > 0`, `number >= 0`,
 `number > 0 or max`, `bool`, `file`, `tree` (a task file of either format), `scenario` (a human
 script for the ~args' tree). A bad argument is one line naming it (`launch argument seed:=abc: an
 integer, not 'abc'`); the node then exits with status 2, which ends the launch. The other nodes of
@@ -48,9 +48,10 @@ def check(name: str, value: str, rule: str, args: Dict[str, str]) -> str:
         except ValueError:
             number = float("nan")
         floor = rule.split()[1:3]
-        ok = number == number and abs(number) != float("inf") and (number > 0 if floor == [">", "0"] else number >= 0)
-        return "" if ok else "a number %s%s, not %r" % (" ".join(floor), " or max" if rule.endswith(" or max") else "",
-                                                         value)
+        finite = number == number and abs(number) != float("inf")
+        ok = finite and (not floor or (number > 0 if floor == [">", "0"] else number >= 0))
+        return "" if ok else "a number%s%s, not %r" % ("".join(" " + part for part in floor),
+                                                        " or max" if rule.endswith(" or max") else "", value)
     if rule == "bool":
         return "" if value.lower() in ("true", "false", "1", "0") else "true or false, not %r" % value
     if rule in ("file", "tree", "scenario"):

@@ -575,7 +575,8 @@ class PickPlaceNode:
     def _publish_state(self, now: float) -> None:
         """`<action>/state` on every change, and every 0.5 s."""
         job = self.job
-        grasped = job is not None and self._gripper_reading(job.arm).gripping
+        # grasped: the gripper holds the object, or held it in this goal (it moved with the arm)
+        grasped = job is not None and (job.grasped or self._gripper_reading(job.arm).gripping)
         state = (job.name if job else "", job.phase if job else "idle", grasped, self.held,
                  goal_client(self.handle.get_goal_id().id) if job and self.handle is not None else "")
         if state == self.state and now < self.next_state:
