@@ -153,7 +153,7 @@ class PickPlaceNode:
         self.held = False
         self.stop_when_released = False              # an orphan held before its grasp: home once released
         self.finishing = False                       # cancelled at its place pose: the place is finished
-        self.placed: set = set()                     # objects this node placed (a goal for one succeeds)
+        self.placed: set = set()                     # objects placed for a client that died (a goal for one succeeds)
         self.state: Optional[Tuple[Any, ...]] = None
         self.next_state = 0.0
         self.started = False
@@ -501,8 +501,8 @@ class PickPlaceNode:
         self.clients.watch("")
         if job is None:
             return
-        if not why and job.grasped:
-            self.placed.add(job.name)
+        if not why and job.grasped and handle is None:
+            self.placed.add(job.name)                    # placed for a client that died: its successor's goal succeeds
         result = PickPlaceResult(not why, why, job.arm)
         if not why:
             rospy.loginfo("pick_place: %s placed%s", job.name, "" if handle else " (its client is gone)")
