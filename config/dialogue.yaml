@@ -1,4 +1,4 @@
-# The collision dialogue (hrc_tree.dialogue.DialogueConfig; DESIGN §6). Every key is optional; the
+# The collision dialogue (hrc_tree.dialogue.DialogueConfig; docs/DESIGN.md §7). Every key is optional; the
 # defaults are these values. Seconds unless noted.
 
 answer_timeout: 5.0        # after the question has been said: silence this long counts as no answer

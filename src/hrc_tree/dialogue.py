@@ -1,4 +1,4 @@
-"""Collision negotiation (paper §3.4, DESIGN §6): what the robot says, how an answer is understood,
+"""Collision negotiation (paper §3.4, docs/DESIGN.md §7): what the robot says, how an answer is understood,
 and the `Negotiator`, a clock-driven state machine that asks one question at a time. No ROS.
 
 A node drives the Negotiator with plain calls that carry their own time stamps and carries out the

@@ -1,4 +1,4 @@
-"""Activation-spreading controller: one per agent, ticked at a fixed rate (DESIGN §3).
+"""Activation-spreading controller: one per agent, ticked at a fixed rate (docs/DESIGN.md §4).
 
 The controller is plain Python driven by method calls with explicit time stamps. Inputs are queued
 (`on_peer_status`, `on_exec_result`, `on_object_status`, `on_resolution`, `on_world`, `set_paused`,

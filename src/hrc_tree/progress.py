@@ -1,4 +1,4 @@
-"""What the world says is done: objects resting at their goals (DESIGN §3, step 2).
+"""What the world says is done: objects resting at their goals (docs/DESIGN.md §4, step 3).
 
 A leaf is DONE once its object rests at its goal, whoever placed it and whether or not anybody saw
 them do it. `GoalWatch` reads a stream of object positions (the simulator's or the real world's

@@ -1,4 +1,4 @@
-"""Speech adapters of the dialogue (DESIGN §6): the robot's voice, synthesised answers, and a yes/no
+"""Speech adapters of the dialogue (docs/DESIGN.md §7): the robot's voice, synthesised answers, and a yes/no
 recogniser. No ROS; a node feeds them and polls them from its loop, nothing here blocks it.
 
 - `EspeakTTS` (~tts espeak) speaks through an `espeak-ng` subprocess; `PrintTTS` (~tts none) prints.

@@ -1,4 +1,4 @@
-"""Every rule of DESIGN §3, one controller (or a few) at a time, on hand-made trees."""
+"""Every rule of docs/DESIGN.md §4, one controller (or a few) at a time, on hand-made trees."""
 
 from typing import Dict, List, Optional
 

@@ -1,4 +1,4 @@
-"""`dialogue` node: the collision negotiation over ROS (paper §3.4, DESIGN §6).
+"""`dialogue` node: the collision negotiation over ROS (paper §3.4, docs/DESIGN.md §7).
 
 Subscribes /hrc/issue and the object statuses; publishes /hrc/resolution and every line said and
 heard on /hrc/dialogue; holds and releases the robot's executor through `<action>/hold`. Speech

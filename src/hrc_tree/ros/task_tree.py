@@ -1,4 +1,4 @@
-"""`task_tree` node: one agent's activation-spreading controller over ROS (DESIGN §3, §4).
+"""`task_tree` node: one agent's activation-spreading controller over ROS (docs/DESIGN.md §4, §5).
 
 Callbacks only enqueue; one timer (ROS time, so `use_sim_time` works) drains the queue into the
 engine, ticks it and publishes. Incoming messages are checked against what they claim
