@@ -6,6 +6,7 @@
        (the robot, or baxter_sim), the camera, the microphone and the calibration's tf come from
        the including launch file. -->
   <arg name="output" default="screen"/>          <!-- screen | log: where the nodes' logs go -->
+  <arg name="object_poses_from" default="/baxter_sim"/>   <!-- the node whose /hrc/object_poses are believed -->
   <arg name="human" default="true"/>             <!-- false: the robot alone (no human tree, no intention, no dialogue) -->
   <arg name="tree" default="$(find hrc_tree)/config/tea_table.yaml"/>
   <arg name="pick_place" default="$(find hrc_tree)/config/pick_place.yaml"/>
@@ -30,6 +31,7 @@
   <param name="/hrc/senders/issue" value="/robot_tree"/>
   <param name="/hrc/senders/object_status" value="/intention"/>
   <param name="/hrc/senders/resolution" value="/dialogue"/>
+  <param name="/hrc/senders/object_poses" value="$(arg object_poses_from)"/>
 
   <!-- [J] respawn: these nodes come back and rebuild their state from the world, their peers and the
        arm (README "Faults"). -->

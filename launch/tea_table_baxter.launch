@@ -22,6 +22,7 @@
   <arg name="out" default="$(env HOME)/.ros/hrc_tree_baxter"/>
   <arg name="max_time" default="600"/>
   <arg name="record" default="true"/>
+  <arg name="object_tracker" default="/object_tracker"/>   <!-- the node of yours that publishes /hrc/object_poses -->
   <arg name="sim_time" default="false"/>          <!-- true only with baxter_sim standing in for the robot (a test) -->
   <!-- The calibration (launch/calibration.launch: base and the camera's optical frame in the table
        frame); the defaults are the simulated scene's. Measure yours. -->
@@ -103,6 +104,7 @@
     <arg name="view" value="$(arg view)"/>
     <arg name="report" value="$(arg report)"/>
     <arg name="run_name" value="baxter"/>
+    <arg name="object_poses_from" value="$(arg object_tracker)"/>
     <arg name="out" value="$(arg out)"/>
     <arg name="max_time" value="$(arg max_time)"/>
     <arg name="record" value="$(arg record)"/>

@@ -44,6 +44,7 @@
   <!-- [J] Who may publish what the trees and the dialogue believe (README "Security"). -->
   <rosparam param="/hrc/agents">[robot, human]</rosparam>
   <param name="/hrc/senders/issue" value="/robot_tree"/>
+  <param name="/hrc/senders/object_poses" value="/fake_arm"/>
   <param name="/hrc/senders/object_status" value="/human_script"/>
   <param name="/hrc/senders/resolution" value="$(eval '/dialogue' if arg('dialogue') else '/human_script')"/>
 

@@ -3,5 +3,5 @@ Header header
 string object       # object name
 float64 sim_score   # similarity score of the human's motion towards this object
 float64 chance      # estimated chance that the human is going for this object
-bool started        # someone started working on the object
-bool done           # the object's subtask is finished
+bool started        # the tracked person started going for the object (intention: Started)
+bool done           # the tracked person finished with it (the object rests at its goal)

@@ -5,6 +5,7 @@
   <arg name="tree" default="$(find hrc_tree)/config/tea_table.yaml"/>
   <rosparam param="/hrc/agents">[robot, human]</rosparam>
   <param name="/hrc/senders/issue" value="/robot_tree"/>
+  <param name="/hrc/senders/object_poses" value="/fake_arm"/>
   <param name="/hrc/senders/object_status" value="/human_script"/>
   <param name="/hrc/senders/resolution" value="/dialogue"/>
   <node pkg="hrc_tree" type="fake_arm" name="fake_arm" output="screen" respawn="true" respawn_delay="1">

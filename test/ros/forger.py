@@ -1,18 +1,23 @@
 #!/usr/bin/env python3
-"""A forger for the fault tests: Resolutions, Issues and ObjectStatus at ~rate (50 Hz) all run long.
+"""A forger for the fault tests: Resolutions, Issues, ObjectStatus and ObjectPoses at ~rate (50 Hz)
+all run long.
 
 ~mode `perfect`: well-formed messages that would change the run if believed — answers to the
 robot's real open issue (both winners in turn), a real-looking issue about the burger, each
-object's status saying the person started it — from a sender nobody allows. ~mode `content`:
+object's status saying the person started it, every object at its goal — from a sender nobody
+allows. ~mode `content`:
 messages whose contents contradict what they claim, from a sender the launch allows (so that the
 content checks, not the sender check, must catch them): answers to issues never raised, to the
 real issue with another node or a winner who is not one of its agents; issues about a spoon or
 with an agent not in the run; the teapot's status on the cup's topic, out-of-range numbers,
-started and done at once. It starts once /fault/forge is true.
+started and done at once, object poses in another frame or with fewer poses than names. It starts
+once /fault/forge is true.
 """
 
 import rospy
-from hrc_tree.msg import Issue, ObjectStatus, Resolution
+from geometry_msgs.msg import Pose
+from hrc_tree.msg import Issue, ObjectPoses, ObjectStatus, Resolution
+from hrc_tree.tree import config_file, load_tree
 
 OBJECTS = ("cup", "teapot", "apple", "burger")
 
@@ -26,6 +31,12 @@ def main() -> None:
     resolution = rospy.Publisher("/hrc/resolution", Resolution, queue_size=10)
     issue = rospy.Publisher("/hrc/issue", Issue, queue_size=10)
     status = {o: rospy.Publisher("/hrc/objects/%s/status" % o, ObjectStatus, queue_size=10) for o in OBJECTS}
+    poses = rospy.Publisher("/hrc/object_poses", ObjectPoses, queue_size=10)
+    goals = load_tree(config_file("tea_table.yaml")).objects
+    at_goal = ObjectPoses(names=list(OBJECTS), poses=[Pose() for _ in OBJECTS])
+    for pose, obj in zip(at_goal.poses, OBJECTS):
+        pose.position.x, pose.position.y, pose.position.z = goals[obj].goal
+        pose.orientation.w = 1.0
     rate = rospy.Rate(float(rospy.get_param("~rate", 50.0)))
     k = 0
     while not rospy.is_shutdown():
@@ -42,6 +53,8 @@ def main() -> None:
                                 other_object="burger", agents=["robot", "human"], kind="collision"))
             for obj in OBJECTS:
                 status[obj].publish(ObjectStatus(object=obj, chance=50.0, sim_score=0.9, started=True))
+            at_goal.header.stamp, at_goal.header.frame_id = rospy.Time.now(), "table"
+            poses.publish(at_goal)
         else:
             resolution.publish(Resolution(issue_id="robot-ffff-%d" % k, node="cup", winner="robot", heard="yes"))
             resolution.publish(Resolution(issue_id="nobody-7", node="kettle", winner="robot"))
@@ -59,6 +72,9 @@ def main() -> None:
             status["apple"].publish(ObjectStatus(object="apple", chance=float("nan"), sim_score=5.0))
             status["burger"].publish(ObjectStatus(object="burger", sim_score=5.0))
             status["burger"].publish(ObjectStatus(object="burger", started=True, done=True))
+            at_goal.header.stamp, at_goal.header.frame_id = rospy.Time.now(), "camera_rgb_optical_frame"
+            poses.publish(at_goal)
+            poses.publish(ObjectPoses(names=list(OBJECTS), poses=at_goal.poses[:2]))
 
 
 if __name__ == "__main__":

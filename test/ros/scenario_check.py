@@ -256,11 +256,13 @@ class ScenarioCheck(unittest.TestCase):
                            ("/human_tree", "/hrc/objects/cup/status from /forger_allowed: it names 'teapot'"),
                            ("/human_tree", "/hrc/issue from /forger_allowed: node 'spoon'"),
                            ("/dialogue", "/hrc/issue from /forger:"),
-                           ("/dialogue", "agent 'bob' is not in this run")):
+                           ("/dialogue", "agent 'bob' is not in this run"),
+                           ("/robot_tree", "/hrc/object_poses from /forger:"),
+                           ("/robot_tree", "/hrc/object_poses from /forger_allowed: poses in frame")):
             self.assertTrue(any(name == node and what in text for name, text in drops),
                             "%s logged no drop of %r: %r (of %d lines from %s)" % (
                                 node, what, [t for n, t in drops if n == node], len(logs), sorted({n for n, _ in logs})))
-        self.assertLess(len(drops), 60, drops)
+        self.assertLess(len(drops), 80, drops)          # the forgers' ~65 distinct causes, each once
 
     def check_peer_lost(self) -> None:
         """The person and the human model vanish while the robot's question is open: the robot

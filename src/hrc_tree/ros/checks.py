@@ -7,7 +7,10 @@ Each check returns why a message is dropped ('' when it is fine). What a message
   and comes from a robot's tree (/hrc/senders/issue, default [/robot_tree]);
 - an ObjectStatus names its topic's object, with a finite chance >= 0, a sim_score in [-1, 1], not
   started and done at once, from the intention tracker (/hrc/senders/object_status, default
-  [/intention]).
+  [/intention]);
+- ObjectPoses (what the world says is done, where the arm goes) come from the world's own source:
+  the simulator, the fake arm, or a lab's object tracker (/hrc/senders/object_poses, default
+  [/baxter_sim, /fake_arm]).
 `Inbound` logs a dropped message once per topic, sender and cause, with the reason, and counts
 the rest. The sender is the publisher's caller id from the connection header: unique in a ROS
 graph (the master shuts down a node whose name is taken), but not proof against a forger that
@@ -21,7 +24,8 @@ import rospy
 
 from hrc_tree.tree import Tree
 
-DEFAULT_SENDERS = {"resolution": ["/dialogue"], "issue": ["/robot_tree"], "object_status": ["/intention"]}
+DEFAULT_SENDERS = {"resolution": ["/dialogue"], "issue": ["/robot_tree"], "object_status": ["/intention"],
+                   "object_poses": ["/baxter_sim", "/fake_arm"]}
 DEFAULT_AGENTS = ["robot", "human"]
 
 
@@ -40,7 +44,8 @@ def _names(param: str, default: List[str], absolute: bool) -> List[str]:
 
 
 def senders(kind: str) -> List[str]:
-    """Caller ids allowed to publish `kind` (resolution, issue, object_status): /hrc/senders/<kind>."""
+    """Caller ids allowed to publish `kind` (resolution, issue, object_status, object_poses):
+    /hrc/senders/<kind>."""
     return _names("/hrc/senders/" + kind, DEFAULT_SENDERS[kind], absolute=True)
 
 

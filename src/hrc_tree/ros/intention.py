@@ -63,6 +63,7 @@ class IntentionNode:
         self.tracker.new_episode(convert.start_time())   # (re)started mid-reach: score from the hand seen
         self.inbound = checks.Inbound("intention")
         self.resolution_senders = checks.senders("resolution")
+        self.pose_senders = checks.senders("object_poses")
         self.positions = {name: spec.start for name, spec in tree.objects.items()}
         self.frame = rospy.get_param("~frame", "table")
         self.agent = rospy.get_param("~agent", "human")
@@ -155,6 +156,12 @@ class IntentionNode:
             self.debug_pub.publish(self._debug(bgr, seen, camera, rgb.header))
 
     def _update_objects(self, msg: ObjectPoses, now: float) -> None:
+        topic = rospy.resolve_name(rospy.get_param("~object_poses", "/hrc/object_poses"))
+        if not self.inbound.allowed(topic, msg, self.pose_senders):
+            return
+        if msg.header.frame_id and msg.header.frame_id.lstrip("/") != self.frame:
+            self.inbound.drop(topic, msg, "frame", "poses in frame %r, not %r" % (msg.header.frame_id, self.frame))
+            return
         positions = {name: (p.position.x, p.position.y, p.position.z) for name, p in zip(msg.names, msg.poses)
                      if name in self.status_pubs}
         try:

@@ -57,7 +57,7 @@ from std_srvs.srv import SetBool, SetBoolResponse
 from hrc_tree import pick_place
 from hrc_tree.msg import ArmState, ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
 from hrc_tree.pick_place import AT_PLACE, ARMS, CANCELLED, GRIP, ArmReading, GripperReading, Job, Planner, joint_names
-from hrc_tree.ros import convert
+from hrc_tree.ros import checks, convert
 from hrc_tree.ros.goal_client import ClientWatch, goal_client
 from hrc_tree.ros.task_tree import package_file
 from hrc_tree.tree import load_tree
@@ -140,6 +140,8 @@ class PickPlaceNode:
         self.ik = ServiceIK(self.base_frame, convert.number_param("~ik_timeout", 2.0))
         self.planner = Planner(self.config, self.ik)
         self.log = convert.LogOnce()
+        self.inbound = checks.Inbound("pick_place")
+        self.pose_senders = checks.senders("object_poses")
         self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
         self.plans: "queue.SimpleQueue[pick_place.Request]" = queue.SimpleQueue()
         self.arms = Arms()
@@ -293,9 +295,11 @@ class PickPlaceNode:
                 self.arms.joints[name] = position
 
     def _on_poses(self, msg: ObjectPoses) -> None:
-        if msg.header.frame_id and msg.header.frame_id != self.frame:
-            self.log.warn("poses-frame", "pick_place: object poses in frame %r dropped (expected %r)"
-                          % (msg.header.frame_id, self.frame))
+        topic = rospy.resolve_name(rospy.get_param("~object_poses", "/hrc/object_poses"))
+        if not self.inbound.allowed(topic, msg, self.pose_senders):
+            return
+        if msg.header.frame_id and msg.header.frame_id.lstrip("/") != self.frame:
+            self.inbound.drop(topic, msg, "frame", "poses in frame %r, not %r" % (msg.header.frame_id, self.frame))
             return
         stamp = msg.header.stamp.to_sec() or rospy.get_time()
         for name, pose in zip(msg.names, msg.poses):

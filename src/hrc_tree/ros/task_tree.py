@@ -450,6 +450,8 @@ class TaskTreeNode:
             self.book.add(msg.id, msg.node, msg.agents)
 
     def _poses(self, msg: ObjectPoses, received: float) -> None:
+        if not self.inbound.allowed(self.poses_topic, msg, self.senders["object_poses"]):
+            return
         if len(msg.names) != len(msg.poses):
             self.inbound.drop(self.poses_topic, msg, "length", "%d names and %d poses" % (len(msg.names), len(msg.poses)))
             return
