@@ -7,6 +7,10 @@ follow_up: true            # after a 'no': ask "Should I place the X?" if the pe
 follow_up_timeout: 10.0    # ... for this long (X neither started nor done); keep it below the
                            #     engine's yield_hold (15 s), or the robot may take X back unasked
 speech_timeout: 15.0       # a line counts as said after this long even if the TTS never reports it
+echo_tail: 0.6             # barge-in: the recogniser listens while the robot asks; a clear answer is
+                           #     taken at once, unclear words then and this long after the question
+                           #     (an utterance begun while the robot spoke: its own voice) are ignored,
+                           #     and so are words that are all the robot's own (its line, heard back)
 
 tts:                       # the robot's voice (hrc_tree.speech.EspeakTTS, ~tts espeak)
   voice: en-us             # an espeak-ng voice: en, en-us, en-gb, en+f3, ...
@@ -27,3 +31,39 @@ asr:                       # the yes/no recogniser (hrc_tree.speech.YesNoRecogni
                            #     best senone); otherwise the answer is unclear and is asked again
   yes_min_coverage: 0.85   # the same, stricter, for a 'yes' (it takes the object from the person)
   yes_min_score: -5.5
+
+answers:                   # what the person may answer (hrc_tree.dialogue.Vocabulary); add your own.
+                           # The whole utterance must split into these phrasings and fillers, all of
+                           # one polarity: unknown words, fillers alone, or yes and no together are
+                           # unclear (asked again), never a yes. A yes phrasing may not start or end
+                           # a no phrasing ("of course" / "of course not"): a 'no' cut short at a
+                           # pause would read as a yes. Without this section: the five words of each
+                           # polarity of hrc_tree.dialogue.YES_WORDS / NO_WORDS. Every word must be in
+                           # pocketsphinx's dictionary (the recogniser says which are not).
+  "yes": [
+    "yes", "yeah", "yep", "yup", "sure", "go ahead",
+    "yes please", "yeah sure", "sure go ahead", "yes you can", "go for it", "please do",
+    "yes go ahead", "yeah go ahead", "yes sure", "yes of course", "okay go ahead", "you can",
+    "yes you may", "yes do it", "yeah do it", "yes take it", "please take it", "sure take it",
+    "yes grab it", "please grab it", "sure grab it", "sure thing", "yes definitely", "yes absolutely",
+    "yeah please", "yeah you can", "sure you can", "please go ahead", "go right ahead", "by all means",
+    "yes please do", "sure please do", "why not", "yeah why not", "yeah go for it", "yes go for it",
+    "yes that would be great", "that would be great", "yes i would like that", "yes thank you", "yes yes", "yeah yeah",
+    "you may", "yes you should", "yeah grab it", "yes it's yours", "it's yours",
+    "yes help me", "please help me"
+  ]
+  "no": [
+    "no", "nope", "nah", "no thanks", "no thank you", "no no",
+    "no i'll do it", "i'll do it", "i will", "i will do it", "i've got it", "i got it",
+    "i have it", "leave it", "leave it to me", "let me", "let me do it", "let me take it",
+    "let me grab it", "don't", "please don't", "don't grab it", "don't take it", "don't do it",
+    "no don't", "no please don't", "no leave it", "no let me", "no i've got it", "no i got it",
+    "not now", "no not now", "no way", "no need", "no it's mine", "it's mine",
+    "that's mine", "i'll take it", "i'll grab it", "i'll get it", "i'm getting it", "i'm taking it",
+    "no i'm taking it", "stop", "no stop", "don't touch it", "hands off", "not you",
+    "no i will", "i want to do it", "i'd rather do it", "i can do it", "no i can do it", "no need thanks",
+    "i'm on it", "definitely not", "absolutely not", "of course not", "please leave it", "no that's mine"
+  ]
+  fillers: [
+    "um", "uh", "er", "hmm", "oh", "well", "okay", "alright", "so", "please", "thanks", "thank you"
+  ]

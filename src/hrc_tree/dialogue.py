@@ -25,19 +25,21 @@ follow-up after a 'no' is "Should I place the X?" (OR: "Should I place the R ins
 
 import re
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Deque, Dict, List, Optional, Set, Tuple, Union
 
 from hrc_tree import settings
 from hrc_tree.engine import Issue, Resolution
-from hrc_tree.tree import config_file, read_yaml
+from hrc_tree.tree import TreeError, config_file, read_yaml
 
 YES = "yes"
 NO = "no"
 
-# Words heard -> answer. "yes" gives the object to the robot, "no" to the human.
+# Words heard -> answer. "yes" gives the object to the robot, "no" to the human. These are the
+# defaults without config/dialogue.yaml; its `answers:` lists the natural phrasings.
 YES_WORDS = ("yes", "yeah", "yep", "sure", "go ahead")
 NO_WORDS = ("no", "nope", "don't", "i will", "i'll do it")
+FILLERS = ("um", "uh", "okay", "please", "thanks", "thank you")
 
 
 # --------------------------------------------------------------------------- the lines
@@ -75,15 +77,85 @@ def leave_line(obj: str) -> str:
     return "Okay, I will leave the %s to you." % obj
 
 
-def classify(words: str) -> Optional[str]:
-    """YES, NO or None (neither, or both) for the words heard."""
-    text = " ".join(re.findall(r"[a-z']+", words.lower()))
-    padded = " %s " % text
-    said_yes = any(" %s " % w in padded for w in YES_WORDS)
-    said_no = any(" %s " % w in padded for w in NO_WORDS)
-    if said_yes == said_no:
+def words_of(text: str) -> Tuple[str, ...]:
+    """The lower-case words of `text` (letters and apostrophes), as the vocabulary and classify see them."""
+    return tuple(re.findall(r"[a-z']+", text.lower()))
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    """The answers the person may give: phrasings of each polarity, and fillers that may come before,
+    between or after them without changing the answer ("um", "okay", "please", "thanks")."""
+
+    yes: Tuple[str, ...] = YES_WORDS
+    no: Tuple[str, ...] = NO_WORDS
+    fillers: Tuple[str, ...] = FILLERS
+
+    def __post_init__(self) -> None:
+        for name in ("yes", "no", "fillers"):
+            object.__setattr__(self, name, tuple(" ".join(words_of(p)) for p in getattr(self, name)))
+
+    @property
+    def words(self) -> Tuple[str, ...]:
+        """Every word of the phrasings and fillers, sorted."""
+        return tuple(sorted({w for p in self.yes + self.no + self.fillers for w in p.split()}))
+
+    def problems(self) -> List[str]:
+        """What makes this vocabulary unsafe or ambiguous ([] if nothing): an empty list or phrasing, a
+        phrasing in two lists, or a yes phrasing that starts or ends a no phrasing (a 'no' cut short
+        at a pause, or whose first words are lost, would read as a 'yes')."""
+        out = []
+        for name in ("yes", "no"):
+            if not getattr(self, name):
+                out.append("%s: no phrasings" % name)
+        for name in ("yes", "no", "fillers"):
+            if "" in getattr(self, name):
+                out.append("%s: a phrasing without words" % name)
+        for a, b in (("yes", "no"), ("yes", "fillers"), ("no", "fillers")):
+            for p in sorted(set(getattr(self, a)) & set(getattr(self, b))):
+                out.append("%r is both a %s phrasing and a %s one" % (p, a.rstrip("s"), b.rstrip("s")))
+        for y in self.yes:
+            yw = y.split()
+            for n in self.no:
+                nw = n.split()
+                if len(nw) > len(yw) and (nw[:len(yw)] == yw or nw[-len(yw):] == yw):
+                    out.append("the yes phrasing %r %s the no phrasing %r: a 'no' cut short would read as a "
+                               "'yes'" % (y, "starts" if nw[:len(yw)] == yw else "ends", n))
+        return out
+
+
+DEFAULT_VOCABULARY = Vocabulary()
+
+
+def classify(words: str, vocabulary: Optional[Vocabulary] = None) -> Optional[str]:
+    """YES, NO or None for the words heard, read as a whole: the words must split into phrasings and
+    fillers of the vocabulary, with at least one phrasing, all of one polarity. Of the splits, the one
+    with the fewest parts counts (a listed "no it's mine" is one no, not "no" + "it's mine"); unknown
+    words, fillers alone, both polarities, or two fewest-part splits that disagree give None."""
+    v = vocabulary or DEFAULT_VOCABULARY
+    tokens = words_of(words)
+    phrases = [(tuple(p.split()), YES) for p in v.yes] + [(tuple(p.split()), NO) for p in v.no] + \
+        [(tuple(p.split()), "") for p in v.fillers]
+    # best[i]: (parts, set of polarity sets) of the fewest-part splits of tokens[:i]
+    best: List[Optional[Tuple[int, Set[frozenset]]]] = [None] * (len(tokens) + 1)
+    best[0] = (0, {frozenset()})
+    for i in range(len(tokens)):
+        if best[i] is None:
+            continue
+        parts, readings = best[i]
+        for phrase, polarity in phrases:
+            j = i + len(phrase)
+            if tokens[i:j] != phrase:
+                continue
+            new = {r | {polarity} if polarity else r for r in readings}
+            if best[j] is None or parts + 1 < best[j][0]:
+                best[j] = (parts + 1, new)
+            elif parts + 1 == best[j][0]:
+                best[j][1].update(new)
+    if not tokens or best[-1] is None:
         return None
-    return YES if said_yes else NO
+    answers = {next(iter(r)) if len(r) == 1 else None for r in best[-1][1]}
+    return answers.pop() if len(answers) == 1 else None
 
 
 # --------------------------------------------------------------------------- actions
@@ -178,8 +250,31 @@ class DialogueConfig:
     follow_up: bool = True          # after a 'no', ask "Should I place the X?" if the person leaves X
     follow_up_timeout: float = 10.0  # s X must be left alone (not started, not done) after the 'no'
     speech_timeout: float = 15.0    # s after which a line counts as said though the TTS never said so
+    echo_tail: float = 0.6          # s after the question in which unclear words are still ignored
     tts: TTSConfig = field(default_factory=TTSConfig)
     asr: ASRConfig = field(default_factory=ASRConfig)
+    answers: Vocabulary = DEFAULT_VOCABULARY
+
+
+def vocabulary_from_data(data: Any, source: str) -> Vocabulary:
+    """A Vocabulary from the `answers:` mapping (yes, no, fillers: lists of phrasings; a missing list
+    keeps its default); a mistake or an unsafe vocabulary raises TreeError naming the file and key."""
+    if not isinstance(data, dict):
+        raise TreeError(source, "answers", "expected a mapping with yes, no and fillers, got %r" % (data,))
+    lists = {}
+    for key, value in data.items():
+        key = {True: "yes", False: "no"}.get(key, key) if isinstance(key, bool) else key   # YAML 1.1: yes: is True
+        where = "answers/%s" % key
+        if key not in ("yes", "no", "fillers"):
+            raise TreeError(source, where, "unknown key (expected one of yes, no, fillers)")
+        if not isinstance(value, list) or not all(isinstance(p, str) for p in value):
+            raise TreeError(source, where, "expected a list of phrasings (strings), got %r" % (value,))
+        lists[key] = tuple(value)
+    vocabulary = replace(DEFAULT_VOCABULARY, **lists)
+    problems = vocabulary.problems()
+    if problems:
+        raise TreeError(source, "answers", "; ".join(problems))
+    return vocabulary
 
 
 def config_from_data(data: Any, source: str) -> DialogueConfig:
@@ -187,6 +282,9 @@ def config_from_data(data: Any, source: str) -> DialogueConfig:
     config = DialogueConfig()
     if data is None:
         return config
+    if isinstance(data, dict) and "answers" in data:
+        data = dict(data)
+        config = replace(config, answers=vocabulary_from_data(data.pop("answers"), source))
     return settings.fill(config, data, source, "", positive=True)
 
 
@@ -212,6 +310,7 @@ class _Question:
     asked: int = 0
     phase: str = "queued"           # queued | asking (being said) | waiting (listening) | closing (replying)
     deadline: float = 0.0           # of the answer, while waiting
+    said_at: float = 0.0            # when the question had been said
     cancelled: bool = False         # a follow-up the person made moot while it was being said
     last_heard: str = ""
 
@@ -265,9 +364,10 @@ class Negotiator:
         self._inbox: List[Tuple[Any, ...]] = []
         self._queue: Deque[_Question] = deque()
         self._current: Optional[_Question] = None
-        self._speaking_since: Optional[float] = None
+        self._speaking_since: Optional[float] = None     # the last Say, while lines are being said
+        self._saying = 0                                  # lines given to the TTS and not yet said
+        self._robot_words: Set[str] = set()               # of the lines of the current question
         self._listening = False
-        self._pending: List[str] = []                    # words heard while the question was being said
         self._seen: Set[str] = set()
         self._watches: List[_Watch] = []
         self._status: Dict[str, Tuple[bool, bool]] = {}   # object -> (started, done), the latest
@@ -331,17 +431,28 @@ class Negotiator:
 
     def _take_words(self, words: str, t: float) -> None:
         q = self._current
-        self._out.append(Log(t, q.human if q is not None else "human", words, heard=True))
-        if q is None or q.phase == "closing" or q.cancelled:
+        echo = self._is_echo(words)
+        self._out.append(Log(t, q.human if q is not None else "human",
+                             words + (" (the robot's own words: ignored)" if echo else ""), heard=True))
+        if q is None or q.phase == "closing" or q.cancelled or echo:
             return
-        if q.phase == "asking":
-            self._pending.append(words)
-        else:
-            self._answer(q, words, t)
+        if classify(words, self.config.answers) is None and (
+                q.phase == "asking" or t - q.said_at < self.config.echo_tail):
+            return          # barge-in: only a clear answer counts while the robot is asking (or just after)
+        self._answer(q, words, t)
+
+    def _is_echo(self, words: str) -> bool:
+        """Words that are all the robot's own (of the lines of the current question): its voice in the
+        microphone, not an answer."""
+        heard = words_of(words)
+        return bool(heard) and bool(self._robot_words) and set(heard) <= self._robot_words
 
     def _spoken(self, t: float) -> None:
         if self._speaking_since is None:
             return
+        self._saying -= 1
+        if self._saying > 0:
+            return          # a reply given while the question was still being said (barge-in)
         self._speaking_since = None
         q = self._current
         if q is None:
@@ -349,12 +460,7 @@ class Negotiator:
         if q.phase == "closing" or q.cancelled:
             self._current = None
             return
-        q.phase, q.deadline = "waiting", t + self.config.answer_timeout
-        self._listen(True)
-        pending, self._pending = self._pending, []
-        for words in pending:
-            if self._current is q and q.phase == "waiting":
-                self._answer(q, words, t)
+        q.phase, q.deadline, q.said_at = "waiting", t + self.config.answer_timeout, t
 
     def _take_status(self, obj: str, started: bool, done: bool, t: float) -> None:
         self._status[obj] = (started, done)
@@ -394,6 +500,7 @@ class Negotiator:
         if q.follow_up:                                        # one follow-up per 'no'
             self._watches = [w for w in self._watches if w.issue.id != q.issue.id]
         self._current = q
+        self._robot_words = set()
         self._ask(q, now)
 
     # ------------------------------------------------------------------ steps of a question
@@ -401,12 +508,12 @@ class Negotiator:
     def _ask(self, q: _Question, t: float) -> None:
         q.asked += 1
         q.phase = "asking"
-        self._pending = []
         self._say(q, q.text(), t)
+        self._listen(True)              # barge-in: the person may answer before the question ends
 
     def _answer(self, q: _Question, words: str, t: float) -> None:
         q.last_heard = words
-        answer = classify(words)
+        answer = classify(words, self.config.answers)
         if answer is None:
             self._unanswered(q, t, heard=True)
         elif q.follow_up:
@@ -455,6 +562,7 @@ class Negotiator:
         """The person took up the object while being asked whether the robot should: drop the question."""
         if q.phase == "asking":
             q.cancelled = True          # ends when the line has been said
+            self._listen(False)
             return
         self._listen(False)
         self._current = None
@@ -462,10 +570,11 @@ class Negotiator:
     # ------------------------------------------------------------------ helpers
 
     def _say(self, q: _Question, text: str, t: float) -> None:
-        self._listen(False)
         self._out.append(Say(text))
         self._out.append(Log(t, q.robot, text, heard=False))
         self._speaking_since = t
+        self._saying += 1
+        self._robot_words |= set(words_of(text))
 
     def _listen(self, on: bool) -> None:
         if self._listening != on:

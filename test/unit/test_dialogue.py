@@ -1,6 +1,7 @@
 """The collision dialogue: the lines, the answer vocabulary, the Negotiator state machine, its config."""
 
 import os
+from dataclasses import replace
 
 import pytest
 
@@ -63,10 +64,11 @@ def test_classify_reads_the_documented_vocabulary_only(words, answer):
 def test_yes_gives_the_object_to_the_robot_and_releases_its_hold():
     n = Negotiator(CONFIG)
     n.on_issue(CUP, 0.0)
-    assert n.tick(0.0) == [Hold("cup", True, "robot"), Say(QUESTION), Log(0.0, "robot", QUESTION, False)]
-    assert n.tick(2.0) == []                                 # still being said: not listening yet
+    assert n.tick(0.0) == [Hold("cup", True, "robot"), Say(QUESTION), Log(0.0, "robot", QUESTION, False),
+                           Listen(True)]                     # barge-in: listening while it asks
+    assert n.tick(2.0) == []
     n.on_speech_done(3.0)
-    assert n.tick(3.0) == [Listen(True)]
+    assert n.tick(3.0) == []
     assert answered(n, "yes", 4.2) == [
         Log(4.2, "human", "yes", True), Listen(False),
         Resolve(Resolution("robot-1", "cup", "robot", "yes")), Hold("cup", False, "robot"),
@@ -89,9 +91,9 @@ def test_words_that_are_neither_ask_again_then_a_yes_counts():
     asked(n, CUP)
     out = answered(n, "banana", 4.0)
     assert said(out) == [QUESTION] and not resolutions(out)
-    assert Listen(False) in out
+    assert out[-4:] == [Listen(False), Say(QUESTION), Log(4.0, "robot", QUESTION, False), Listen(True)]
     n.on_speech_done(7.0)
-    assert n.tick(7.0) == [Listen(True)]
+    assert n.tick(7.0) == []
     assert resolutions(answered(n, "yes", 8.0)) == [Resolution("robot-1", "cup", "robot", "yes")]
 
 
@@ -126,16 +128,33 @@ def test_retries_zero_yields_at_the_first_silence():
     assert resolutions(n.tick(8.0)) == [Resolution("robot-1", "cup", "human", "")]
 
 
-def test_an_answer_given_while_the_question_is_being_said_counts_once_it_has_been_said():
+def test_a_clear_answer_given_while_the_question_is_being_said_counts_at_once():
     n = Negotiator(CONFIG)
     n.on_issue(CUP, 0.0)
     n.tick(0.0)
-    out = answered(n, "yes", 2.5)
-    assert out == [Log(2.5, "human", "yes", True)]           # logged at once, acted on later
+    out = answered(n, "yes please", 2.5)
+    assert resolutions(out) == [Resolution("robot-1", "cup", "robot", "yes please")]
+    assert said(out) == ["Alright I will place the cup."]    # said after the question
+    n.on_speech_done(3.0)                                    # the question
+    n.on_issue(APPLE, 3.5)
+    assert said(n.tick(3.5)) == []                           # the reply is still being said
+    n.on_speech_done(4.5)                                    # the reply
+    assert said(n.tick(4.5)) == ["It appears that you are going to grab the apple. Should I grab the apple?"]
+
+
+def test_while_the_robot_asks_unclear_words_and_its_own_words_are_ignored():
+    n = Negotiator(CONFIG)
+    n.on_issue(CUP, 0.0)
+    n.tick(0.0)
+    assert answered(n, "banana", 1.0) == [Log(1.0, "human", "banana", True)]       # not asked again
+    out = answered(n, "should I grab the cup", 2.0)
+    assert out == [Log(2.0, "human", "should I grab the cup (the robot's own words: ignored)", True)]
     n.on_speech_done(3.0)
-    out = n.tick(3.0)
-    assert resolutions(out) == [Resolution("robot-1", "cup", "robot", "yes")]
-    assert Listen(True) in out and out[-1] == Log(3.0, "robot", "Alright I will place the cup.", False)
+    assert answered(n, "grab the", 3.4) == [Log(3.4, "human", "grab the (the robot's own words: ignored)", True)]
+    assert said(answered(n, "maybe", 3.5)) == []           # begun while the robot spoke (echo_tail)
+    assert said(answered(n, "maybe", 4.0)) == [QUESTION]    # after it: asked again
+    n.on_speech_done(7.0)
+    assert resolutions(answered(n, "no I'll do it", 8.0)) == [Resolution("robot-1", "cup", "human", "no I'll do it")]
 
 
 def test_blank_words_are_nothing_heard():
@@ -155,7 +174,8 @@ def test_a_tts_that_never_reports_the_end_of_a_line_is_timed_out():
     n.on_issue(CUP, 0.0)
     n.tick(0.0)
     assert n.tick(14.9) == []
-    assert n.tick(15.0) == [Listen(True)]
+    assert n.tick(15.0) == []
+    assert said(n.tick(20.0)) == [QUESTION]                 # no answer 5 s after the timed-out line
 
 
 def test_an_issue_delivered_twice_is_asked_once():
@@ -194,7 +214,7 @@ def test_a_second_issue_is_held_at_once_and_asked_when_the_first_has_been_answer
     out = n.tick(5.0)
     assert said(out) == ["It appears that you are going to grab the apple. Should I grab the apple?"]
     n.on_speech_done(8.0)
-    assert n.tick(8.0) == [Listen(True)]
+    assert n.tick(8.0) == []
     out = answered(n, "I'll do it", 9.0)
     assert resolutions(out) == [Resolution("robot-2", "apple", "human", "I'll do it")]
 
@@ -235,7 +255,7 @@ def test_after_a_no_the_robot_offers_to_place_an_object_the_person_left_alone():
     out = n.tick(17.0)
     assert said(out) == ["Should I place the cup?"] and not resolutions(out)
     n.on_speech_done(18.0)
-    assert n.tick(18.0) == [Listen(True)]
+    assert n.tick(18.0) == []
     out = answered(n, "yes", 19.0)
     assert resolutions(out) == [Resolution("robot-1", "cup", "robot", "yes")]
     assert said(out) == ["Alright I will place the cup."]
@@ -298,7 +318,7 @@ def test_the_follow_up_is_dropped_when_the_person_starts_the_object_while_being_
     n.tick(14.0)
     n.on_object_status("cup", True, False, 14.5)
     n.on_speech_done(15.0)
-    assert n.tick(15.0) == [] and not n.busy                 # no listening for an answer
+    assert n.tick(15.0) == [Listen(False)] and not n.busy    # no listening for an answer
 
 
 def test_the_follow_up_waits_behind_an_issue():
@@ -333,8 +353,18 @@ def test_the_follow_up_can_be_switched_off():
 # --------------------------------------------------------------------------- config file
 
 
-def test_the_shipped_config_holds_the_defaults():
-    assert dialogue.load_config(config_path("dialogue.yaml")) == DialogueConfig()
+def test_the_shipped_config_holds_the_defaults_and_natural_answers():
+    shipped = dialogue.load_config(config_path("dialogue.yaml"))
+    assert replace(shipped, answers=dialogue.DEFAULT_VOCABULARY) == DialogueConfig()
+    answers = shipped.answers
+    assert len(answers.yes) >= 50 and len(answers.no) >= 50 and not answers.problems()
+    assert set(dialogue.YES_WORDS) <= set(answers.yes) and set(dialogue.NO_WORDS) <= set(answers.no)
+    for words in ("okay yes", "um, yeah", "yes please", "yeah sure", "sure, go ahead", "yes you can",
+                  "go for it", "please do"):
+        assert classify(words, answers) == YES, words
+    for words in ("no thanks", "no, I'll do it", "I'll do it", "I've got it", "leave it", "let me",
+                  "no no", "nope", "don't"):
+        assert classify(words, answers) == NO, words
     assert os.path.realpath(dialogue.default_config_path()) == os.path.realpath(config_path("dialogue.yaml"))
 
 
