@@ -40,6 +40,7 @@ catkin_install_python(PROGRAMS
   scripts/fake_arm
   scripts/human_script
   scripts/intention
+  scripts/microphone
   scripts/run_report
   scripts/sim_human
   scripts/task_tree

@@ -1,14 +1,19 @@
 #!/usr/bin/env python3
-"""Benchmark of the spoken answer: recognition rate and answer latency (hrc_tree.speech, hrc_tree.dialogue).
+"""Benchmark of the spoken answer: recognition of natural phrasings in every English voice and variant
+of espeak-ng, in noise, off-question speech, barge-in, and the latency to the Resolution
+(hrc_tree.speech, hrc_tree.dialogue). Prints figures; measures, asserts nothing. Usage:
+    tools/with-env python bench/dialogue.py [--quick] [--json] [--config FILE] [--seed N] [--split tune]
 
-Prints figures; measures, asserts nothing. Usage:
-    tools/with-env python bench/dialogue.py [--quick] [--json] [--config FILE] [--seed N]
+Held out from tuning: half of the voices, every other variant and every other phrasing (see
+HELD_OUT_VOICES, `held_out`); the ASR thresholds of config/dialogue.yaml were chosen on the tune rows
+only (`--split tune` runs just those), and the held-out rows are reported apart.
 """
 
 import argparse
 import json
 import random
 import statistics
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -21,48 +26,117 @@ try:
 except ImportError:  # run from a checkout: use src/ next to bench/
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "src"))
 from hrc_tree import dialogue, speech
-from hrc_tree.dialogue import NO, NO_WORDS, YES, YES_WORDS, DialogueConfig, Negotiator, Resolve
+from hrc_tree.dialogue import NO, YES, DialogueConfig, Negotiator, Resolve
 from hrc_tree.engine import Issue
 
-VOICES = ("en", "en-us", "en-gb", "en+f3", "en+m3", "en-gb-x-rp", "en+f2", "en+m1")
-QUICK_VOICES = ("en-us", "en+f3")
-OUT_OF_VOCABULARY = ("banana", "maybe", "hello", "okay", "thank you", "yellow", "snow", "wait")
-SNR_DB = 20.0        # white noise added to the noisy copy of each utterance
-CHUNK_S = 0.1        # audio topic chunks
+HELD_OUT_VOICES = ("en-gb-scotland", "en-gb-x-gbclan", "en-gb-x-gbcwmd", "en-us-nyc")
+CONDITIONS = ("clean", "white 20 dB", "white 10 dB", "babble 10 dB", "room")
+OFF_QUESTION = ("hold on", "where is the cup", "what?", "wait a second", "hello", "maybe", "I don't know",
+                "what did you say", "say that again", "just a moment", "sorry", "can you repeat that",
+                "who are you", "good morning", "is it hot", "the teapot", "hmm, let me think", "banana",
+                "thank you", "okay")
+BABBLE = ("the weather was nice yesterday afternoon", "she put the books on the shelf by the window",
+          "we are meeting at the station at nine", "my brother plays the piano every evening",
+          "turn left after the second traffic light", "the train was late again this morning")
+CHUNK_S = 0.1        # audio topic chunks (the microphone node's default)
 LEAD_S = 0.5         # s of the stream before the answer (calibrates the noise estimate)
 TAIL_S = 1.5         # s of the stream after it
 AIM_MS = 300.0
+ISSUE = Issue("robot-1", "cup", "cup", "cup", "cup", ("robot", "human"))
 
 
-def utterance_set(voices: Tuple[str, ...], phrases: Tuple[str, ...], seed: int) -> List[Dict[str, Any]]:
-    """Every phrase in every voice, at a seeded speed (130-200 wpm) and pitch (30-70)."""
+def espeak_voices() -> Tuple[List[str], List[str]]:
+    """The English voices espeak-ng ships (its own, not MBROLA's, which need the mbrola program) and
+    every voice variant."""
+    def listing(what: str) -> List[List[str]]:
+        out = subprocess.run(["espeak-ng", "--voices=%s" % what], capture_output=True, text=True, check=True)
+        return [line.split() for line in out.stdout.splitlines()[1:] if line.strip()]
+    voices = sorted({row[1] for row in listing("en") if row[4].startswith("gmw/")})
+    variants = sorted(row[4].split("/", 1)[1] for row in listing("variant"))
+    return voices, variants
+
+
+def held_out(voice: str, variant_index: int, phrasing_index: int) -> Tuple[bool, bool]:
+    """(voice held out, phrasing held out): half the voices with every other variant; every other
+    phrasing of each list."""
+    return voice in HELD_OUT_VOICES or variant_index % 2 == 1, phrasing_index % 2 == 1
+
+
+def answer_set(vocabulary: dialogue.Vocabulary, voices: List[str], variants: List[str], per_phrasing: int,
+               seed: int) -> List[Dict[str, Any]]:
+    """Each phrasing `per_phrasing` times: as listed, with a filler before, with a filler after; each
+    in the next voice and variant in turn, at a random speed (120-220 wpm) and pitch (10-90)."""
     rng = random.Random(seed)
-    return [{"text": text, "voice": voice, "speed": rng.randint(130, 200), "pitch": rng.randint(30, 70)}
-            for text in phrases for voice in voices]
+    fillers = [f for f in vocabulary.fillers if f not in ("please", "thanks", "thank you")] or [""]
+    tails = [f for f in vocabulary.fillers if f in ("please", "thanks", "thank you")] or [""]
+    items = []
+    phrasings = [(p, YES, i) for i, p in enumerate(vocabulary.yes)] + [(p, NO, i) for i, p in enumerate(vocabulary.no)]
+    for k in range(per_phrasing):
+        for phrase, truth, index in phrasings:
+            text = phrase if k == 0 else ("%s, %s" % (rng.choice(fillers), phrase) if k == 1
+                                          else "%s, %s" % (phrase, rng.choice(tails)))
+            n = len(items)
+            voice, v = voices[n % len(voices)], (n * 7) % len(variants)
+            voice_out, phrase_out = held_out(voice, v, index)
+            items.append({"phrasing": phrase, "text": text, "truth": truth, "voice": voice,
+                          "variant": variants[v], "speed": rng.randint(120, 220), "pitch": rng.randint(10, 90),
+                          "held_out_voice": voice_out, "held_out_phrasing": phrase_out})
+    return items
 
 
-def stream_of(clip: np.ndarray, snr_db: Optional[float], rng: np.random.Generator) -> Tuple[np.ndarray, int]:
-    """The clip inside a stream of silence (or white noise at `snr_db` below the clip's power); the
-    sample index where the answer's audio ends."""
+def reverb(x: np.ndarray, rng: np.random.Generator, rt60: float = 0.4) -> np.ndarray:
+    """`x` in a room: convolved with exponentially decaying noise (reverberation time `rt60` s) plus
+    the direct sound, at the same power."""
+    n = int(rt60 * speech.RATE)
+    t = np.arange(n) / speech.RATE
+    ir = rng.normal(0.0, 1.0, n) * np.exp(-6.9 * t / rt60) * 0.15
+    ir[0] = 1.0
+    y = np.convolve(x, ir)[:len(x)]
+    return y * np.sqrt(np.mean(x ** 2) / max(np.mean(y ** 2), 1e-9))
+
+
+def stream_of(clip: np.ndarray, condition: str, rng: np.random.Generator, babble: List[np.ndarray],
+              echo: Optional[np.ndarray] = None) -> Tuple[np.ndarray, int]:
+    """The clip inside a stream with `condition`'s noise; with `echo` (the robot's question), the clip
+    starts 0.5 s before the question ends (barge-in). The sample index where the clip ends."""
     lead, tail = int(LEAD_S * speech.RATE), int(TAIL_S * speech.RATE)
-    x = np.concatenate([np.zeros(lead), clip.astype(np.float64), np.zeros(tail)])
-    if snr_db is not None:
-        power = float(np.mean(clip.astype(np.float64) ** 2))
-        x += rng.normal(0.0, np.sqrt(power / 10 ** (snr_db / 10)), len(x))
-    return np.clip(np.round(x), -32768, 32767).astype(np.int16), lead + len(clip)
+    start = lead if echo is None else lead + max(0, len(echo) - speech.RATE // 2)
+    x = np.zeros(start + len(clip) + tail)
+    x[start:start + len(clip)] = clip
+    if echo is not None:
+        x[lead:lead + len(echo)] += 0.5 * echo            # the robot's voice, 6 dB below the person's
+    power = float(np.mean(clip.astype(np.float64) ** 2))
+    if condition == "room":
+        x = reverb(x, rng)
+    if condition.startswith("white"):
+        snr = float(condition.split()[1])
+        x += rng.normal(0.0, np.sqrt(power / 10 ** (snr / 10)), len(x))
+    if condition.startswith("babble") or condition == "room":
+        snr = 10.0 if condition.startswith("babble") else 20.0
+        mix = np.zeros(len(x))
+        for b in rng.choice(len(babble), 3, replace=False):
+            talk = np.tile(babble[b].astype(np.float64), 2 + len(x) // len(babble[b]))
+            offset = int(rng.integers(0, len(babble[b])))
+            mix += talk[offset:offset + len(x)]
+        mix *= np.sqrt(power / 10 ** (snr / 10) / max(np.mean(mix ** 2), 1e-9))
+        x += mix
+    return np.clip(np.round(x), -32768, 32767).astype(np.int16), start + len(clip)
 
 
 def answer_once(recognizer: speech.YesNoRecognizer, config: DialogueConfig, stream: np.ndarray,
-                end: int) -> Dict[str, Any]:
-    """Feed the stream in chunks to the recogniser and a Negotiator that is waiting for an answer."""
+                end: int, robot_line: str = "") -> Dict[str, Any]:
+    """Feed the stream in chunks to the recogniser and a Negotiator that is waiting for an answer
+    (still asking the question for `robot_line`: barge-in)."""
     negotiator = Negotiator(config)
-    issue = Issue("robot-1", "cup", "cup", "cup", "cup", ("robot", "human"))
-    negotiator.on_issue(issue, 0.0)
+    negotiator.on_issue(ISSUE, 0.0)
     negotiator.tick(0.0)
-    negotiator.on_speech_done(0.0)
-    negotiator.tick(0.0)
+    if not robot_line:
+        negotiator.on_speech_done(0.0)
+        negotiator.tick(0.0)
+    recognizer.robot_says(robot_line)
     recognizer.reset(noise=True)
     position = 0
+    heard = []
     for chunk in speech.chunks(stream, CHUNK_S):
         position += len(chunk)
         now = position / speech.RATE
@@ -70,43 +144,77 @@ def answer_once(recognizer: speech.YesNoRecognizer, config: DialogueConfig, stre
         if not recognizer.feed(chunk):
             continue
         words = recognizer.end_of_utterance()
-        resolved = None
+        heard.append(words)
+        actions = []
         if words:
             negotiator.on_heard(words, now)
-            resolved = next((a for a in negotiator.tick(now) if isinstance(a, Resolve)), None)
+            actions = negotiator.tick(now)
+        resolved = next((a for a in actions if isinstance(a, Resolve)), None)
         compute = time.perf_counter() - start
-        if position < end or resolved is None:      # an early burst, or noise: keep listening
-            if resolved is not None:
-                return {"words": words, "answer": None, "early": True}
+        if resolved is None:
+            if any(isinstance(a, dialogue.Say) for a in actions):     # unclear: asked again
+                return {"heard": heard, "answer": None}
             continue
         answer = YES if resolved.resolution.winner == "robot" else NO
-        return {"words": words, "answer": answer, "endpoint_s": (position - end) / speech.RATE,
+        if position < end:
+            return {"heard": heard, "answer": answer, "early": True}
+        return {"heard": heard, "answer": answer, "endpoint_s": (position - end) / speech.RATE,
                 "compute_s": compute}
-    return {"words": recognizer.last.words if recognizer.last else "", "answer": None}
+    return {"heard": heard, "answer": None}
 
 
-def run(quick: bool, config: DialogueConfig, seed: int) -> Dict[str, Any]:
-    """Synthesise the set, stream every utterance clean and noisy, and collect the figures."""
-    recognizer = speech.YesNoRecognizer(config.asr)
-    rng = np.random.default_rng(seed)
-    voices = QUICK_VOICES if quick else VOICES
-    rows = []
-    synth_s: List[float] = []
-    for item in utterance_set(voices, YES_WORDS + NO_WORDS, seed):
+def run(args: argparse.Namespace, config: DialogueConfig) -> Dict[str, Any]:
+    """Synthesise the sets, stream every utterance in every condition, and collect the figures."""
+    recognizer = speech.YesNoRecognizer(config.asr, config.answers)
+    rng = np.random.default_rng(args.seed)
+    voices, variants = espeak_voices()
+    items = answer_set(config.answers, voices, variants, 1 if args.quick else 3, args.seed)
+    if args.split == "tune":
+        items = [i for i in items if not i["held_out_voice"] and not i["held_out_phrasing"]]
+    if args.quick:
+        items = items[::12]
+    conditions = CONDITIONS[:1] + CONDITIONS[3:4] if args.quick else CONDITIONS
+    babble = [speech.synthesize(text, voices[i % len(voices)], 170, 50) for i, text in enumerate(BABBLE)]
+    rows, synth_s = [], []
+    for item in items:
         start = time.perf_counter()
-        clip = speech.synthesize(item["text"], item["voice"], item["speed"], item["pitch"])
+        clip = speech.synthesize(item["text"], "%s+%s" % (item["voice"], item["variant"]), item["speed"], item["pitch"])
         synth_s.append(time.perf_counter() - start)
-        for snr in (None, SNR_DB):
-            result = answer_once(recognizer, config, *stream_of(clip, snr, rng))
-            truth = YES if item["text"] in YES_WORDS else NO
-            rows.append(dict(item, snr_db=snr, truth=truth, **result))
+        for condition in conditions:
+            result = answer_once(recognizer, config, *stream_of(clip, condition, rng, babble))
+            rows.append(dict(item, condition=condition, **result))
     oov = []
-    for item in utterance_set(voices[:1] if quick else voices[:4], OUT_OF_VOCABULARY, seed):
-        clip = speech.synthesize(item["text"], item["voice"], item["speed"], item["pitch"])
-        for snr in (None, SNR_DB):
-            result = answer_once(recognizer, config, *stream_of(clip, snr, rng))
-            oov.append(dict(item, snr_db=snr, **result))
-    return summarize(rows, oov, synth_s, config, quick)
+    for n, text in enumerate(OFF_QUESTION[::4] if args.quick else OFF_QUESTION):
+        for k in range(1 if args.quick else 3):
+            voice, variant = voices[(n + 3 * k) % len(voices)], variants[(5 * n + 11 * k) % len(variants)]
+            clip = speech.synthesize(text, "%s+%s" % (voice, variant), 120 + 37 * (n + k) % 100, 10 + 29 * (n + k) % 80)
+            for condition in conditions[:2] if not args.quick else conditions[:1]:
+                result = answer_once(recognizer, config, *stream_of(clip, condition, rng, babble))
+                oov.append({"text": text, "voice": voice, "variant": variant, "condition": condition, **result})
+    barge = barge_in(recognizer, config, items[::6 if args.quick else 9], rng, babble)
+    return summarize(rows, oov, barge, synth_s, config, args)
+
+
+def barge_in(recognizer: speech.YesNoRecognizer, config: DialogueConfig, items: List[Dict[str, Any]],
+             rng: np.random.Generator, babble: List[np.ndarray]) -> Dict[str, Any]:
+    """The robot's question in the microphone: alone (nothing may be taken as an answer), and with
+    the person's answer starting 0.5 s before it ends."""
+    line = dialogue.question("cup")
+    tts = config.tts
+    echo = speech.synthesize(line, tts.voice, tts.speed, tts.pitch)
+    alone = []
+    for _ in range(5):
+        stream, end = stream_of(np.zeros(0, np.int16), "white 20 dB", rng, babble, echo=echo)
+        stream = (stream.astype(np.float64) + rng.normal(0, 300, len(stream))).clip(-32768, 32767).astype(np.int16)
+        alone.append(answer_once(recognizer, config, stream, end, robot_line=line)["answer"])
+    over = []
+    for item in items:
+        clip = speech.synthesize(item["text"], "%s+%s" % (item["voice"], item["variant"]), item["speed"], item["pitch"])
+        result = answer_once(recognizer, config, *stream_of(clip, "clean", rng, babble, echo=echo), robot_line=line)
+        over.append({"text": item["text"], "truth": item["truth"], **result})
+    return {"alone": len(alone), "alone_taken": sum(a is not None for a in alone),
+            "over": len(over), "over_right": sum(r["answer"] == r["truth"] for r in over),
+            "over_yes_for_no": sum(r["answer"] == YES and r["truth"] == NO for r in over)}
 
 
 def _quantiles(values: List[float]) -> Dict[str, Optional[float]]:
@@ -118,83 +226,125 @@ def _quantiles(values: List[float]) -> Dict[str, Optional[float]]:
             "max": round(ordered[-1], 1)}
 
 
-def summarize(rows: List[Dict[str, Any]], oov: List[Dict[str, Any]], synth_s: List[float],
-              config: DialogueConfig, quick: bool) -> Dict[str, Any]:
+def _tally(rows: List[Dict[str, Any]]) -> Dict[str, Any]:
+    n = len(rows)
+    right = sum(r["answer"] == r["truth"] for r in rows)
+    return {"utterances": n, "right": right, "unclear": sum(r["answer"] is None for r in rows),
+            "wrong": sum(r["answer"] is not None and r["answer"] != r["truth"] for r in rows),
+            "yes_for_no": sum(r["answer"] == YES and r["truth"] == NO for r in rows),
+            "rate": round(right / n, 4) if n else None}
+
+
+def summarize(rows: List[Dict[str, Any]], oov: List[Dict[str, Any]], barge: Dict[str, Any],
+              synth_s: List[float], config: DialogueConfig, args: argparse.Namespace) -> Dict[str, Any]:
     """The figures of a run."""
-    right = [r for r in rows if r["answer"] == r["truth"]]
-    wrong = [r for r in rows if r["answer"] is not None and r["answer"] != r["truth"]]
     resolved = [r for r in rows if "endpoint_s" in r]
     total_ms = [1000 * (r["endpoint_s"] + r["compute_s"]) for r in resolved]
-    by_noise = {}
-    for label, snr in (("clean", None), ("noisy", SNR_DB)):
-        part = [r for r in rows if r["snr_db"] == snr]
-        by_noise[label] = {"utterances": len(part), "right": sum(r["answer"] == r["truth"] for r in part)}
+    splits = {"tune": [r for r in rows if not r["held_out_voice"] and not r["held_out_phrasing"]],
+              "held-out voices": [r for r in rows if r["held_out_voice"] and not r["held_out_phrasing"]],
+              "held-out phrasings": [r for r in rows if not r["held_out_voice"] and r["held_out_phrasing"]],
+              "both held out": [r for r in rows if r["held_out_voice"] and r["held_out_phrasing"]]}
+    def by(key: str) -> Dict[str, Any]:
+        return {k: _tally([r for r in rows if r[key] == k]) for k in sorted({r[key] for r in rows})}
     return {
-        "quick": quick,
-        "set": {"phrases": list(YES_WORDS + NO_WORDS), "voices": sorted({r["voice"] for r in rows}),
-                "speeds_wpm": [130, 200], "pitches": [30, 70], "noisy_snr_db": SNR_DB, "chunk_s": CHUNK_S},
-        "utterances": len(rows),
-        "right": len(right),
-        "unclear": sum(r["answer"] is None for r in rows),
-        "wrong": len(wrong),
-        "yes_for_no": sum(r["answer"] == YES and r["truth"] == NO for r in rows),
-        "rate": round(len(right) / len(rows), 4) if rows else None,
-        "by_noise": by_noise,
-        "misses": [{"text": r["text"], "voice": r["voice"], "speed": r["speed"], "pitch": r["pitch"],
-                    "snr_db": r["snr_db"], "heard": r["words"], "answer": r["answer"]}
-                   for r in rows if r["answer"] != r["truth"]],
-        "out_of_vocabulary": {"utterances": len(oov), "yes": sum(r["answer"] == YES for r in oov),
-                              "no": sum(r["answer"] == NO for r in oov),
-                              "unclear": sum(r["answer"] is None for r in oov)},
+        "quick": args.quick, "split": args.split,
+        "set": {"voices": sorted({r["voice"] for r in rows}), "variants": len({r["variant"] for r in rows}),
+                "phrasings": len({r["phrasing"] for r in rows}), "texts": len({r["text"] for r in rows}),
+                "speeds_wpm": [120, 220], "pitches": [10, 90], "conditions": sorted({r["condition"] for r in rows}),
+                "chunk_s": CHUNK_S},
+        **_tally(rows),
+        "by_condition": by("condition"),
+        "by_split": {k: _tally(v) for k, v in splits.items()},
+        "by_voice": by("voice"),
+        "by_variant": by("variant"),
+        "by_phrasing": by("phrasing"),
+        "wrong_rows": [{k: r[k] for k in ("text", "voice", "variant", "speed", "pitch", "condition", "heard", "answer")}
+                       for r in rows if r["answer"] is not None and r["answer"] != r["truth"]],
+        "off_question": {"utterances": len(oov), "taken": sum(r["answer"] is not None for r in oov),
+                         "yes": sum(r["answer"] == YES for r in oov),
+                         "taken_rows": [{k: r[k] for k in ("text", "voice", "variant", "condition", "heard", "answer")}
+                                        for r in oov if r["answer"] is not None]},
+        "barge_in": barge,
         "latency_ms": _quantiles(total_ms),
         "endpoint_ms": _quantiles([1000 * r["endpoint_s"] for r in resolved]),
         "compute_ms": _quantiles([1000 * r["compute_s"] for r in resolved]),
         "synthesis_ms": _quantiles([1000 * s for s in synth_s]),
         "aim_ms": AIM_MS,
-        "end_silence_s": config.asr.end_silence,
+        "end_silence_s": config.asr.end_silence, "live": config.asr.live,
     }
+
+
+def _row(label: str, t: Dict[str, Any], width: int = 20) -> str:
+    return "  %-*s %4d  right %5.1f %%  unclear %4d  wrong %3d  yes-for-no %d" % (
+        width, label, t["utterances"], 100 * (t["rate"] or 0), t["unclear"], t["wrong"], t["yes_for_no"])
 
 
 def report(res: Dict[str, Any]) -> None:
     """The figures, readable."""
     s = res["set"]
-    print("spoken answers: %d utterances (%d phrases x voices %s, speeds %d-%d wpm, pitches %d-%d; "
-          "each clean and with white noise at %g dB SNR), streamed in %g s chunks"
-          % (res["utterances"], len(s["phrases"]), ", ".join(s["voices"]), s["speeds_wpm"][0],
-             s["speeds_wpm"][1], s["pitches"][0], s["pitches"][1], s["noisy_snr_db"], s["chunk_s"]))
-    print("  right %d (%.1f %%), unclear (asked again) %d, wrong %d, 'yes' for a 'no' %d"
-          % (res["right"], 100 * res["rate"], res["unclear"], res["wrong"], res["yes_for_no"]))
-    for label, part in res["by_noise"].items():
-        print("  %-6s %d / %d right" % (label, part["right"], part["utterances"]))
-    for m in res["misses"]:
-        print("    miss: %-11r %-10s %3d wpm pitch %2d %-6s heard %r -> %s"
-              % (m["text"], m["voice"], m["speed"], m["pitch"], "noisy" if m["snr_db"] else "clean",
-                 m["heard"], m["answer"]))
-    o = res["out_of_vocabulary"]
-    print("  out of vocabulary: %d utterances -> yes %d, no %d, unclear %d"
-          % (o["utterances"], o["yes"], o["no"], o["unclear"]))
+    print("spoken answers: %d utterances (%d phrasings as %d texts; voices %s with %d variants; %d-%d wpm, "
+          "pitch %d-%d; %s), streamed in %g s chunks%s"
+          % (res["utterances"], s["phrasings"], s["texts"], ", ".join(s["voices"]), s["variants"],
+             s["speeds_wpm"][0], s["speeds_wpm"][1], s["pitches"][0], s["pitches"][1],
+             ", ".join(s["conditions"]), s["chunk_s"], " (tune split only)" if res["split"] == "tune" else ""))
+    print(_row("all", res))
+    print("by condition:")
+    for k, t in res["by_condition"].items():
+        print(_row(k, t))
+    print("tuned on / held out from tuning:")
+    for k, t in res["by_split"].items():
+        if t["utterances"]:
+            print(_row(k, t))
+    print("by voice:")
+    for k, t in res["by_voice"].items():
+        print(_row(k + (" (held out)" if k in HELD_OUT_VOICES else ""), t, 28))
+    worst = sorted(res["by_variant"].items(), key=lambda kv: kv[1]["rate"])
+    print("variants, the 10 worst of %d:" % len(worst))
+    for k, t in worst[:10]:
+        print(_row(k, t))
+    print("by phrasing (right/unclear/wrong of each, all conditions):")
+    cells = ["%s %d/%d/%d" % (k, t["right"], t["unclear"], t["wrong"]) for k, t in res["by_phrasing"].items()]
+    for i in range(0, len(cells), 4):
+        print("  " + " | ".join(cells[i:i + 4]))
+    for m in res["wrong_rows"]:
+        print("    wrong: %-28r %s+%s %3d wpm pitch %2d %-12s heard %r -> %s" % (
+            m["text"], m["voice"], m["variant"], m["speed"], m["pitch"], m["condition"], m["heard"], m["answer"]))
+    o = res["off_question"]
+    print("off the question / out of vocabulary: %d utterances, taken as an answer %d (%.1f %%), as a yes %d"
+          % (o["utterances"], o["taken"], 100 * o["taken"] / max(1, o["utterances"]), o["yes"]))
+    for m in o["taken_rows"]:
+        print("    taken: %-24r %s+%s %-12s heard %r -> %s" % (m["text"], m["voice"], m["variant"], m["condition"],
+                                                             m["heard"], m["answer"]))
+    b = res["barge_in"]
+    print("barge-in: the robot's question alone in the microphone: %d of %d taken as an answer; an answer "
+          "begun 0.5 s before the question ends: %d of %d right, yes-for-no %d"
+          % (b["alone_taken"], b["alone"], b["over_right"], b["over"], b["over_yes_for_no"]))
     print("latency from the end of the answer's audio to the Resolution (resolved utterances), ms:")
     for key, what in (("latency_ms", "total"), ("endpoint_ms", "  end-of-utterance wait (audio)"),
                       ("compute_ms", "  detection + decode + Negotiator tick")):
         q = res[key]
         print("  %-40s median %6s  p95 %6s  max %6s" % (what, q["median"], q["p95"], q["max"]))
-    print("  (end_silence %.2f s; espeak-ng synthesis of a line: median %s ms)"
-          % (res["end_silence_s"], res["synthesis_ms"]["median"]))
+    print("  (end_silence %.2f s, live decoding %s; espeak-ng synthesis of a line: median %s ms)"
+          % (res["end_silence_s"], res["live"], res["synthesis_ms"]["median"]))
+    o_rate = o["taken"] / max(1, o["utterances"])
     median = res["latency_ms"]["median"]
-    met = median is not None and median < res["aim_ms"]
-    print("aim: median latency under %d ms: %s" % (res["aim_ms"], "MET" if met else "NOT MET"))
+    for name, met in (("right >= 96 %", (res["rate"] or 0) >= 0.96), ("0 yes for a no", res["yes_for_no"] == 0),
+                      ("off-question taken <= 2 %", o_rate <= 0.02),
+                      ("median latency <= %d ms" % res["aim_ms"], median is not None and median <= res["aim_ms"])):
+        print("target %-28s %s" % (name + ":", "MET" if met else "NOT MET"))
 
 
 def main(argv: Optional[List[str]] = None) -> int:
     """Entry point."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="two voices, a smaller out-of-vocabulary set")
+    parser.add_argument("--quick", action="store_true", help="a small subset (the smoke test)")
     parser.add_argument("--json", action="store_true", help="print the figures as JSON")
     parser.add_argument("--config", default=dialogue.default_config_path(), help="dialogue config file")
-    parser.add_argument("--seed", type=int, default=1, help="speeds, pitches and noise (1)")
+    parser.add_argument("--seed", type=int, default=1, help="speeds, pitches, fillers and noise (1)")
+    parser.add_argument("--split", choices=("all", "tune"), default="all", help="tune: only the tuning rows")
     args = parser.parse_args(argv)
     config = dialogue.load_config(args.config) if args.config else DialogueConfig()
-    res = run(args.quick, config, args.seed)
+    res = run(args, config)
     if args.json:
         print(json.dumps(res, indent=2))
     else:

@@ -26,6 +26,8 @@ asr:                       # the yes/no recogniser (hrc_tree.speech.YesNoRecogni
   pre_roll: 0.2            # s of audio kept before the onset
   noise_floor: 10.0        # std dev in LSB of the noise mixed in before decoding (digital silence
                            #     from a synthesiser or a muted microphone upsets the recogniser)
+  live: false              # true: decode while the person speaks (less latency, but the live
+                           #     cepstral normalisation loses accuracy: see bench/README.md)
   min_coverage: 0.6        # the recognised words must span this share of the voiced audio ...
   min_score: -7.0          # ... with this mean acoustic score per frame (nats, relative to the
                            #     best senone); otherwise the answer is unclear and is asked again

@@ -235,6 +235,7 @@ class ASRConfig:
     max_speech: float = 5.0       # s after which an utterance is cut and decoded
     pre_roll: float = 0.2         # s of audio kept before the onset
     noise_floor: float = 10.0     # std dev (LSB) of the noise mixed in before decoding
+    live: bool = False            # decode an utterance while it is spoken (else once it has ended)
     min_coverage: float = 0.6     # share of the voiced frames the recognised words must span
     min_score: float = -7.0       # mean acoustic score per word frame (nats, relative to the best senone)
     yes_min_coverage: float = 0.85  # stricter for a 'yes', which takes the object from the person

@@ -6,10 +6,12 @@ recogniser. No ROS; a node feeds them and polls them from its loop, nothing here
 - `synthesize(text, voice, speed, pitch)`: 16 kHz int16 audio of a line (espeak-ng --stdout, resampled
   from 22050 Hz with a windowed-sinc filter in numpy), for the simulated person and the tests.
 - `YesNoRecognizer` (~asr speech): pocketsphinx 5 with the en-us acoustic model shipped in the wheel and
-  a JSGF grammar of the answer vocabulary (hrc_tree.dialogue.YES_WORDS / NO_WORDS). `decode(samples)`
-  takes one utterance; `feed(chunk)` + `end_of_utterance()` take a 16 kHz stream in chunks and find the
-  utterances with `EnergyEndpointer`. An answer whose words do not account for the voiced audio, or fit
-  it badly, comes back as UNCLEAR (the dialogue asks again) rather than as a guess.
+  a JSGF grammar of the answers (hrc_tree.dialogue.Vocabulary: a phrasing, with a filler before and
+  after), with the robot's own line as a path of its own (`robot_says`). `decode(samples)` takes one
+  utterance; `feed(chunk)` + `end_of_utterance()` take a 16 kHz stream in chunks, find the utterances
+  with `EnergyEndpointer` and decode each while it is spoken (only the end is left when it ends). An
+  answer whose words do not account for the voiced audio, or fit it badly, comes back as UNCLEAR (the
+  dialogue asks again) rather than as a guess; the robot's own words heard back are dropped.
 """
 
 import math
@@ -22,7 +24,7 @@ from typing import Callable, Deque, List, Optional, TextIO, Tuple, Union
 
 import numpy as np
 
-from hrc_tree.dialogue import NO_WORDS, YES, YES_WORDS, ASRConfig, classify
+from hrc_tree.dialogue import DEFAULT_VOCABULARY, YES, ASRConfig, Vocabulary, classify, words_of
 
 RATE = 16000            # Hz of every audio buffer here
 FRAME = RATE // 100     # samples in a 10 ms frame (also pocketsphinx's frame)
@@ -278,6 +280,10 @@ class EnergyEndpointer:
                 ended.append(utterance)
         return ended
 
+    def progress(self) -> List[np.ndarray]:
+        """The frames of the utterance in progress (pre-roll first); [] between utterances."""
+        return self._frames
+
     def flush(self) -> Optional[np.ndarray]:
         """End the utterance in progress now (None if there is none, or it is too short)."""
         if not self._frames:
@@ -332,6 +338,8 @@ class EnergyEndpointer:
 
 # --------------------------------------------------------------------------- the recogniser
 
+ECHO = "robot_"   # dictionary prefix of the robot's own words in the grammar
+
 
 @dataclass(frozen=True)
 class Recognition:
@@ -339,21 +347,37 @@ class Recognition:
 
     words: str                  # what to pass to Negotiator.on_heard ('' nothing, UNCLEAR low confidence)
     answer: Optional[str]       # dialogue.YES, NO or None
-    hypothesis: str             # the decoder's best path
+    hypothesis: str             # the decoder's best path, the robot's own words marked robot_
     coverage: float             # share of the voiced frames inside the recognised words' span
     score: float                # mean acoustic score per frame of the words (nats, re the best senone)
 
+    @property
+    def echo(self) -> bool:
+        """Only the robot's own words were heard."""
+        return bool(self.hypothesis) and all(w.startswith(ECHO) for w in self.hypothesis.split())
 
-def grammar() -> str:
-    """The JSGF grammar of the answers: one phrase of YES_WORDS or NO_WORDS."""
-    return ("#JSGF V1.0;\ngrammar answer;\npublic <answer> = <yes> | <no>;\n"
-            "<yes> = %s;\n<no> = %s;\n" % (" | ".join(YES_WORDS), " | ".join(NO_WORDS)))
+
+def grammar(vocabulary: Vocabulary = DEFAULT_VOCABULARY, robot_words: Tuple[str, ...] = ()) -> str:
+    """The JSGF grammar of the answers: a phrasing of either polarity with an optional filler before
+    and after; with `robot_words`, also those words (as robot_WORD) before the answer or alone."""
+    def alternatives(phrases: Tuple[str, ...]) -> str:
+        return " | ".join(phrases)
+    answer = "[<filler>] <answer> [<filler>]" if vocabulary.fillers else "<answer>"
+    rules = ["<answer> = %s | %s;" % (alternatives(vocabulary.yes), alternatives(vocabulary.no))]
+    if vocabulary.fillers:
+        rules.append("<filler> = %s;" % alternatives(vocabulary.fillers))
+    if robot_words:
+        top = "[<robot>+] %s | <robot>+" % answer
+        rules.append("<robot> = %s;" % alternatives(tuple(ECHO + w for w in robot_words)))
+    else:
+        top = answer
+    return "#JSGF V1.0;\ngrammar answer;\npublic <utterance> = %s;\n%s\n" % (top, "\n".join(rules))
 
 
 class YesNoRecognizer:
     """Yes/no answers from 16 kHz int16 audio (pocketsphinx 5, en-us model of the wheel, JSGF grammar)."""
 
-    def __init__(self, config: Optional[ASRConfig] = None) -> None:
+    def __init__(self, config: Optional[ASRConfig] = None, vocabulary: Vocabulary = DEFAULT_VOCABULARY) -> None:
         try:
             import pocketsphinx
         except ImportError:
@@ -361,23 +385,42 @@ class YesNoRecognizer:
                               "(requirements.txt), or answer by keyboard or topic (~asr keyboard|topic)") \
                 from None
         self.config = config or ASRConfig()
+        self.vocabulary = vocabulary
         self._decoder = pocketsphinx.Decoder(lm=None, samprate=RATE, loglevel="FATAL")
-        missing = sorted({w for phrase in YES_WORDS + NO_WORDS for w in phrase.split()
-                          if self._decoder.lookup_word(w) is None})
+        missing = [w for w in vocabulary.words if self._decoder.lookup_word(w) is None]
         if missing:
-            raise SpeechError("the pocketsphinx dictionary lacks %s" % ", ".join(missing))
-        self._decoder.add_jsgf_string("answer", grammar())
-        self._decoder.activate_search("answer")
+            raise SpeechError("the pocketsphinx dictionary lacks %s: take them out of the answers "
+                              "(config/dialogue.yaml answers:)" % ", ".join(missing))
+        self._robot_words: Tuple[str, ...] = ()
+        self._use_grammar()
         self._endpointer = EnergyEndpointer(self.config)
-        self._ready: Deque[np.ndarray] = deque()
+        self._rng = np.random.default_rng(0)
+        self._decoding = 0                  # samples of the utterance in progress given to the decoder
+        self._ready: Deque[Recognition] = deque()
         self.last: Optional[Recognition] = None
+
+    def robot_says(self, text: str) -> None:
+        """The robot is saying `text`: its words, heard back through the microphone, are its own and
+        not an answer (words the dictionary lacks are left out)."""
+        words = tuple(w for w in dict.fromkeys(words_of(text)) if self._decoder.lookup_word(w) is not None)
+        if words != self._robot_words:
+            self._robot_words = words
+            self._use_grammar()
+
+    def _use_grammar(self) -> None:
+        d = self._decoder
+        for w in self._robot_words:
+            if d.lookup_word(ECHO + w) is None:
+                d.add_word(ECHO + w, d.lookup_word(w), False)
+        d.add_jsgf_string("answer", grammar(self.vocabulary, self._robot_words))
+        d.activate_search("answer")
 
     # ------------------------------------------------------------------ one utterance
 
     def decode(self, samples: Audio) -> Tuple[str, Optional[str]]:
         """(words, answer) of one utterance, with some silence around the words (as `feed` cuts them:
-        pre_roll before, end_silence after); words '' when nothing was recognised, UNCLEAR when the
-        recognition is not trusted; answer YES, NO or None."""
+        pre_roll before, end_silence after); words '' when nothing was recognised (or only the robot's
+        own words), UNCLEAR when the recognition is not trusted; answer YES, NO or None."""
         self.last = self.recognize(samples)
         return self.last.words, self.last.answer
 
@@ -386,17 +429,24 @@ class YesNoRecognizer:
         x = _samples(samples)
         if len(x) < FRAME:
             return Recognition("", None, "", 0.0, 0.0)
-        noisy = x + np.random.default_rng(0).normal(0.0, self.config.noise_floor, len(x))
-        audio = np.clip(np.round(noisy), -32768, 32767).astype(np.int16)
+        self._decoder.start_utt()
+        self._process(x, whole=True)
+        return self._finish(x)
+
+    def _process(self, x: np.ndarray, whole: bool = False) -> None:
+        noisy = x + self._rng.normal(0.0, self.config.noise_floor, len(x))
+        self._decoder.process_raw(np.clip(np.round(noisy), -32768, 32767).astype(np.int16).tobytes(),
+                                  full_utt=whole)
+
+    def _finish(self, x: np.ndarray) -> Recognition:
         d = self._decoder
-        d.start_utt()
-        d.process_raw(audio.tobytes(), full_utt=True)
         d.end_utt()
         hyp = d.hyp()
         hypothesis = hyp.hypstr if hyp is not None else ""
-        answer = classify(hypothesis)
+        heard = " ".join(w for w in hypothesis.split() if not w.startswith(ECHO))
+        answer = classify(heard, self.vocabulary)
         if answer is None:
-            return Recognition(hypothesis, None, hypothesis, 0.0, 0.0)
+            return Recognition(heard, None, hypothesis, 0.0, 0.0)
         words = [s for s in (d.seg() or []) if not s.word.startswith(("<", "["))]
         first, last = words[0].start_frame, words[-1].end_frame
         score = sum(math.log(s.ascore) if s.ascore > 0 else -math.inf for s in words) / (last - first + 1)
@@ -406,7 +456,7 @@ class YesNoRecognizer:
             (coverage < c.min_coverage or score < c.min_score)
         if low:
             return Recognition(UNCLEAR, None, hypothesis, coverage, score)
-        return Recognition(hypothesis, answer, hypothesis, coverage, score)
+        return Recognition(heard, answer, hypothesis, coverage, score)
 
     def _coverage(self, x: np.ndarray, first: int, last: int) -> float:
         """Share of the voiced frames of `x` that lie in frames first..last. Voiced: above the
@@ -430,13 +480,44 @@ class YesNoRecognizer:
         return self._endpointer.in_speech
 
     def feed(self, chunk: Audio) -> bool:
-        """Take a chunk of the 16 kHz stream; True when an utterance has ended (see end_of_utterance)."""
-        self._ready.extend(self._endpointer.push(_samples(chunk)))
+        """Take a chunk of the 16 kHz stream; True when an utterance has ended (see end_of_utterance).
+        The utterance in progress is decoded as it comes, so little is left to do at its end."""
+        for utterance in self._endpointer.push(_samples(chunk)):
+            if self._decoding:                              # the one being decoded: its rest, then the end
+                self._process(utterance[self._decoding:])
+                self._decoding = 0
+                self._ready.append(self._finish(utterance))
+            else:
+                self._ready.append(self.recognize(utterance))
+        if self._decoding and not self._endpointer.in_speech:   # dropped (too short): forget it
+            self._decoder.end_utt()
+            self._decoding = 0
+        frames = self._endpointer.progress()
+        if frames and self.config.live:
+            if not self._decoding:
+                self._decoder.start_utt()
+            fresh = np.concatenate(frames[self._decoding // FRAME:]) if len(frames) * FRAME > self._decoding \
+                else np.zeros(0, np.int16)
+            if len(fresh):
+                self._process(fresh)
+                self._decoding += len(fresh)
         return bool(self._ready)
 
     def end_of_utterance(self) -> str:
         """The words of the oldest ended utterance, or of the one in progress (ended now); '' if none."""
-        utterance = self._ready.popleft() if self._ready else self._endpointer.flush()
+        if self._ready:
+            self.last = self._ready.popleft()
+            return self.last.words
+        utterance = self._endpointer.flush()
+        if self._decoding:
+            if utterance is None:
+                self._decoder.end_utt()
+                self._decoding = 0
+                return ""
+            self._process(utterance[self._decoding:])
+            self._decoding = 0
+            self.last = self._finish(utterance)
+            return self.last.words
         if utterance is None:
             return ""
         return self.decode(utterance)[0]
@@ -446,3 +527,6 @@ class YesNoRecognizer:
         `noise` (a new audio source)."""
         self._ready.clear()
         self._endpointer.reset(noise)
+        if self._decoding:
+            self._decoder.end_utt()
+            self._decoding = 0

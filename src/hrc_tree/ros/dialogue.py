@@ -49,7 +49,7 @@ class DialogueNode:
         try:
             self.tts: Any = (speech.EspeakTTS(voice.voice, voice.speed, voice.pitch, warn=rospy.logwarn)
                              if tts == "espeak" else speech.PrintTTS(prefix="dialogue: robot says: "))
-            self.recognizer = speech.YesNoRecognizer(self.config.asr) if asr == "speech" else None
+            self.recognizer = speech.YesNoRecognizer(self.config.asr, self.config.answers) if asr == "speech" else None
         except speech.SpeechError as err:
             raise ValueError(str(err)) from None
         self.listening = False
@@ -134,6 +134,8 @@ class DialogueNode:
     def _act(self, action: Any, now: float) -> None:
         if isinstance(action, dialogue.Say):
             self.tts.say(action.text)
+            if self.recognizer is not None:
+                self.recognizer.robot_says(action.text)     # its voice in the microphone is not an answer
         elif isinstance(action, dialogue.Listen):
             self.listening = action.on
             if action.on and self.recognizer is not None:
