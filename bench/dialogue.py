@@ -172,7 +172,7 @@ def run(args: argparse.Namespace, config: DialogueConfig) -> Dict[str, Any]:
     if args.split == "tune":
         items = [i for i in items if not i["held_out_voice"] and not i["held_out_phrasing"]]
     if args.quick:
-        items = items[::12]
+        items = items[::40]
     conditions = CONDITIONS[:1] + CONDITIONS[3:4] if args.quick else CONDITIONS
     babble = [speech.synthesize(text, voices[i % len(voices)], 170, 50) for i, text in enumerate(BABBLE)]
     rows, synth_s = [], []
@@ -184,26 +184,26 @@ def run(args: argparse.Namespace, config: DialogueConfig) -> Dict[str, Any]:
             result = answer_once(recognizer, config, *stream_of(clip, condition, rng, babble))
             rows.append(dict(item, condition=condition, **result))
     oov = []
-    for n, text in enumerate(OFF_QUESTION[::4] if args.quick else OFF_QUESTION):
+    for n, text in enumerate(OFF_QUESTION[::10] if args.quick else OFF_QUESTION):
         for k in range(1 if args.quick else 3):
             voice, variant = voices[(n + 3 * k) % len(voices)], variants[(5 * n + 11 * k) % len(variants)]
             clip = speech.synthesize(text, "%s+%s" % (voice, variant), 120 + 37 * (n + k) % 100, 10 + 29 * (n + k) % 80)
             for condition in conditions[:2] if not args.quick else conditions[:1]:
                 result = answer_once(recognizer, config, *stream_of(clip, condition, rng, babble))
                 oov.append({"text": text, "voice": voice, "variant": variant, "condition": condition, **result})
-    barge = barge_in(recognizer, config, items[::6 if args.quick else 9], rng, babble)
+    barge = barge_in(recognizer, config, items[::3 if args.quick else 9], rng, babble, 2 if args.quick else 10)
     return summarize(rows, oov, barge, synth_s, config, args)
 
 
 def barge_in(recognizer: speech.YesNoRecognizer, config: DialogueConfig, items: List[Dict[str, Any]],
-             rng: np.random.Generator, babble: List[np.ndarray]) -> Dict[str, Any]:
+             rng: np.random.Generator, babble: List[np.ndarray], alone_n: int) -> Dict[str, Any]:
     """The robot's question in the microphone: alone (nothing may be taken as an answer), and with
     the person's answer starting 0.5 s before it ends."""
     line = dialogue.question("cup")
     tts = config.tts
     echo = speech.synthesize(line, tts.voice, tts.speed, tts.pitch)
     alone = []
-    for _ in range(5):
+    for _ in range(alone_n):
         stream, end = stream_of(np.zeros(0, np.int16), "white 20 dB", rng, babble, echo=echo)
         stream = (stream.astype(np.float64) + rng.normal(0, 300, len(stream))).clip(-32768, 32767).astype(np.int16)
         alone.append(answer_once(recognizer, config, stream, end, robot_line=line)["answer"])

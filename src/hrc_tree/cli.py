@@ -6,7 +6,7 @@ import logging
 import sys
 from typing import Any, Dict, List, Optional, Sequence
 
-from hrc_tree import dryrun, replay, unr
+from hrc_tree import dryrun, listen, replay, unr
 from hrc_tree.engine import HUMAN
 from hrc_tree.tree import Tree, TreeError, config_file, read_yaml, tree_from_data
 
@@ -120,7 +120,7 @@ def format_timeline(events: List[Dict[str, Any]], tree: Tree, args: Any) -> str:
     return "\n".join(lines)
 
 
-COMMANDS = {"dry-run": dry_run_main, "intention-replay": replay.main}
+COMMANDS = {"dry-run": dry_run_main, "intention-replay": replay.main, "listen": listen.main}
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
