@@ -5,8 +5,8 @@ of espeak-ng, in noise, off-question speech, barge-in, and the latency to the Re
     tools/with-env python bench/dialogue.py [--quick] [--json] [--config FILE] [--seed N] [--split tune]
 
 Held out from tuning: half of the voices, every other variant and every other phrasing (see
-HELD_OUT_VOICES, `held_out`); the ASR thresholds of config/dialogue.yaml were chosen on the tune rows
-only (`--split tune` runs just those), and the held-out rows are reported apart.
+HELD_OUT_VOICES, `held_out`); tune the ASR thresholds of config/dialogue.yaml on the tune rows only
+(`--split tune` runs just those); the held-out rows are reported apart.
 """
 
 import argparse
