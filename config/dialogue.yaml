@@ -42,6 +42,7 @@ answers:                   # what the person may answer (hrc_tree.dialogue.Vocab
                            # pause would read as a yes. Without this section: the five words of each
                            # polarity of hrc_tree.dialogue.YES_WORDS / NO_WORDS. Every word must be in
                            # pocketsphinx's dictionary (the recogniser says which are not).
+                           # No filler may sound like an answer with a sound lost: "oh" (no), "so".
   "yes": [
     "yes", "yeah", "yep", "yup", "sure", "go ahead",
     "yes please", "yeah sure", "sure go ahead", "yes you can", "go for it", "please do",
@@ -67,5 +68,5 @@ answers:                   # what the person may answer (hrc_tree.dialogue.Vocab
     "i'm on it", "definitely not", "absolutely not", "of course not", "please leave it", "no that's mine"
   ]
   fillers: [
-    "um", "uh", "er", "hmm", "oh", "well", "okay", "alright", "so", "please", "thanks", "thank you"
+    "um", "uh", "er", "hmm", "well", "okay", "alright", "please", "thanks", "thank you"
   ]
