@@ -26,13 +26,16 @@ asr:                       # the yes/no recogniser (hrc_tree.speech.YesNoRecogni
   pre_roll: 0.2            # s of audio kept before the onset
   noise_floor: 10.0        # std dev in LSB of the noise mixed in before decoding (digital silence
                            #     from a synthesiser or a muted microphone upsets the recogniser)
-  live: false              # true: decode while the person speaks (less latency, but the live
-                           #     cepstral normalisation loses accuracy: see bench/README.md)
-  min_coverage: 0.6        # the recognised words must span this share of the voiced audio ...
-  min_score: -7.0          # ... with this mean acoustic score per frame (nats, relative to the
-                           #     best senone); otherwise the answer is unclear and is asked again
-  yes_min_coverage: 0.85   # the same, stricter, for a 'yes' (it takes the object from the person)
-  yes_min_score: -5.5
+  live: true               # decode while the person speaks (only the end is left when it ends)
+                           # The answer's polarity: the grammar of the yes phrasings, the one of the
+                           # no phrasings and a free phone loop decode the utterance side by side;
+                           # scores are pocketsphinx's per 10 ms frame (about 0.1 nat). Tuned on the
+                           # bench's tune split (bench/README.md); a yes must be clear, a no less so
+                           # (a no yields the object to the person, as an unanswered question does).
+  yes_margin: 12.0         # a yes beats the best no path by at least this ...
+  yes_free: 2.0            # ... and the phone loop beats it by at most this
+  no_margin: 0.5           # a no beats the best yes path by at least this ...
+  no_free: 100.0           # ... and the phone loop beats it by at most this
 
 answers:                   # what the person may answer (hrc_tree.dialogue.Vocabulary); add your own.
                            # The whole utterance must split into these phrasings and fillers, all of

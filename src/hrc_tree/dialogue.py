@@ -235,11 +235,12 @@ class ASRConfig:
     max_speech: float = 5.0       # s after which an utterance is cut and decoded
     pre_roll: float = 0.2         # s of audio kept before the onset
     noise_floor: float = 10.0     # std dev (LSB) of the noise mixed in before decoding
-    live: bool = False            # decode an utterance while it is spoken (else once it has ended)
-    min_coverage: float = 0.6     # share of the voiced frames the recognised words must span
-    min_score: float = -7.0       # mean acoustic score per word frame (nats, relative to the best senone)
-    yes_min_coverage: float = 0.85  # stricter for a 'yes', which takes the object from the person
-    yes_min_score: float = -5.5
+    live: bool = True             # decode an utterance while it is spoken (else once it has ended)
+    # Scores: pocketsphinx's path scores per 10 ms frame (about 0.1 nat), on the same audio.
+    yes_margin: float = 12.0      # a yes: its best path beats the best no path by at least this ...
+    yes_free: float = 2.0         # ... and the free phone loop beats it by at most this (it takes the object)
+    no_margin: float = 0.5        # a no: its best path beats the best yes path by at least this ...
+    no_free: float = 100.0        # ... and the free phone loop beats it by at most this
 
 
 @dataclass(frozen=True)

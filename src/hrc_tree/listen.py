@@ -24,10 +24,12 @@ def describe(t: float, r: speech.Recognition, config: dialogue.ASRConfig) -> str
         why = "not an answer of the vocabulary"
     else:
         why = ""
-    figures = ("coverage %.2f (needs %.2f), score %.2f (needs %.2f)" % (
-        r.coverage, config.yes_min_coverage if r.answer == dialogue.YES or r.words == speech.UNCLEAR
-        else config.min_coverage, r.score, config.yes_min_score if r.answer == dialogue.YES
-        or r.words == speech.UNCLEAR else config.min_score)) if r.coverage or r.score else ""
+    if r.answer is not None or r.words == speech.UNCLEAR:
+        yes = r.answer == dialogue.YES or (r.answer is None and r.margin > 0 and "yes" in r.hypothesis)
+        figures = "margin %.1f (needs %.1f), phone loop %+.1f (needs <= %.1f)" % (
+            r.margin, config.yes_margin if yes else config.no_margin, r.free, config.yes_free if yes else config.no_free)
+    else:
+        figures = ""
     heard = " ".join(w for w in r.hypothesis.split() if not w.startswith(speech.ECHO)) or "(nothing)"
     return "%6.2f s  heard %-28r -> %s%s%s" % (t, heard, polarity, "  [%s]" % why if why else "",
                                                "  " + figures if figures else "")

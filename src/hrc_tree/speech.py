@@ -5,16 +5,18 @@ recogniser. No ROS; a node feeds them and polls them from its loop, nothing here
   Both: `say(text)`, then `poll()` each tick returns how many lines have been said since the last poll.
 - `synthesize(text, voice, speed, pitch)`: 16 kHz int16 audio of a line (espeak-ng --stdout, resampled
   from 22050 Hz with a windowed-sinc filter in numpy), for the simulated person and the tests.
-- `YesNoRecognizer` (~asr speech): pocketsphinx 5 with the en-us acoustic model shipped in the wheel and
-  a JSGF grammar of the answers (hrc_tree.dialogue.Vocabulary: a phrasing, with a filler before and
-  after), with the robot's own line as a path of its own (`robot_says`). `decode(samples)` takes one
-  utterance; `feed(chunk)` + `end_of_utterance()` take a 16 kHz stream in chunks, find the utterances
-  with `EnergyEndpointer` and decode each while it is spoken (only the end is left when it ends). An
-  answer whose words do not account for the voiced audio, or fit it badly, comes back as UNCLEAR (the
-  dialogue asks again) rather than as a guess; the robot's own words heard back are dropped.
+- `YesNoRecognizer` (~asr speech): pocketsphinx 5 with the en-us acoustic model shipped in the wheel,
+  a JSGF grammar per polarity of the answers (hrc_tree.dialogue.Vocabulary: a phrasing, with a filler
+  before and after) and a free phone loop, side by side; the robot's own line is a path of its own
+  (`robot_says`). `decode(samples)` takes one utterance; `feed(chunk)` + `end_of_utterance()` take a
+  16 kHz stream in chunks, find the utterances with `EnergyEndpointer` and decode each while it is
+  spoken (only the end is left when it ends). A polarity that does not clearly beat the other one and
+  the phone loop comes back as UNCLEAR (the dialogue asks again) rather than as a guess; the robot's
+  own words heard back are nothing heard.
 """
 
 import math
+import os
 import shutil
 import subprocess
 import sys
@@ -24,7 +26,7 @@ from typing import Callable, Deque, List, Optional, TextIO, Tuple, Union
 
 import numpy as np
 
-from hrc_tree.dialogue import DEFAULT_VOCABULARY, YES, ASRConfig, Vocabulary, classify, words_of
+from hrc_tree.dialogue import DEFAULT_VOCABULARY, NO, YES, ASRConfig, Vocabulary, classify, words_of
 
 RATE = 16000            # Hz of every audio buffer here
 FRAME = RATE // 100     # samples in a 10 ms frame (also pocketsphinx's frame)
@@ -343,13 +345,14 @@ ECHO = "robot_"   # dictionary prefix of the robot's own words in the grammar
 
 @dataclass(frozen=True)
 class Recognition:
-    """What the recogniser made of one utterance."""
+    """What the recogniser made of one utterance. Scores are pocketsphinx's path scores per 10 ms
+    frame (its units: about 0.1 nat), compared on the same audio."""
 
     words: str                  # what to pass to Negotiator.on_heard ('' nothing, UNCLEAR low confidence)
     answer: Optional[str]       # dialogue.YES, NO or None
-    hypothesis: str             # the decoder's best path, the robot's own words marked robot_
-    coverage: float             # share of the voiced frames inside the recognised words' span
-    score: float                # mean acoustic score per frame of the words (nats, re the best senone)
+    hypothesis: str             # the best path of the winning polarity, the robot's own words marked robot_
+    margin: float = 0.0         # how much the winning polarity's best path beats the other's, per frame
+    free: float = 0.0           # how much the free phone loop beats the winning path, per frame
 
     @property
     def echo(self) -> bool:
@@ -357,13 +360,16 @@ class Recognition:
         return bool(self.hypothesis) and all(w.startswith(ECHO) for w in self.hypothesis.split())
 
 
-def grammar(vocabulary: Vocabulary = DEFAULT_VOCABULARY, robot_words: Tuple[str, ...] = ()) -> str:
-    """The JSGF grammar of the answers: a phrasing of either polarity with an optional filler before
-    and after; with `robot_words`, also those words (as robot_WORD) before the answer or alone."""
+def grammar(vocabulary: Vocabulary = DEFAULT_VOCABULARY, robot_words: Tuple[str, ...] = (),
+            polarity: Optional[str] = None) -> str:
+    """The JSGF grammar of the answers: a phrasing (of `polarity` only, if given) with an optional
+    filler before and after; with `robot_words`, also those words (as robot_WORD) before the answer
+    or alone."""
     def alternatives(phrases: Tuple[str, ...]) -> str:
         return " | ".join(phrases)
+    phrasings = {YES: vocabulary.yes, NO: vocabulary.no}.get(polarity or "", vocabulary.yes + vocabulary.no)
     answer = "[<filler>] <answer> [<filler>]" if vocabulary.fillers else "<answer>"
-    rules = ["<answer> = %s | %s;" % (alternatives(vocabulary.yes), alternatives(vocabulary.no))]
+    rules = ["<answer> = %s;" % alternatives(phrasings)]
     if vocabulary.fillers:
         rules.append("<filler> = %s;" % alternatives(vocabulary.fillers))
     if robot_words:
@@ -375,7 +381,12 @@ def grammar(vocabulary: Vocabulary = DEFAULT_VOCABULARY, robot_words: Tuple[str,
 
 
 class YesNoRecognizer:
-    """Yes/no answers from 16 kHz int16 audio (pocketsphinx 5, en-us model of the wheel, JSGF grammar)."""
+    """Yes/no answers from 16 kHz int16 audio: pocketsphinx 5 (en-us model of the wheel) decodes each
+    utterance three times, side by side: with a grammar of the yes phrasings, with one of the no
+    phrasings, and with a free phone loop. The polarity whose grammar explains the audio best is the
+    answer if it beats the other polarity by `yes_margin` / `no_margin` and the phone loop does not
+    beat it by more than `yes_free` / `no_free` (per frame); otherwise the answer is unclear. Its
+    words must also read as that polarity as a whole (hrc_tree.dialogue.classify)."""
 
     def __init__(self, config: Optional[ASRConfig] = None, vocabulary: Vocabulary = DEFAULT_VOCABULARY) -> None:
         try:
@@ -386,41 +397,54 @@ class YesNoRecognizer:
                 from None
         self.config = config or ASRConfig()
         self.vocabulary = vocabulary
-        self._decoder = pocketsphinx.Decoder(lm=None, samprate=RATE, loglevel="FATAL")
-        missing = [w for w in vocabulary.words if self._decoder.lookup_word(w) is None]
+        # bestpath off: its lattice search returned paths that end inside the grammar ("no need thank")
+        # and took ten times as long (bench/README.md).
+        def decoder() -> "pocketsphinx.Decoder":
+            return pocketsphinx.Decoder(lm=None, samprate=RATE, loglevel="FATAL", bestpath=False)
+        self._polarity = {YES: decoder(), NO: decoder()}
+        self._free = decoder()
+        model = self._free.get_config()["hmm"]
+        phone_lm = os.path.join(os.path.dirname(model), "en-us-phone.lm.bin")
+        self._free.add_allphone_file("free", phone_lm)
+        self._free.activate_search("free")
+        self._decoders = [self._polarity[YES], self._polarity[NO], self._free]
+        missing = [w for w in vocabulary.words if self._free.lookup_word(w) is None]
         if missing:
             raise SpeechError("the pocketsphinx dictionary lacks %s: take them out of the answers "
                               "(config/dialogue.yaml answers:)" % ", ".join(missing))
         self._robot_words: Tuple[str, ...] = ()
-        self._use_grammar()
+        self._grammar_words: Optional[Tuple[str, ...]] = None      # the robot's words in the grammars
+        self._decoding = 0                  # samples of the utterance in progress given to the decoders
+        self._use_grammars()
         self._endpointer = EnergyEndpointer(self.config)
         self._rng = np.random.default_rng(0)
-        self._decoding = 0                  # samples of the utterance in progress given to the decoder
         self._ready: Deque[Recognition] = deque()
         self.last: Optional[Recognition] = None
 
     def robot_says(self, text: str) -> None:
         """The robot is saying `text`: its words, heard back through the microphone, are its own and
         not an answer (words the dictionary lacks are left out)."""
-        words = tuple(w for w in dict.fromkeys(words_of(text)) if self._decoder.lookup_word(w) is not None)
-        if words != self._robot_words:
-            self._robot_words = words
-            self._use_grammar()
+        self._robot_words = tuple(w for w in dict.fromkeys(words_of(text)) if self._free.lookup_word(w) is not None)
+        if not self._decoding:                  # (a search cannot change inside an utterance: at its end)
+            self._use_grammars()
 
-    def _use_grammar(self) -> None:
-        d = self._decoder
-        for w in self._robot_words:
-            if d.lookup_word(ECHO + w) is None:
-                d.add_word(ECHO + w, d.lookup_word(w), False)
-        d.add_jsgf_string("answer", grammar(self.vocabulary, self._robot_words))
-        d.activate_search("answer")
+    def _use_grammars(self) -> None:
+        if self._robot_words == self._grammar_words:
+            return
+        self._grammar_words = self._robot_words
+        for polarity, d in self._polarity.items():
+            for w in self._robot_words:
+                if d.lookup_word(ECHO + w) is None:
+                    d.add_word(ECHO + w, d.lookup_word(w), False)
+            d.add_jsgf_string("answer", grammar(self.vocabulary, self._robot_words, polarity))
+            d.activate_search("answer")
 
     # ------------------------------------------------------------------ one utterance
 
     def decode(self, samples: Audio) -> Tuple[str, Optional[str]]:
         """(words, answer) of one utterance, with some silence around the words (as `feed` cuts them:
-        pre_roll before, end_silence after); words '' when nothing was recognised (or only the robot's
-        own words), UNCLEAR when the recognition is not trusted; answer YES, NO or None."""
+        pre_roll before, end_silence after); words '' when nothing was recognised (or only the
+        robot's own words), UNCLEAR when the recognition is not trusted; answer YES, NO or None."""
         self.last = self.recognize(samples)
         return self.last.words, self.last.answer
 
@@ -428,49 +452,50 @@ class YesNoRecognizer:
         """The full Recognition of one utterance (see `decode`)."""
         x = _samples(samples)
         if len(x) < FRAME:
-            return Recognition("", None, "", 0.0, 0.0)
-        self._decoder.start_utt()
+            return Recognition("", None, "")
+        self._start()
         self._process(x, whole=True)
-        return self._finish(x)
+        return self._finish(len(x))
+
+    def _start(self) -> None:
+        for d in self._decoders:
+            d.start_utt()
 
     def _process(self, x: np.ndarray, whole: bool = False) -> None:
+        if not len(x):
+            return
         noisy = x + self._rng.normal(0.0, self.config.noise_floor, len(x))
-        self._decoder.process_raw(np.clip(np.round(noisy), -32768, 32767).astype(np.int16).tobytes(),
-                                  full_utt=whole)
+        data = np.clip(np.round(noisy), -32768, 32767).astype(np.int16).tobytes()
+        for d in self._decoders:
+            d.process_raw(data, full_utt=whole)
 
-    def _finish(self, x: np.ndarray) -> Recognition:
-        d = self._decoder
-        d.end_utt()
-        hyp = d.hyp()
-        hypothesis = hyp.hypstr if hyp is not None else ""
+    def _finish(self, samples: int) -> Recognition:
+        scores, hypotheses = {}, {}
+        for polarity, d in list(self._polarity.items()) + [("free", self._free)]:
+            d.end_utt()
+            hyp = d.hyp()
+            hypotheses[polarity] = hyp.hypstr if hyp is not None else ""
+            scores[polarity] = d.get_logmath().log(hyp.score) if hyp is not None and hyp.score > 0 else None
+        self._use_grammars()                    # the robot's words given during the utterance
+        found = [p for p in (YES, NO) if scores[p] is not None]
+        if not found:
+            return Recognition("", None, "")
+        best = max(found, key=lambda p: scores[p])
+        hypothesis = hypotheses[best]
         heard = " ".join(w for w in hypothesis.split() if not w.startswith(ECHO))
+        if not heard:
+            return Recognition("", None, hypothesis)            # only the robot's own words
+        frames = max(1, samples // FRAME)
+        other = scores[NO if best == YES else YES]
+        margin = (scores[best] - other) / frames if other is not None else math.inf
+        free = (scores["free"] - scores[best]) / frames if scores["free"] is not None else 0.0
         answer = classify(heard, self.vocabulary)
-        if answer is None:
-            return Recognition(heard, None, hypothesis, 0.0, 0.0)
-        words = [s for s in (d.seg() or []) if not s.word.startswith(("<", "["))]
-        first, last = words[0].start_frame, words[-1].end_frame
-        score = sum(math.log(s.ascore) if s.ascore > 0 else -math.inf for s in words) / (last - first + 1)
-        coverage = self._coverage(x, first, last)
         c = self.config
-        low = (coverage < c.yes_min_coverage or score < c.yes_min_score) if answer == YES else \
-            (coverage < c.min_coverage or score < c.min_score)
-        if low:
-            return Recognition(UNCLEAR, None, hypothesis, coverage, score)
-        return Recognition(heard, answer, hypothesis, coverage, score)
-
-    def _coverage(self, x: np.ndarray, first: int, last: int) -> float:
-        """Share of the voiced frames of `x` that lie in frames first..last. Voiced: above the
-        10th-percentile frame by threshold_db, above min_level_db, and within VOICED_RANGE_DB of the
-        loudest frame (a faint breath after the word is not part of it)."""
-        energies = _energies(x)
-        if len(energies) == 0:
-            return 0.0
-        noise = float(np.percentile(energies, 10))
-        floor = max(noise + self.config.threshold_db, self.config.min_level_db, energies.max() - VOICED_RANGE_DB)
-        voiced = np.flatnonzero(energies > floor)
-        if len(voiced) == 0:
-            return 0.0
-        return float(np.count_nonzero((voiced >= first) & (voiced <= last))) / len(voiced)
+        trusted = answer == best and (margin >= c.yes_margin and free <= c.yes_free if best == YES
+                                      else margin >= c.no_margin and free <= c.no_free)
+        if not trusted:
+            return Recognition(UNCLEAR, None, hypothesis, margin, free)
+        return Recognition(heard, answer, hypothesis, margin, free)
 
     # ------------------------------------------------------------------ a stream
 
@@ -481,21 +506,20 @@ class YesNoRecognizer:
 
     def feed(self, chunk: Audio) -> bool:
         """Take a chunk of the 16 kHz stream; True when an utterance has ended (see end_of_utterance).
-        The utterance in progress is decoded as it comes, so little is left to do at its end."""
+        With `live`, the utterance in progress is decoded as it comes, so little is left at its end."""
         for utterance in self._endpointer.push(_samples(chunk)):
             if self._decoding:                              # the one being decoded: its rest, then the end
                 self._process(utterance[self._decoding:])
                 self._decoding = 0
-                self._ready.append(self._finish(utterance))
+                self._ready.append(self._finish(len(utterance)))
             else:
                 self._ready.append(self.recognize(utterance))
         if self._decoding and not self._endpointer.in_speech:   # dropped (too short): forget it
-            self._decoder.end_utt()
-            self._decoding = 0
+            self._stop()
         frames = self._endpointer.progress()
         if frames and self.config.live:
             if not self._decoding:
-                self._decoder.start_utt()
+                self._start()
             fresh = np.concatenate(frames[self._decoding // FRAME:]) if len(frames) * FRAME > self._decoding \
                 else np.zeros(0, np.int16)
             if len(fresh):
@@ -511,12 +535,11 @@ class YesNoRecognizer:
         utterance = self._endpointer.flush()
         if self._decoding:
             if utterance is None:
-                self._decoder.end_utt()
-                self._decoding = 0
+                self._stop()
                 return ""
             self._process(utterance[self._decoding:])
             self._decoding = 0
-            self.last = self._finish(utterance)
+            self.last = self._finish(len(utterance))
             return self.last.words
         if utterance is None:
             return ""
@@ -528,5 +551,10 @@ class YesNoRecognizer:
         self._ready.clear()
         self._endpointer.reset(noise)
         if self._decoding:
-            self._decoder.end_utt()
-            self._decoding = 0
+            self._stop()
+
+    def _stop(self) -> None:
+        for d in self._decoders:
+            d.end_utt()
+        self._decoding = 0
+        self._use_grammars()

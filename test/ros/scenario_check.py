@@ -21,6 +21,7 @@ import rostest
 from std_srvs.srv import Trigger
 
 import rosgraph
+from hrc_tree import dialogue
 from hrc_tree.msg import Issue, NodeStatus, ObjectPoses, ObjectStatus, Resolution, TreeStatus
 from hrc_tree.tree import config_file, load_tree
 
@@ -104,8 +105,10 @@ class ScenarioCheck(unittest.TestCase):
         self.assertEqual([(i.node, i.agents) for i in rec.issues], [("cup", ["robot", "human"]),
                                                                      ("apple", ["robot", "human"])])
         asked = {i.id for i in rec.issues}
-        self.assertEqual([(r.node, r.heard, r.winner) for r in rec.resolutions if r.issue_id in asked],
-                         [("cup", "yes", "robot"), ("apple", "no", "human")])
+        answers = dialogue.load_config(dialogue.default_config_path()).answers   # heard "yes", "uh no", ...
+        self.assertEqual([(r.node, dialogue.classify(r.heard, answers), r.winner) for r in rec.resolutions
+                          if r.issue_id in asked], [("cup", "yes", "robot"), ("apple", "no", "human")],
+                         [r.heard for r in rec.resolutions])
         for agent in ("robot", "human"):
             drinks_done = max(rec.first(agent, "cup", "DONE"), rec.first(agent, "teapot", "DONE"))
             for food in ("apple", "burger"):

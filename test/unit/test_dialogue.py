@@ -392,4 +392,5 @@ def test_a_partial_config_keeps_the_other_defaults(tmp_path):
     path.write_text("answer_timeout: 8\nasr: {end_silence: 0.3}\n")
     config = dialogue.load_config(str(path))
     assert config.answer_timeout == 8.0 and config.asr.end_silence == 0.3
-    assert config.asr.min_score == DialogueConfig().asr.min_score and config.tts == DialogueConfig().tts
+    assert config.asr.yes_margin == DialogueConfig().asr.yes_margin and config.tts == DialogueConfig().tts
+
