@@ -53,6 +53,7 @@ class DialogueNode:
         except speech.SpeechError as err:
             raise ValueError(str(err)) from None
         self.listening = False
+        self.echo_until = 0.0       # when the recogniser stops expecting the robot's voice (0: not now)
         # Issues are latched: one raised while this node was starting still reaches it. One raised
         # longer than ~late_issue before it started (a restart mid-run) has been settled: not asked.
         late = convert.number_param("~late_issue", 5.0, zero_ok=True)
@@ -115,8 +116,14 @@ class DialogueNode:
                     n.on_heard(item, now)
             elif what == "audio":
                 self._hear(item, now)
-        for _ in range(self.tts.poll()):
+        said = self.tts.poll()
+        for _ in range(said):
             n.on_speech_done(now)
+        if said and self.recognizer is not None and not getattr(self.tts, "busy", False):
+            self.echo_until = now + self.config.echo_tail     # then the robot's voice has died away
+        if self.echo_until and now >= self.echo_until:
+            self.recognizer.robot_says("")
+            self.echo_until = 0.0
         for action in n.tick(now):
             self._act(action, now)
 
@@ -136,6 +143,7 @@ class DialogueNode:
             self.tts.say(action.text)
             if self.recognizer is not None:
                 self.recognizer.robot_says(action.text)     # its voice in the microphone is not an answer
+                self.echo_until = 0.0
         elif isinstance(action, dialogue.Listen):
             self.listening = action.on
             if action.on and self.recognizer is not None:
