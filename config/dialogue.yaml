@@ -42,8 +42,9 @@ answers:                   # what the person may answer (hrc_tree.dialogue.Vocab
                            # one polarity: unknown words, fillers alone, or yes and no together are
                            # unclear (asked again), never a yes. A yes phrasing may not start or end
                            # a no phrasing ("of course" / "of course not"): a 'no' cut short at a
-                           # pause would read as a yes. Without this section: the five words of each
-                           # polarity of hrc_tree.dialogue.YES_WORDS / NO_WORDS. Every word must be in
+                           # pause would read as a yes; nor hold a negation ("why not": heard for
+                           # "don't grab it" on the bench). Without this section: the five words of
+                           # each polarity of hrc_tree.dialogue.YES_WORDS / NO_WORDS. Every word must be in
                            # pocketsphinx's dictionary (the recogniser says which are not).
                            # No filler may sound like an answer with a sound lost: "oh" (no), "so".
   "yes": [
@@ -53,7 +54,7 @@ answers:                   # what the person may answer (hrc_tree.dialogue.Vocab
     "yes you may", "yes do it", "yeah do it", "yes take it", "please take it", "sure take it",
     "yes grab it", "please grab it", "sure grab it", "sure thing", "yes definitely", "yes absolutely",
     "yeah please", "yeah you can", "sure you can", "please go ahead", "go right ahead", "by all means",
-    "yes please do", "sure please do", "why not", "yeah why not", "yeah go for it", "yes go for it",
+    "yes please do", "sure please do", "yeah go for it", "yes go for it",
     "yes that would be great", "that would be great", "yes i would like that", "yes thank you", "yes yes", "yeah yeah",
     "you may", "yes you should", "yeah grab it", "yes it's yours", "it's yours",
     "yes help me", "please help me"

@@ -40,6 +40,8 @@ NO = "no"
 YES_WORDS = ("yes", "yeah", "yep", "sure", "go ahead")
 NO_WORDS = ("no", "nope", "don't", "i will", "i'll do it")
 FILLERS = ("um", "uh", "okay", "please", "thanks", "thank you")
+# Words a yes phrasing may not hold: "why not" is one misheard word from "don't" (bench/README.md).
+NEGATIONS = ("no", "not", "don't", "nope", "nah", "never", "won't", "can't")
 
 
 # --------------------------------------------------------------------------- the lines
@@ -102,8 +104,9 @@ class Vocabulary:
 
     def problems(self) -> List[str]:
         """What makes this vocabulary unsafe or ambiguous ([] if nothing): an empty list or phrasing, a
-        phrasing in two lists, or a yes phrasing that starts or ends a no phrasing (a 'no' cut short
-        at a pause, or whose first words are lost, would read as a 'yes')."""
+        phrasing in two lists, a yes phrasing that holds a negation word (NEGATIONS), or one that
+        starts or ends a no phrasing (a 'no' cut short at a pause, or whose first words are lost, would
+        read as a 'yes')."""
         out = []
         for name in ("yes", "no"):
             if not getattr(self, name):
@@ -113,9 +116,13 @@ class Vocabulary:
                 out.append("%s: a phrasing without words" % name)
         for a, b in (("yes", "no"), ("yes", "fillers"), ("no", "fillers")):
             for p in sorted(set(getattr(self, a)) & set(getattr(self, b))):
-                out.append("%r is both a %s phrasing and a %s one" % (p, a.rstrip("s"), b.rstrip("s")))
+                kind = {"yes": "yes phrasing", "no": "no phrasing", "fillers": "filler"}
+                out.append("%r is both a %s and a %s" % (p, kind[a], kind[b]))
         for y in self.yes:
             yw = y.split()
+            if set(yw) & set(NEGATIONS):
+                out.append("the yes phrasing %r holds a negation (%s): a 'no' misheard by one word would read "
+                           "as a 'yes'" % (y, ", ".join(w for w in yw if w in NEGATIONS)))
             for n in self.no:
                 nw = n.split()
                 if len(nw) > len(yw) and (nw[:len(yw)] == yw or nw[-len(yw):] == yw):

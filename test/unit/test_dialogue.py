@@ -4,6 +4,7 @@ import os
 from dataclasses import replace
 
 import pytest
+import yaml
 
 from conftest import config_path
 from hrc_tree import dialogue
@@ -394,3 +395,16 @@ def test_a_partial_config_keeps_the_other_defaults(tmp_path):
     assert config.answer_timeout == 8.0 and config.asr.end_silence == 0.3
     assert config.asr.yes_margin == DialogueConfig().asr.yes_margin and config.tts == DialogueConfig().tts
 
+
+@pytest.mark.parametrize("answers,why", [
+    ({"yes": ["of course"], "no": ["of course not"]}, "the yes phrasing 'of course' starts the no phrasing"),
+    ({"yes": ["take it"], "no": ["i'll take it"]}, "the yes phrasing 'take it' ends the no phrasing"),
+    ({"yes": ["why not"], "no": ["no"]}, "the yes phrasing 'why not' holds a negation (not)"),
+    ({"yes": ["sure"], "no": ["sure"]}, "'sure' is both a yes phrasing and a no phrasing"),
+])
+def test_an_unsafe_list_of_answers_is_refused_naming_the_phrasing(tmp_path, answers, why):
+    path = tmp_path / "dialogue.yaml"
+    path.write_text(yaml.safe_dump({"answers": answers}))
+    with pytest.raises(TreeError) as err:
+        dialogue.load_config(str(path))
+    assert str(err.value).startswith(str(path)) and why in str(err.value)
