@@ -12,6 +12,7 @@ HELD_OUT_VOICES, `held_out`); tune the ASR thresholds of config/dialogue.yaml on
 import argparse
 import json
 import random
+import re
 import statistics
 import subprocess
 import sys
@@ -42,18 +43,32 @@ CHUNK_S = 0.1        # audio topic chunks (the microphone node's default)
 LEAD_S = 0.5         # s of the stream before the answer (calibrates the noise estimate)
 TAIL_S = 1.5         # s of the stream after it
 AIM_MS = 300.0
+PLAIN = "none"       # the variant of a voice said as espeak-ng ships it, without a variant
 ISSUE = Issue("robot-1", "cup", "cup", "cup", "cup", ("robot", "human"))
 
 
 def espeak_voices() -> Tuple[List[str], List[str]]:
     """The English voices espeak-ng ships (its own, not MBROLA's, which need the mbrola program) and
-    every voice variant."""
+    every voice variant, PLAIN (none) first."""
     def listing(what: str) -> List[List[str]]:
         out = subprocess.run(["espeak-ng", "--voices=%s" % what], capture_output=True, text=True, check=True)
         return [line.split() for line in out.stdout.splitlines()[1:] if line.strip()]
     voices = sorted({row[1] for row in listing("en") if row[4].startswith("gmw/")})
-    variants = sorted(row[4].split("/", 1)[1] for row in listing("variant"))
+    variants = [PLAIN] + sorted(row[4].split("/", 1)[1] for row in listing("variant"))
     return voices, variants
+
+
+def voice_name(voice: str, variant: str) -> str:
+    """The espeak-ng -v argument of a voice with a variant (or PLAIN: the voice itself)."""
+    return voice if variant == PLAIN else "%s+%s" % (voice, variant)
+
+
+def variant_family(variant: str) -> str:
+    """The family of an espeak-ng voice variant: m, f, klatt, robosoft, whisper, croak, or a named one."""
+    stem = re.sub(r"\d+$", "", variant)
+    if stem in (PLAIN, "m", "f", "klatt", "robosoft", "croak"):
+        return stem
+    return "whisper" if stem.startswith("whisper") else "named (adam ... zac)"
 
 
 def held_out(voice: str, variant_index: int, phrasing_index: int) -> Tuple[bool, bool]:
@@ -76,7 +91,7 @@ def answer_set(vocabulary: dialogue.Vocabulary, voices: List[str], variants: Lis
             text = phrase if k == 0 else ("%s, %s" % (rng.choice(fillers), phrase) if k == 1
                                           else "%s, %s" % (phrase, rng.choice(tails)))
             n = len(items)
-            voice, v = voices[n % len(voices)], (n * 7) % len(variants)
+            voice, v = voices[n % len(voices)], (7 * n + n // len(voices)) % len(variants)   # every variant, both parities per voice
             voice_out, phrase_out = held_out(voice, v, index)
             items.append({"phrasing": phrase, "text": text, "truth": truth, "voice": voice,
                           "variant": variants[v], "speed": rng.randint(120, 220), "pitch": rng.randint(10, 90),
@@ -105,7 +120,8 @@ def stream_of(clip: np.ndarray, condition: str, rng: np.random.Generator, babble
     x[start:start + len(clip)] = clip
     if echo is not None:
         x[lead:lead + len(echo)] += 0.5 * echo            # the robot's voice, 6 dB below the person's
-    power = float(np.mean(clip.astype(np.float64) ** 2))
+    voice = clip if len(clip) else echo if echo is not None else np.ones(1)
+    power = float(np.mean(voice.astype(np.float64) ** 2))      # the noise's reference: the person's speech
     if condition == "room":
         x = reverb(x, rng)
     if condition.startswith("white"):
@@ -144,7 +160,8 @@ def answer_once(recognizer: speech.YesNoRecognizer, config: DialogueConfig, stre
         if not recognizer.feed(chunk):
             continue
         words = recognizer.end_of_utterance()
-        heard.append(words)
+        last = recognizer.last
+        heard.append([words, last.hypothesis, round(last.margin, 2), round(last.free, 2)] if last is not None else [words])
         actions = []
         if words:
             negotiator.on_heard(words, now)
@@ -174,20 +191,22 @@ def run(args: argparse.Namespace, config: DialogueConfig) -> Dict[str, Any]:
     if args.quick:
         items = items[::40]
     conditions = CONDITIONS[:1] + CONDITIONS[3:4] if args.quick else CONDITIONS
+    per = len(conditions) if args.quick else min(args.conditions, len(conditions))
     babble = [speech.synthesize(text, voices[i % len(voices)], 170, 50) for i, text in enumerate(BABBLE)]
     rows, synth_s = [], []
-    for item in items:
+    for n, item in enumerate(items):
         start = time.perf_counter()
-        clip = speech.synthesize(item["text"], "%s+%s" % (item["voice"], item["variant"]), item["speed"], item["pitch"])
+        clip = speech.synthesize(item["text"], voice_name(item["voice"], item["variant"]), item["speed"], item["pitch"])
         synth_s.append(time.perf_counter() - start)
-        for condition in conditions:
+        for k in range(per):                        # the conditions in turn: each gets every voice and form
+            condition = conditions[(n + k) % len(conditions)]
             result = answer_once(recognizer, config, *stream_of(clip, condition, rng, babble))
             rows.append(dict(item, condition=condition, **result))
     oov = []
     for n, text in enumerate(OFF_QUESTION[::10] if args.quick else OFF_QUESTION):
         for k in range(1 if args.quick else 3):
             voice, variant = voices[(n + 3 * k) % len(voices)], variants[(5 * n + 11 * k) % len(variants)]
-            clip = speech.synthesize(text, "%s+%s" % (voice, variant), 120 + 37 * (n + k) % 100, 10 + 29 * (n + k) % 80)
+            clip = speech.synthesize(text, voice_name(voice, variant), 120 + 37 * (n + k) % 100, 10 + 29 * (n + k) % 80)
             for condition in conditions[:2] if not args.quick else conditions[:1]:
                 result = answer_once(recognizer, config, *stream_of(clip, condition, rng, babble))
                 oov.append({"text": text, "voice": voice, "variant": variant, "condition": condition, **result})
@@ -209,12 +228,13 @@ def barge_in(recognizer: speech.YesNoRecognizer, config: DialogueConfig, items: 
         alone.append(answer_once(recognizer, config, stream, end, robot_line=line)["answer"])
     over = []
     for item in items:
-        clip = speech.synthesize(item["text"], "%s+%s" % (item["voice"], item["variant"]), item["speed"], item["pitch"])
+        clip = speech.synthesize(item["text"], voice_name(item["voice"], item["variant"]), item["speed"], item["pitch"])
         result = answer_once(recognizer, config, *stream_of(clip, "clean", rng, babble, echo=echo), robot_line=line)
         over.append({"text": item["text"], "truth": item["truth"], **result})
     return {"alone": len(alone), "alone_taken": sum(a is not None for a in alone),
             "over": len(over), "over_right": sum(r["answer"] == r["truth"] for r in over),
-            "over_yes_for_no": sum(r["answer"] == YES and r["truth"] == NO for r in over)}
+            "over_yes_for_no": sum(r["answer"] == YES and r["truth"] == NO for r in over),
+            "over_wrong_rows": [r for r in over if r["answer"] is not None and r["answer"] != r["truth"]]}
 
 
 def _quantiles(values: List[float]) -> Dict[str, Optional[float]]:
@@ -247,7 +267,10 @@ def summarize(rows: List[Dict[str, Any]], oov: List[Dict[str, Any]], barge: Dict
     def by(key: str) -> Dict[str, Any]:
         return {k: _tally([r for r in rows if r[key] == k]) for k in sorted({r[key] for r in rows})}
     return {
-        "quick": args.quick, "split": args.split,
+        "quick": args.quick, "split": args.split, "seed": args.seed, "conditions_per_answer": args.conditions,
+        "rows": [{k: r[k] for k in ("text", "truth", "voice", "variant", "condition", "heard", "answer")} for r in rows]
+        + [{"text": r["text"], "truth": None, "voice": r["voice"], "variant": r["variant"], "condition": r["condition"],
+            "heard": r["heard"], "answer": r["answer"]} for r in oov],
         "set": {"voices": sorted({r["voice"] for r in rows}), "variants": len({r["variant"] for r in rows}),
                 "phrasings": len({r["phrasing"] for r in rows}), "texts": len({r["text"] for r in rows}),
                 "speeds_wpm": [120, 220], "pitches": [10, 90], "conditions": sorted({r["condition"] for r in rows}),
@@ -257,6 +280,8 @@ def summarize(rows: List[Dict[str, Any]], oov: List[Dict[str, Any]], barge: Dict
         "by_split": {k: _tally(v) for k, v in splits.items()},
         "by_voice": by("voice"),
         "by_variant": by("variant"),
+        "by_family": {k: _tally([r for r in rows if variant_family(r["variant"]) == k])
+                      for k in sorted({variant_family(r["variant"]) for r in rows})},
         "by_phrasing": by("phrasing"),
         "wrong_rows": [{k: r[k] for k in ("text", "voice", "variant", "speed", "pitch", "condition", "heard", "answer")}
                        for r in rows if r["answer"] is not None and r["answer"] != r["truth"]],
@@ -287,6 +312,8 @@ def report(res: Dict[str, Any]) -> None:
           % (res["utterances"], s["phrasings"], s["texts"], ", ".join(s["voices"]), s["variants"],
              s["speeds_wpm"][0], s["speeds_wpm"][1], s["pitches"][0], s["pitches"][1],
              ", ".join(s["conditions"]), s["chunk_s"], " (tune split only)" if res["split"] == "tune" else ""))
+    print("  sample: every answer in %d of the %d conditions in turn (--conditions), seed %d"
+          % (min(res["conditions_per_answer"], len(s["conditions"])), len(s["conditions"]), res["seed"]))
     print(_row("all", res))
     print("by condition:")
     for k, t in res["by_condition"].items():
@@ -298,6 +325,9 @@ def report(res: Dict[str, Any]) -> None:
     print("by voice:")
     for k, t in res["by_voice"].items():
         print(_row(k + (" (held out)" if k in HELD_OUT_VOICES else ""), t, 28))
+    print("by voice variant family:")
+    for k, t in res["by_family"].items():
+        print(_row(k, t, 28))
     worst = sorted(res["by_variant"].items(), key=lambda kv: kv[1]["rate"])
     print("variants, the 10 worst of %d:" % len(worst))
     for k, t in worst[:10]:
@@ -319,6 +349,8 @@ def report(res: Dict[str, Any]) -> None:
     print("barge-in: the robot's question alone in the microphone: %d of %d taken as an answer; an answer "
           "begun 0.5 s before the question ends: %d of %d right, yes-for-no %d"
           % (b["alone_taken"], b["alone"], b["over_right"], b["over"], b["over_yes_for_no"]))
+    for m in b["over_wrong_rows"]:
+        print("    wrong over the question: %-24r heard %r -> %s" % (m["text"], m["heard"], m["answer"]))
     print("latency from the end of the answer's audio to the Resolution (resolved utterances), ms:")
     for key, what in (("latency_ms", "total"), ("endpoint_ms", "  end-of-utterance wait (audio)"),
                       ("compute_ms", "  detection + decode + Negotiator tick")):
@@ -342,9 +374,16 @@ def main(argv: Optional[List[str]] = None) -> int:
     parser.add_argument("--config", default=dialogue.default_config_path(), help="dialogue config file")
     parser.add_argument("--seed", type=int, default=1, help="speeds, pitches, fillers and noise (1)")
     parser.add_argument("--split", choices=("all", "tune"), default="all", help="tune: only the tuning rows")
+    parser.add_argument("--conditions", type=int, default=2,
+                        help="conditions each answer is streamed in, in turn (2: a stratified sample; 5: all)")
+    parser.add_argument("--rows", default="", help="write every answer's row (words, margins) to this JSON file")
     args = parser.parse_args(argv)
     config = dialogue.load_config(args.config) if args.config else DialogueConfig()
     res = run(args, config)
+    if args.rows:
+        Path(args.rows).write_text(json.dumps(res.pop("rows")))
+    else:
+        res.pop("rows")
     if args.json:
         print(json.dumps(res, indent=2))
     else:

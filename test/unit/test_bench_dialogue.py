@@ -19,7 +19,8 @@ def test_the_dialogue_bench_runs_and_reports_recognition_held_out_rows_and_laten
                             env=env, capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stderr
     report = json.loads(result.stdout)
-    assert report["quick"] and report["utterances"] == 6
+    assert report["quick"] and report["utterances"] == 6 and report["seed"] == 1
+    assert sum(t["utterances"] for t in report["by_family"].values()) == report["utterances"]
     assert report["right"] + report["unclear"] + report["wrong"] == report["utterances"]
     assert 0 <= report["yes_for_no"] <= report["wrong"] and 0 <= report["rate"] <= 1
     assert set(report["by_condition"]) == {"clean", "babble 10 dB"}
