@@ -40,6 +40,7 @@ from std_msgs.msg import String
 
 from hrc_tree.msg import PickPlaceActionFeedback
 from rosgraph_msgs.msg import Log
+from hrc_tree import dialogue
 from hrc_tree.tree import config_file, load_tree
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -181,8 +182,12 @@ class FaultCheck(unittest.TestCase):
     def check_answers(self) -> None:
         said = {line.split(" says: ", 1)[1].strip() for _, line in self.world.lines
                 if " says: " in line and not line.split("] ", 1)[-1].startswith("robot")}
+        answers = dialogue.load_config(config_file("dialogue.yaml")).answers
+        polarities = {dialogue.classify(words, answers) for words in said}       # the recogniser may add fillers
         for r in self.rec.resolutions:
-            self.assertTrue(r.heard in said or (r.heard == "" and r.winner != "robot"),
+            heard = dialogue.classify(r.heard, answers)
+            self.assertTrue((heard in polarities and r.winner == ("robot" if heard == dialogue.YES else "human"))
+                            or (heard is None and r.winner != "robot"),
                             "an answer nobody said: %s %r -> %s (said: %r)" % (r.issue_id, r.heard, r.winner, said))
         self.assertEqual(self.rec.forged, [], "answers from senders not allowed reached the checker")
         for issue in self.rec.issues:

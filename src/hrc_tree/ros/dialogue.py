@@ -53,6 +53,9 @@ class DialogueNode:
         except speech.SpeechError as err:
             raise ValueError(str(err)) from None
         self.listening = False
+        # The robot's own voice can reach the microphone only when it speaks aloud (~tts espeak): only
+        # then are its words a path of the recogniser's grammars (they cost a yes some of its margin).
+        self.echoes = self.recognizer is not None and tts == "espeak"
         self.echo_until = 0.0       # when the recogniser stops expecting the robot's voice (0: not now)
         # Issues are latched: one raised while this node was starting still reaches it. One raised
         # longer than ~late_issue before it started (a restart mid-run) has been settled: not asked.
@@ -126,7 +129,7 @@ class DialogueNode:
         said = self.tts.poll()
         for _ in range(said):
             n.on_speech_done(now)
-        if said and self.recognizer is not None and not getattr(self.tts, "busy", False):
+        if said and self.echoes and not getattr(self.tts, "busy", False):
             self.echo_until = now + self.config.echo_tail     # then the robot's voice has died away
         if self.echo_until and now >= self.echo_until:
             self.recognizer.robot_says("")
@@ -165,7 +168,7 @@ class DialogueNode:
     def _act(self, action: Any, now: float) -> None:
         if isinstance(action, dialogue.Say):
             self.tts.say(action.text)
-            if self.recognizer is not None:
+            if self.echoes:
                 self.recognizer.robot_says(action.text)     # its voice in the microphone is not an answer
                 self.echo_until = 0.0
         elif isinstance(action, dialogue.Listen):
