@@ -18,16 +18,17 @@ try:
     import hrc_tree  # noqa: F401
 except ImportError:  # run from a checkout: use src/ next to bench/
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "src"))
+from hrc_tree.common import Kind, State
 from hrc_tree.engine import Controller, TreeStatus
-from hrc_tree.tree import AND, LEAF, OR, THEN, Node, Tree, build_tree
+from hrc_tree.tree import Node, Tree, build_tree
 
 try:
     import py_trees
 except ImportError:  # the comparison is skipped, the rest still runs
     py_trees = None
 
-TEA_TABLE = (THEN, "tea_table", [(AND, "drinks", [(LEAF, "cup", "cup"), (LEAF, "teapot", "teapot")]),
-                                 (AND, "food", [(LEAF, "apple", "apple"), (LEAF, "burger", "burger")])])
+TEA_TABLE = (Kind.THEN, "tea_table", [(Kind.AND, "drinks", [(Kind.LEAF, "cup", "cup"), (Kind.LEAF, "teapot", "teapot")]),
+                                 (Kind.AND, "food", [(Kind.LEAF, "apple", "apple"), (Kind.LEAF, "burger", "burger")])])
 SHAPE = ("seeded random, exactly N nodes: root and upper inner nodes AND with 4-8 children; "
          "each node directly over leaves (2-10 leaves) is THEN, AND or OR at random; "
          "the 7-node tree is the paper's tea table THEN(AND(cup,teapot),AND(apple,burger))")
@@ -48,10 +49,10 @@ def make_spec(size: int, seed: int = 1) -> Any:
     def grow(budget: int) -> Any:
         if budget == 1:
             leaf = name("l")
-            return (LEAF, leaf, leaf)
+            return (Kind.LEAF, leaf, leaf)
         rest = budget - 1
         if rest <= 10:                       # over leaves only: the kind mix lives here
-            kind = rng.choice((THEN, AND, OR))
+            kind = rng.choice((Kind.THEN, Kind.AND, Kind.OR))
             return (kind, name(kind.lower()), [grow(1) for _ in range(rest)])
         k = min(rng.randint(4, 8), rest // 3)  # every part >= 3 nodes: no one-child inner node
         weights = [rng.random() + 0.5 for _ in range(k)]
@@ -59,7 +60,7 @@ def make_spec(size: int, seed: int = 1) -> Any:
         parts = [3 + int(spare * w / sum(weights)) for w in weights]
         for _ in range(rest - sum(parts)):
             parts[rng.randrange(k)] += 1
-        return (AND, name("and"), [grow(p) for p in parts])
+        return (Kind.AND, name("and"), [grow(p) for p in parts])
 
     return grow(size)
 
@@ -68,7 +69,7 @@ def describe(tree: Tree) -> str:
     """Counts per kind and the depth of a tree."""
     def depth(node: Node) -> int:
         return 1 + max((depth(c) for c in node.children), default=0)
-    kinds = {k: sum(1 for n in tree.nodes if n.kind == k) for k in (THEN, AND, OR, LEAF)}
+    kinds = {k: sum(1 for n in tree.nodes if n.kind == k) for k in (Kind.THEN, Kind.AND, Kind.OR, Kind.LEAF)}
     return "%d nodes, depth %d, %s" % (len(tree), depth(tree.root),
                                        " ".join("%s=%d" % kv for kv in kinds.items()))
 
@@ -117,18 +118,18 @@ def agents_round(spec: Any, agents: int) -> Tuple[Callable[[], None], Callable[[
         ctrl.start()
     for _ in range(10):                      # warm up: leaves claimed, conflicts settled
         round_()
-    return round_, lambda: sum(1 for s in latest["r0"].states if s in ("ACTIVE", "WORKING"))
+    return round_, lambda: sum(1 for s in latest["r0"].states if s in (State.ACTIVE, State.WORKING))
 
 
 def py_tree(spec: Any) -> Any:
     """The same shape in py_trees: THEN=Sequence(memory), AND=Parallel(SuccessOnAll), OR=Selector."""
     kind, name = spec[0], spec[1]
-    if kind == LEAF:
+    if kind == Kind.LEAF:
         return py_trees.behaviours.Running(name=name)
     children = [py_tree(c) for c in spec[2]]
-    if kind == THEN:
+    if kind == Kind.THEN:
         return py_trees.composites.Sequence(name=name, memory=True, children=children)
-    if kind == AND:
+    if kind == Kind.AND:
         return py_trees.composites.Parallel(name=name, policy=py_trees.common.ParallelPolicy.SuccessOnAll(),
                                             children=children)
     return py_trees.composites.Selector(name=name, memory=False, children=children)

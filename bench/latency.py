@@ -31,6 +31,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from hrc_tree.common import Kind, State
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Tuple
 
@@ -201,7 +202,7 @@ class Bench:
         first = self.wait_until(lambda what, msg: what == "robot", 30.0)
         if first is None:
             raise RuntimeError("no /hrc/robot/tree_status within 30 s")
-        self.objects = sorted({n.object for n in first[1].nodes if n.kind == "LEAF"})
+        self.objects = sorted({n.object for n in first[1].nodes if n.kind == Kind.LEAF})
         self.status_pubs = {obj: self.rospy.Publisher("/hrc/objects/%s/status" % obj, self.ObjectStatus,
                                                       queue_size=10, latch=False) for obj in self.objects}
         until = self.rospy.get_time() + 30.0
@@ -231,7 +232,7 @@ class Bench:
         started = rospy.get_time()
 
         def leaves(msg: Any) -> List[Any]:
-            return [n for n in msg.nodes if n.kind == "LEAF"]
+            return [n for n in msg.nodes if n.kind == Kind.LEAF]
 
         # the robot's claim: its first status after the start with a leaf WORKING
         human_positive: Dict[str, bool] = {}
@@ -243,13 +244,13 @@ class Bench:
                 for n in leaves(msg):
                     if n.activation_potential > 0:
                         human_positive[n.name] = True
-            return what == "robot" and any(n.state == "WORKING" for n in leaves(msg))
+            return what == "robot" and any(n.state == State.WORKING for n in leaves(msg))
         event = self.wait_until(claim_test)
         if event is None:
             return {"failed": "no robot claim within %.0f s of the start" % STEP_TIMEOUT}
         claim_msg, claim_received = event[1], event[2]
         claim_stamp = claim_msg.header.stamp.to_sec()
-        leaf = next(n for n in leaves(claim_msg) if n.state == "WORKING")
+        leaf = next(n for n in leaves(claim_msg) if n.state == State.WORKING)
         out["leaf"] = leaf.name
         out["claim_arrival"] = claim_received - claim_stamp
 
@@ -270,7 +271,7 @@ class Bench:
             what, msg, received = event
             if what == "human" and "claim_to_human" not in out and msg.header.stamp.to_sec() > started:
                 node = next((n for n in msg.nodes if n.name == leaf.name), None)
-                if node is not None and node.state in ("ACTIVE", "WORKING"):
+                if node is not None and node.state in (State.ACTIVE, State.WORKING):
                     if node.activation_potential > 0:
                         human_positive[leaf.name] = True
                     elif human_positive.get(leaf.name) and msg.header.stamp.to_sec() >= claim_stamp:
@@ -295,7 +296,7 @@ class Bench:
 
         def others_taken(what: str, msg: Any) -> bool:
             return (what == "robot" and msg.header.stamp.to_sec() > now
-                    and all(n.activation_potential == 0 for n in msg.nodes if n.kind == "LEAF" and n.name != leaf))
+                    and all(n.activation_potential == 0 for n in msg.nodes if n.kind == Kind.LEAF and n.name != leaf))
         if self.wait_until(others_taken) is None:
             return "the robot kept a potential for another leaf"
         if issue is not None:
@@ -304,7 +305,7 @@ class Bench:
             self.resolution_pub.publish(answer)
         now = rospy.get_time()
         idle = self.wait_until(lambda what, msg: what == "robot" and msg.header.stamp.to_sec() > now and not any(
-            n.state == "WORKING" for n in msg.nodes if n.kind == "LEAF"))
+            n.state == State.WORKING for n in msg.nodes if n.kind == Kind.LEAF))
         if idle is None:
             return "the robot did not let go of %s" % leaf
         if not self.arm_home():

@@ -7,7 +7,7 @@ import sys
 from typing import Any, Dict, List, Optional, Sequence
 
 from hrc_tree import dryrun, listen, replay, unr
-from hrc_tree.engine import HUMAN
+from hrc_tree.common import AgentKind, State
 from hrc_tree.tree import Tree, TreeError, config_file, read_yaml, tree_from_data
 
 
@@ -69,7 +69,7 @@ def dry_run_main(argv: Sequence[str]) -> int:
             steps, person = dryrun.load_script(args.human_script, tree)
             if person:
                 config = dryrun.with_person(config, person, args.human_script)
-        if (steps is not None or args.human == "random") and not any(a.kind == HUMAN for a in agents):
+        if (steps is not None or args.human == "random") and not any(a.kind == AgentKind.HUMAN for a in agents):
             raise ValueError("a human script or --human random needs a human agent in --agents")
     except (TreeError, ValueError) as err:
         return _prog_error(str(err))
@@ -91,7 +91,7 @@ def format_timeline(events: List[Dict[str, Any]], tree: Tree, args: Any) -> str:
         "%s (%s)" % item for item in events[-1]["agents"].items()))]
     for e in events[:-1]:
         t = "%7.2f s  " % e["t"]
-        if e["type"] == "state" and (e["leaf"] or (e["node"] == tree.root.name and e["state"] == "DONE")):
+        if e["type"] == "state" and (e["leaf"] or (e["node"] == tree.root.name and e["state"] == State.DONE)):
             lines.append(t + "%-*s  %-10s %s -> %s" % (width, e["agent"], e["node"], e["old"], e["state"]))
         elif e["type"] == "issue":
             lines.append(t + "%-*s  COLLISION %s: %s and %s both on %s" % (

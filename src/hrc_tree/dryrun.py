@@ -13,10 +13,9 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Dict, List, Optional, Protocol, Sequence, Tuple
 
 from hrc_tree import dialogue, settings
-from hrc_tree.engine import (CANCEL, DONE, HOLD, HUMAN, RESUME, ROBOT, START, WORKING, Command,
-                             Controller, EngineParams, ExecResult, Issue, ObjectObservation,
-                             Resolution)
-from hrc_tree.tree import OR, Node, Point, Tree, TreeError, available_leaves, order_met, read_yaml
+from hrc_tree.common import Action, AgentKind, Kind, State
+from hrc_tree.engine import Command, Controller, EngineParams, ExecResult, Issue, ObjectObservation, Resolution
+from hrc_tree.tree import Node, Point, Tree, TreeError, available_leaves, order_met, read_yaml
 
 
 
@@ -204,7 +203,7 @@ class World:
             self.violations.append("%.2f s: %s placed %s, already placed by %s"
                                    % (t, agent, leaf.name, self.placed_by[leaf.name]))
         for ancestor in self.tree.ancestors(leaf):
-            if ancestor.kind == OR:
+            if ancestor.kind == Kind.OR:
                 others = [n for n in self.tree.leaves_under(ancestor) if n.name in self.placed_by
                           and leaf.name in self.tree.conflicts[n.name]]
                 if others:
@@ -247,7 +246,7 @@ class SimArm:
 
     def send(self, command: Command) -> None:
         """Executor interface: start / cancel / hold / resume."""
-        if command.action == START:
+        if command.action == Action.START:
             putting_down = self.phase == "put_down" and self.leaf is not None
             if putting_down:                       # a new goal preempts: let go of the old object first
                 self.world.put_down(self.leaf, self.position)
@@ -256,16 +255,16 @@ class SimArm:
             self._go("reach", self.world.position[self.leaf.object])
             if putting_down:
                 self.phase_time += self.config.place_time
-        elif command.action == CANCEL and self.leaf is not None and self.leaf.name == command.leaf:
+        elif command.action == Action.CANCEL and self.leaf is not None and self.leaf.name == command.leaf:
             if self.world.holder.get(self.leaf.object) == self.agent:
                 self._go("put_down", self.position, self.config.place_time)
             else:
                 self.leaf = None
                 self._go("return", self.home)
             self.held = False
-        elif command.action == HOLD:
+        elif command.action == Action.HOLD:
             self.held = True
-        elif command.action == RESUME:
+        elif command.action == Action.RESUME:
             self.held = False
 
     def _go(self, phase: str, target: Point, duration: Optional[float] = None) -> None:
@@ -545,16 +544,16 @@ def parse_agents(text: str) -> List[AgentSpec]:
     agents = []
     for part in text.split(","):
         name, _, kind = part.strip().partition(":")
-        kind = kind or ROBOT
-        if not name or kind not in (ROBOT, HUMAN):
+        kind = kind or AgentKind.ROBOT
+        if not name or kind not in (AgentKind.ROBOT, AgentKind.HUMAN):
             raise ValueError("--agents: %r is not NAME[:KIND] with KIND robot or human" % part)
         agents.append(AgentSpec(name, kind))
     names = [a.name for a in agents]
     if len(set(names)) != len(names):
         raise ValueError("--agents: agent names must be unique, got %s" % ", ".join(names))
-    if sum(a.kind == HUMAN for a in agents) > 1:
+    if sum(a.kind == AgentKind.HUMAN for a in agents) > 1:
         raise ValueError("--agents: at most one human (the simulated person is one)")
-    if not any(a.kind == ROBOT for a in agents):
+    if not any(a.kind == AgentKind.ROBOT for a in agents):
         raise ValueError("--agents: at least one robot")
     return agents
 
@@ -567,19 +566,19 @@ def run(tree: Tree, agents: Sequence[AgentSpec], config: Optional[DryRunConfig] 
     dt = 1.0 / config.rate
     controllers: List[Controller] = []
     arms: Dict[str, SimArm] = {}
-    robots = [a for a in agents if a.kind == ROBOT]
+    robots = [a for a in agents if a.kind == AgentKind.ROBOT]
     for index, spec in enumerate(agents):
-        if spec.kind == ROBOT:
+        if spec.kind == AgentKind.ROBOT:
             k = robots.index(spec)
             offset = (k - (len(robots) - 1) / 2.0) * config.robot_spacing
             home = (config.arm.home[0], config.arm.home[1] + offset, config.arm.home[2])
             base = (config.arm.base[0], config.arm.base[1] + offset, config.arm.base[2])
             arm = SimArm(spec.name, replace(config.arm, base=base), world, home)
             arms[spec.name] = arm
-            controllers.append(Controller(tree, spec.name, ROBOT, index, arm.efficiency, arm, config.engine))
+            controllers.append(Controller(tree, spec.name, AgentKind.ROBOT, index, arm.efficiency, arm, config.engine))
         else:
-            controllers.append(Controller(tree, spec.name, HUMAN, index, params=config.engine))
-    human = next((c for c in controllers if c.kind == HUMAN), None)
+            controllers.append(Controller(tree, spec.name, AgentKind.HUMAN, index, params=config.engine))
+    human = next((c for c in controllers if c.kind == AgentKind.HUMAN), None)
     person: Optional[SimPerson] = None
     if human is not None and (steps is not None or random_human):
         person = SimPerson(human.agent, config.person, world, steps,
@@ -620,17 +619,17 @@ def run(tree: Tree, agents: Sequence[AgentSpec], config: Optional[DryRunConfig] 
         results = [c.tick(t) for c in controllers]
         for controller, result in zip(controllers, results):
             for change in result.changes:
-                if change.old == DONE:
+                if change.old == State.DONE:
                     world.violations.append("%.2f s: %s's %s left DONE" % (t, controller.agent, change.node))
                 node = tree.node(change.node)
-                if change.new == DONE and node.is_leaf and node.name not in world.placed_by:
+                if change.new == State.DONE and node.is_leaf and node.name not in world.placed_by:
                     world.violations.append("%.2f s: %s's %s DONE but not placed" % (t, controller.agent, node.name))
                 events.append({"type": "state", "t": t, "agent": controller.agent, "node": change.node,
                                "state": change.new, "old": change.old, "leaf": node.is_leaf})
             for command in result.commands:
                 events.append({"type": "command", "t": t, "agent": controller.agent,
                                "action": command.action, "node": command.leaf})
-                if command.action == START and not order_met(tree, command.leaf, set(world.placed_by)):
+                if command.action == Action.START and not order_met(tree, command.leaf, set(world.placed_by)):
                     world.violations.append("%.2f s: %s started %s before the THEN order allowed it"
                                             % (t, controller.agent, command.leaf))
             for issue in result.issues:
@@ -658,7 +657,7 @@ def run(tree: Tree, agents: Sequence[AgentSpec], config: Optional[DryRunConfig] 
             for controller in controllers:
                 if controller.agent != sender.status.agent:
                     controller.on_peer_status(sender.status, t)
-        if all(r.status.states[0] == DONE for r in results):
+        if all(r.status.states[0] == State.DONE for r in results):
             finished_at = t
             break
         if t >= config.max_time:
@@ -676,14 +675,14 @@ def _controller(controllers: Sequence[Controller], name: str) -> Controller:
 
 def _check_overlap(results: Sequence[Any], overlap: Dict[str, int], t: float, violations: List[str]) -> None:
     """Two robots WORKING on the same leaf for more than one tick is a violation."""
-    robots = [r.status for r in results if r.status.kind == ROBOT]
+    robots = [r.status for r in results if r.status.kind == AgentKind.ROBOT]
     if len(robots) < 2:
         return
     now: Dict[str, int] = {}
     names = robots[0].names
     for status in robots:
         for i, state in enumerate(status.states):
-            if state == WORKING and status.kinds[i] == "LEAF":
+            if state == State.WORKING and status.kinds[i] == Kind.LEAF:
                 now[names[i]] = now.get(names[i], 0) + 1
     for name in list(overlap):
         if now.get(name, 0) < 2:

@@ -13,22 +13,8 @@ import math
 from dataclasses import dataclass, field
 from typing import Callable, Dict, Iterable, List, NamedTuple, Optional, Sequence, Set, Tuple
 
-from hrc_tree.tree import AND, LEAF, OR, THEN, Node, Tree
-
-ROBOT = "robot"
-HUMAN = "human"
-AGENT_KINDS = (ROBOT, HUMAN)
-
-INACTIVE = "INACTIVE"
-ACTIVE = "ACTIVE"
-WORKING = "WORKING"
-DONE = "DONE"
-STATES = (INACTIVE, ACTIVE, WORKING, DONE)
-
-START = "start"
-CANCEL = "cancel"
-HOLD = "hold"
-RESUME = "resume"
+from hrc_tree.common import Action, AgentKind, Kind, State
+from hrc_tree.tree import Node, Tree
 
 
 @dataclass
@@ -203,11 +189,11 @@ class _OpenIssue:
 class Controller:
     """The activation-spreading controller of one agent over its own copy of the task tree."""
 
-    def __init__(self, tree: Tree, agent: str, kind: str = ROBOT, index: int = 0,
+    def __init__(self, tree: Tree, agent: str, kind: str = AgentKind.ROBOT, index: int = 0,
                  efficiency: Optional[Efficiency] = None, executor: Optional[Executor] = None,
                  params: Optional[EngineParams] = None, issue_prefix: str = "") -> None:
-        if kind not in AGENT_KINDS:
-            raise ValueError("agent kind must be one of %s, got %r" % (", ".join(AGENT_KINDS), kind))
+        if kind not in tuple(AgentKind):
+            raise ValueError("agent kind must be one of %s, got %r" % (", ".join(tuple(AgentKind)), kind))
         self.tree = tree
         self.agent = agent
         self.kind = kind
@@ -225,7 +211,7 @@ class Controller:
         self._parent = [n.parent.index if n.parent is not None else -1 for n in nodes]
         self._leaves = [n.index for n in nodes if n.is_leaf]
         self._inner_bottom_up = [n.index for n in reversed(nodes) if not n.is_leaf]
-        self._has_or = any(k == OR for k in self._kinds)
+        self._has_or = any(k == Kind.OR for k in self._kinds)
         self._rivals = {tree.by_name[name].index: [tree.by_name[r].index for r in rivals]
                         for name, rivals in tree.conflicts.items()}
         self._leaves_of_object: Dict[str, List[int]] = {}
@@ -252,7 +238,7 @@ class Controller:
         self._level = [0.0] * n
         self._potential = [0.0] * n
         self._best = [""] * n
-        self._states = [INACTIVE] * n
+        self._states = [State.INACTIVE] * n
         self._peers: Dict[str, _Peer] = {}
         self._inbox: List[Tuple[str, object]] = []
         self._executing = -1          # robot: the leaf its executor runs
@@ -336,15 +322,15 @@ class Controller:
             for i in peer.working:
                 peer_working.setdefault(i, []).append(peer)
 
-        if self.kind == HUMAN:
+        if self.kind == AgentKind.HUMAN:
             self._update_human_done()
         done_count = len(self._own_done) + len(self._peer_done) + len(self._world_done)
         if done_count != self._done_count:      # DONE only grows: the count tells when to redo it
             self._done_count = done_count
             self._compute_done()
         if self._executing >= 0 and self._done[self._executing]:
-            self._stop_executing(out, CANCEL)           # a peer (or the world) says it is done
-        if self.kind == HUMAN and self._has_or:
+            self._stop_executing(out, Action.CANCEL)           # a peer (or the world) says it is done
+        if self.kind == AgentKind.HUMAN and self._has_or:
             # what the task's order allows, whatever the agents' claims: a person going for an OR
             # alternative that another agent has claimed is a collision, not something to ignore
             self._update_human_working(self._spread(self._compute_claims(set(), {}))[1])
@@ -358,11 +344,11 @@ class Controller:
             self._spread_key = key
             self._spread_cache = self._spread(claims)
         spread, eligible = self._spread_cache
-        if self.kind == HUMAN and not self._has_or:
+        if self.kind == AgentKind.HUMAN and not self._has_or:
             self._update_human_working(eligible)
         self._update_levels(spread)
         self._compute_potentials(eligible, peer_working, now)
-        if self.kind == ROBOT:
+        if self.kind == AgentKind.ROBOT:
             self._settle_conflicts(live, now, out)
             self._select(eligible, out)
         self._publish(eligible, now, out)
@@ -391,20 +377,20 @@ class Controller:
             out.warnings.append("peer %r sent a status whose fields have different lengths: ignored"
                                 % status.agent)
             return
-        bad = [s for s in set(states) if s not in STATES]
+        bad = [s for s in set(states) if s not in tuple(State)]
         if bad or any(map(math.isnan, potentials)):
             out.warnings.append("peer %r sent invalid values (%s): ignored"
                                 % (status.agent, "state %r" % bad[0] if bad else "NaN potential"))
             return
         leaves = self._leaves
-        self._peer_done.update(i for i in leaves if states[i] == DONE)
-        working = [i for i in leaves if states[i] == WORKING]
+        self._peer_done.update(i for i in leaves if states[i] == State.DONE)
+        working = [i for i in leaves if states[i] == State.WORKING]
         self._peers[status.agent] = _Peer(status.agent, status.kind, status.index, status.tick,
                                           received, states, potentials, working)
 
     def _ingest_result(self, result: ExecResult, out: TickResult) -> None:
         i = self._index_of.get(result.leaf, -1)
-        if i < 0 or self._kinds[i] != LEAF:
+        if i < 0 or self._kinds[i] != Kind.LEAF:
             out.warnings.append("executor result for unknown leaf %r ignored" % result.leaf)
             return
         if result.success:
@@ -434,15 +420,15 @@ class Controller:
 
     def _adopt(self, leaf: str, held: bool, peer: str, now: float, out: TickResult) -> None:
         i = self._index_of.get(leaf, -1)
-        if (self.kind != ROBOT or i < 0 or self._kinds[i] != LEAF or self._executing >= 0 or self._done[i]
+        if (self.kind != AgentKind.ROBOT or i < 0 or self._kinds[i] != Kind.LEAF or self._executing >= 0 or self._done[i]
                 or i in self._world_done or i in self._peer_done or i in self._own_done):
             return
         self._executing = i
         self._claim_potential = max(float(self.efficiency(self.tree.nodes[i])), 1e-6)
         self._held = held
-        self._command(out, START, i)
+        self._command(out, Action.START, i)
         if held:                # a question of a previous incarnation: its id is not known here
-            self._command(out, HOLD, i)
+            self._command(out, Action.HOLD, i)
             obj = self._objects[i]
             self._open = _OpenIssue(Issue("", leaf, obj, leaf, obj, (self.agent, peer)), i, peer, now)
 
@@ -451,7 +437,7 @@ class Controller:
         if i < 0:
             out.warnings.append("resolution for unknown node %r ignored" % resolution.node)
             return
-        if self.kind == HUMAN:
+        if self.kind == AgentKind.HUMAN:
             if resolution.winner != self.agent:
                 for leaf in [i] + self._rivals.get(i, []):
                     if leaf in self._human_working:
@@ -471,7 +457,7 @@ class Controller:
                   and self._executing == i):
                 self._settled[resolution.issue_id] = (i, resolution.winner)
                 self._yielded[i] = now + self.params.yield_hold
-                self._stop_executing(out, CANCEL)
+                self._stop_executing(out, Action.CANCEL)
             return                                         # another robot's, or one already settled
         self._settled[resolution.issue_id] = (issue.leaf, resolution.winner)
         self._agreed.add((issue.leaf, issue.peer))
@@ -501,7 +487,7 @@ class Controller:
         self._human_working = working
 
     def _own_working(self) -> Set[int]:
-        if self.kind == ROBOT:
+        if self.kind == AgentKind.ROBOT:
             return {self._executing} if self._executing >= 0 else set()
         return self._human_working
 
@@ -514,7 +500,7 @@ class Controller:
         for i in self._inner_bottom_up:
             if done[i]:
                 continue
-            if kinds[i] == OR:
+            if kinds[i] == Kind.OR:
                 done[i] = any(map(done.__getitem__, children[i]))
             else:
                 done[i] = all(map(done.__getitem__, children[i]))
@@ -530,7 +516,7 @@ class Controller:
                 continue
             ranks = [(p.potentials[i], -p.index) for p in peer_working.get(i, ())]
             if i in working:
-                ranks.append((self._claim_potential if self.kind == ROBOT else self._potential[i], -self.index))
+                ranks.append((self._claim_potential if self.kind == AgentKind.ROBOT else self._potential[i], -self.index))
             if ranks:
                 claims[i] = max(ranks)
         children = self._children
@@ -554,15 +540,15 @@ class Controller:
                 continue
             eligible[i] = True
             kind = kinds[i]
-            if kind == LEAF:
+            if kind == Kind.LEAF:
                 continue
             kids = children[i]
-            if kind == THEN:
+            if kind == Kind.THEN:
                 for c in kids:
                     if not done[c]:
                         spread[c] = value
                         break
-            elif kind == AND or claims is None:
+            elif kind == Kind.AND or claims is None:
                 for c in kids:
                     if not done[c]:
                         spread[c] = value
@@ -590,9 +576,9 @@ class Controller:
         self._potential, self._best = potential, best   # fresh lists: published statuses keep theirs
         nodes = self.tree.nodes
         total = 0.0
-        if self.kind == HUMAN:
+        if self.kind == AgentKind.HUMAN:
             total = sum(obs.chance for obs in self._observations.values() if not obs.done)
-        robot = self.kind == ROBOT
+        robot = self.kind == AgentKind.ROBOT
         executing = self._executing if robot else -2
         attempts, yielded, max_attempts = self._attempts, self._yielded, self.params.max_attempts
         eff = self.efficiency
@@ -621,7 +607,7 @@ class Controller:
             if done[i]:
                 potential[i], best[i] = 0.0, ""
                 continue
-            if kinds[i] == THEN:
+            if kinds[i] == Kind.THEN:
                 pick = next((c for c in kids if not done[c]), kids[-1])
             else:
                 pick = max(kids, key=potential.__getitem__)
@@ -639,13 +625,13 @@ class Controller:
             return
         rivals = [leaf] + self._rivals.get(leaf, [])
         for peer in live:
-            theirs = next((r for r in rivals if peer.states[r] == WORKING), -1)
+            theirs = next((r for r in rivals if peer.states[r] == State.WORKING), -1)
             if theirs < 0:
                 self._agreed.discard((leaf, peer.agent))  # they left it: a new collision would be new
                 continue
             if (leaf, peer.agent) in self._agreed:
                 continue
-            if peer.kind == HUMAN:
+            if peer.kind == AgentKind.HUMAN:
                 if self._open is None:
                     self._raise_issue(leaf, theirs, peer, now, out)
             else:
@@ -656,7 +642,7 @@ class Controller:
                                               (self.agent, peer.agent),
                                               self.agent if won else peer.agent))
                 if not won:
-                    self._stop_executing(out, CANCEL)
+                    self._stop_executing(out, Action.CANCEL)
                     return
         if self._open is not None and now - self._open.raised > self.params.issue_timeout:
             out.warnings.append("no answer to issue %s in %.0f s: yielding %s to %s"
@@ -676,7 +662,7 @@ class Controller:
         out.issues.append(issue)
         if not self._held:
             self._held = True
-            self._command(out, HOLD, leaf)
+            self._command(out, Action.HOLD, leaf)
 
     def _close_issue(self, out: TickResult, resume: bool) -> None:
         issue, self._open = self._open, None
@@ -685,9 +671,9 @@ class Controller:
         if resume:
             if self._held:
                 self._held = False
-                self._command(out, RESUME, issue.leaf)
+                self._command(out, Action.RESUME, issue.leaf)
         else:
-            self._stop_executing(out, CANCEL)
+            self._stop_executing(out, Action.CANCEL)
 
     def _stop_executing(self, out: TickResult, action: str) -> None:
         leaf = self._executing
@@ -704,12 +690,12 @@ class Controller:
         if not best:
             return
         i = self._index_of[best]
-        if self._states[i] != ACTIVE:
+        if self._states[i] != State.ACTIVE:
             return      # newly eligible: show it ACTIVE for one tick before claiming it
         self._executing = i
         self._claim_potential = self._potential[i]
         self._held = False
-        self._command(out, START, i)
+        self._command(out, Action.START, i)
 
     def _command(self, out: TickResult, action: str, leaf: int) -> None:
         command = Command(action, self._names[leaf], self._objects[leaf])
@@ -722,13 +708,13 @@ class Controller:
     def _publish(self, eligible: List[bool], now: float, out: TickResult) -> None:
         working = self._own_working()
         done = self._done
-        states = [DONE if done[i] else WORKING if i in working else ACTIVE if eligible[i] else INACTIVE
+        states = [State.DONE if done[i] else State.WORKING if i in working else State.ACTIVE if eligible[i] else State.INACTIVE
                   for i in range(len(self._names))]
         parent = self._parent
         for leaf in working:              # an inner node is WORKING while this agent works below it
             i = parent[leaf]
-            while i >= 0 and states[i] == ACTIVE:
-                states[i] = WORKING
+            while i >= 0 and states[i] == State.ACTIVE:
+                states[i] = State.WORKING
                 i = parent[i]
         old = self._states
         if old != states:

@@ -19,10 +19,10 @@ import sys
 from dataclasses import dataclass, field
 from typing import Dict, Iterable, List, NamedTuple, Optional, Sequence, Tuple
 
-from hrc_tree.engine import ACTIVE, DONE, INACTIVE, WORKING
+from hrc_tree.common import Kind, State
 
 # Fig. 5: brown inactive, orange active, green working, blue done.
-COLOURS = {INACTIVE: "#8c564b", ACTIVE: "#ff8c00", WORKING: "#2ca02c", DONE: "#1f77b4"}
+COLOURS = {State.INACTIVE: "#8c564b", State.ACTIVE: "#ff8c00", State.WORKING: "#2ca02c", State.DONE: "#1f77b4"}
 ISSUE_COLOUR = "#d62728"
 ANSWER_COLOUR = "#444444"
 STATUS_TOPIC = re.compile(r"^/hrc/([^/]+)/tree_status$")
@@ -195,7 +195,7 @@ def draw(rec: Recording, rows: Sequence[Interval], leaves_only: bool = False, ti
 
     order = node_order(rec.snapshots)
     agents = rec.agents()
-    shown = {a: [n for n in order[a] if not leaves_only or rec.kinds[a].get(n) == "LEAF"] or order[a]
+    shown = {a: [n for n in order[a] if not leaves_only or rec.kinds[a].get(n) == Kind.LEAF] or order[a]
              for a in agents}
     heights = [max(1, len(shown[a])) + 0.6 for a in agents]
     fig, axes = plt.subplots(len(agents), 1, sharex=True, squeeze=False,
@@ -208,19 +208,19 @@ def draw(rec: Recording, rows: Sequence[Interval], leaves_only: bool = False, ti
     for ax, agent in zip(axes[:, 0], agents):
         names = shown[agent]
         for y, node in enumerate(names):
-            leaf = rec.kinds[agent].get(node) == "LEAF"
-            for state in (INACTIVE, ACTIVE, WORKING, DONE):
+            leaf = rec.kinds[agent].get(node) == Kind.LEAF
+            for state in (State.INACTIVE, State.ACTIVE, State.WORKING, State.DONE):
                 spans = [(i.t_start, i.t_end - i.t_start) for i in by_row.get((agent, node), []) if i.state == state]
                 if spans:
                     height = 0.7 if leaf else 0.4
                     ax.broken_barh(spans, (y - height / 2, height), facecolors=COLOURS[state],
                                    alpha=1.0 if leaf else 0.45, linewidth=0)
-        labels = [n if rec.kinds[agent].get(n) == "LEAF" else "%s (%s)" % (n, rec.kinds[agent].get(n, "?"))
+        labels = [n if rec.kinds[agent].get(n) == Kind.LEAF else "%s (%s)" % (n, rec.kinds[agent].get(n, "?"))
                   for n in names]
         ax.set_yticks(range(len(names)))
         ax.set_yticklabels(labels)
         for tick, node in zip(ax.get_yticklabels(), names):
-            if rec.kinds[agent].get(node) != "LEAF":
+            if rec.kinds[agent].get(node) != Kind.LEAF:
                 tick.set_color("#777777")
                 tick.set_fontstyle("italic")
         ax.set_ylim(len(names) - 0.4, -0.6)
@@ -239,7 +239,7 @@ def draw(rec: Recording, rows: Sequence[Interval], leaves_only: bool = False, ti
                  color=ISSUE_COLOUR if m.kind == "issue" else ANSWER_COLOUR, clip_on=False)
     axes[-1, 0].set_xlim(0, t_max * 1.01 if t_max > 0 else 1.0)
     axes[-1, 0].set_xlabel("time [s] (0 = first message of the bag)")
-    handles = [Patch(color=COLOURS[s], label=s.lower()) for s in (INACTIVE, ACTIVE, WORKING, DONE)]
+    handles = [Patch(color=COLOURS[s], label=s.lower()) for s in (State.INACTIVE, State.ACTIVE, State.WORKING, State.DONE)]
     handles += [Line2D([], [], color=ISSUE_COLOUR, linestyle="--", label="collision (Issue)"),
                 Line2D([], [], color=ANSWER_COLOUR, linestyle=":", label="answer (Resolution)")]
     fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8, frameon=False)

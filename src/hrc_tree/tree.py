@@ -26,12 +26,7 @@ from typing import Any, Dict, Iterator, List, Optional, Sequence, Set, Tuple
 
 import yaml
 
-THEN = "THEN"
-AND = "AND"
-OR = "OR"
-LEAF = "LEAF"
-KINDS = (THEN, AND, OR, LEAF)
-COMPOSITE_KINDS = (THEN, AND, OR)
+from hrc_tree.common import Kind
 
 Point = Tuple[float, float, float]
 
@@ -70,7 +65,7 @@ class Node:
     @property
     def is_leaf(self) -> bool:
         """True for a behaviour node (acts on one object)."""
-        return self.kind == LEAF
+        return self.kind == Kind.LEAF
 
     def __repr__(self) -> str:
         return "Node(%s %s)" % (self.kind, self.name)
@@ -115,7 +110,7 @@ class Tree:
         rivals: List[Node] = []
         child = leaf
         for ancestor in self.ancestors(leaf):
-            if ancestor.kind == OR:
+            if ancestor.kind == Kind.OR:
                 for sibling in ancestor.children:
                     if sibling is not child:
                         rivals.extend(self.leaves_under(sibling))
@@ -254,13 +249,13 @@ def _node_from_data(data: Any, source: str, path: str, names: Dict[str, str]) ->
         path = "%s (%s)" % (path, label)
     if obj is not None and (not isinstance(obj, str) or not obj):
         raise TreeError(source, path, "'object' must be a non-empty string, got %r" % (obj,))
-    kind = data.get("kind", LEAF if obj is not None else None)
+    kind = data.get("kind", Kind.LEAF if obj is not None else None)
     if kind is None:
-        raise TreeError(source, path, "missing 'kind' (one of %s)" % ", ".join(KINDS))
-    if not isinstance(kind, str) or kind.upper() not in KINDS:
-        raise TreeError(source, path, "unknown kind %r (expected one of %s)" % (kind, ", ".join(KINDS)))
+        raise TreeError(source, path, "missing 'kind' (one of %s)" % ", ".join(tuple(Kind)))
+    if not isinstance(kind, str) or kind.upper() not in tuple(Kind):
+        raise TreeError(source, path, "unknown kind %r (expected one of %s)" % (kind, ", ".join(tuple(Kind))))
     kind = kind.upper()
-    name = data.get("name", obj if kind == LEAF else None)
+    name = data.get("name", obj if kind == Kind.LEAF else None)
     if not isinstance(name, str) or not name:
         raise TreeError(source, path, "every node needs a non-empty string 'name', got %r" % (name,))
     if name in names:
@@ -268,7 +263,7 @@ def _node_from_data(data: Any, source: str, path: str, names: Dict[str, str]) ->
     names[name] = path
     node = Node(name=name, kind=kind, object=obj)
     children = data.get("children")
-    if kind == LEAF:
+    if kind == Kind.LEAF:
         if obj is None:
             raise TreeError(source, path, "a leaf needs an 'object'")
         if children:
@@ -303,8 +298,8 @@ def build_tree(spec: Any, objects: Optional[Dict[str, ObjectSpec]] = None) -> Tr
     ``("LEAF", "cup", "cup")``. Objects default to a row on the table."""
     def make(item: Sequence[Any], parent: Optional[Node]) -> Node:
         kind, name = item[0], item[1]
-        if kind == LEAF:
-            node = Node(name, LEAF, object=item[2] if len(item) > 2 else name, parent=parent)
+        if kind == Kind.LEAF:
+            node = Node(name, Kind.LEAF, object=item[2] if len(item) > 2 else name, parent=parent)
         else:
             node = Node(name, kind, parent=parent)
             node.children = [make(child, node) for child in item[2]]
@@ -335,7 +330,7 @@ def available_leaves(tree: Tree, done: Set[str]) -> List[Node]:
             finished[node.name] = progress[node.name] = node.name in done
             continue
         progress[node.name] = any(progress[c.name] for c in node.children)
-        if node.kind == OR:
+        if node.kind == Kind.OR:
             finished[node.name] = any(finished[c.name] for c in node.children)
         else:
             finished[node.name] = all(finished[c.name] for c in node.children)
@@ -347,9 +342,9 @@ def available_leaves(tree: Tree, done: Set[str]) -> List[Node]:
             continue
         if node.is_leaf:
             out.append(node)
-        elif node.kind == THEN:
+        elif node.kind == Kind.THEN:
             stack.append(next(c for c in node.children if not finished[c.name]))
-        elif node.kind == OR and progress[node.name]:
+        elif node.kind == Kind.OR and progress[node.name]:
             stack.append(next(c for c in node.children if progress[c.name]))
         else:
             stack.extend(reversed(node.children))
@@ -363,12 +358,12 @@ def order_met(tree: Tree, leaf: str, done: Set[str]) -> bool:
     def finished(node: Node) -> bool:
         if node.is_leaf:
             return node.name in done
-        if node.kind == OR:
+        if node.kind == Kind.OR:
             return any(finished(c) for c in node.children)
         return all(finished(c) for c in node.children)
     child = tree.node(leaf)
     for ancestor in tree.ancestors(child):
-        if ancestor.kind == THEN:
+        if ancestor.kind == Kind.THEN:
             for sibling in ancestor.children:
                 if sibling is child:
                     break

@@ -37,14 +37,14 @@ from collections import Counter
 from dataclasses import dataclass
 from typing import Any, Dict, Iterator, List, Mapping, Optional, Tuple
 
-from hrc_tree.tree import (AND, LEAF, OR, THEN, Node, ObjectSpec, Tree, TreeError, objects_from_data,
-                           read_yaml)
+from hrc_tree.common import Kind
+from hrc_tree.tree import Node, ObjectSpec, Tree, TreeError, objects_from_data, read_yaml
 
 LOG = logging.getLogger(__name__)
 
 ROOT = "ROOT"
 #: mask/type -> our kind (ROOT is the UNR tree's top, see the module docstring)
-TYPE_KINDS = {0: THEN, 1: OR, 2: AND, 3: LEAF, 4: ROOT, 5: LEAF, 6: LEAF, 7: LEAF}
+TYPE_KINDS = {0: Kind.THEN, 1: Kind.OR, 2: Kind.AND, 3: Kind.LEAF, 4: ROOT, 5: Kind.LEAF, 6: Kind.LEAF, 7: Kind.LEAF}
 DEFAULT_AGENT_NAMES = {0: "human", 1: "robot"}
 NONE = "NONE"
 
@@ -106,7 +106,7 @@ def _trees(data: Any, source: str, agent_names: Optional[Mapping[int, str]],
     _check_numbers(entries, source)
     pairing = _pair_all(entries, roots, source)
     node_names = _node_names(entries, roots, pairing, source)
-    leaves = [e for e in entries.values() if e.kind == LEAF]
+    leaves = [e for e in entries.values() if e.kind == Kind.LEAF]
     if objects is None:
         objects = _row_of_objects(leaves, source)
     else:
@@ -215,7 +215,7 @@ def _parse_entry(name: str, data: Any, source: str, agent_names: Dict[int, str])
     obj = data.get("object")
     if obj is not None and (not isinstance(obj, str) or not obj):
         raise TreeError(source, where, "'object' must be a non-empty string, got %r" % (obj,))
-    if kind == LEAF:
+    if kind == Kind.LEAF:
         if children:
             raise TreeError(source, where, "a behaviour leaf cannot have children (use children: ['NONE'])")
         if obj is None:
@@ -406,7 +406,7 @@ def _choose_peer(entry: _Entry, entries: Dict[str, _Entry], root_b: _Entry, forw
         return candidates[0]
     listed = [c.unr_name for c in candidates]
     assert entry.parent is not None  # only the ROOT has none
-    if entry.kind != LEAF or entries[entry.parent].kind != OR:
+    if entry.kind != Kind.LEAF or entries[entry.parent].kind != Kind.OR:
         raise TreeError(source, entry.where, "lists %d peers in agent %r's tree %s; only a leaf under an OR "
                         "may list several (the other agent's OR siblings)" % (len(listed), agent_b, listed))
     peer_or = forward[entry.parent]
@@ -488,7 +488,7 @@ def _row_of_objects(leaves: List[_Entry], source: str) -> Dict[str, ObjectSpec]:
 
 
 def _build(entry: _Entry, entries: Dict[str, _Entry], names: Dict[str, str], parent: Optional[Node]) -> Node:
-    node = Node(names[entry.unr_name], THEN if entry.kind == ROOT else entry.kind, object=entry.object,
+    node = Node(names[entry.unr_name], Kind.THEN if entry.kind == ROOT else entry.kind, object=entry.object,
                 parent=parent)
     node.children = [_build(entries[name], entries, names, node) for name in entry.children]
     return node

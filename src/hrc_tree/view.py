@@ -10,11 +10,11 @@ import time
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Sequence
 
-from hrc_tree.engine import ACTIVE, DONE, INACTIVE, WORKING
+from hrc_tree.common import State
 from hrc_tree.tree import Tree
 
 # 256-colour palette indices: brown, orange, green, blue (Fig. 5).
-STATE_COLOURS = {INACTIVE: 130, ACTIVE: 208, WORKING: 34, DONE: 33}
+STATE_COLOURS = {State.INACTIVE: 130, State.ACTIVE: 208, State.WORKING: 34, State.DONE: 33}
 RESET = "\x1b[0m"
 HOME = "\x1b[H"
 CLEAR_LINE = "\x1b[K"
@@ -142,7 +142,7 @@ def render(views: Sequence[AgentView], node_depths: Dict[str, int], footer: Foot
         lines = [line if visible_len(line) <= width or "\x1b" in line else line[:max(1, width - 1)] + "…"
                  for line in lines]
     if colour:
-        legend = " ".join(paint(s, s, True) for s in (INACTIVE, ACTIVE, WORKING, DONE))
+        legend = " ".join(paint(s, s, True) for s in (State.INACTIVE, State.ACTIVE, State.WORKING, State.DONE))
         lines.append("")
         lines.append("states: " + legend)
     return "\n".join(lines) + "\n"

@@ -4,9 +4,8 @@ from typing import Dict, List, Optional
 
 import pytest
 
-from hrc_tree.engine import (ACTIVE, CANCEL, DONE, HOLD, HUMAN, INACTIVE, RESUME, ROBOT, START,
-                             WORKING, Command, Controller, EngineParams, ExecResult,
-                             ObjectObservation, Resolution, TreeStatus)
+from hrc_tree.common import Action, AgentKind, State
+from hrc_tree.engine import (Command, Controller, EngineParams, ExecResult, ObjectObservation, Resolution, TreeStatus)
 from hrc_tree.tree import build_tree
 
 TEA = ("THEN", "tea", [("AND", "drinks", [("LEAF", "cup"), ("LEAF", "teapot")]),
@@ -18,13 +17,13 @@ MENU = ("THEN", "menu", [("OR", "main", [("LEAF", "fish"), ("AND", "veg", [("LEA
 def robot(tree, name="robot", index=0, eff: Optional[Dict[str, float]] = None, **params) -> Controller:
     """A started robot controller whose efficiency comes from a table (default 0.5)."""
     table = eff or {}
-    c = Controller(tree, name, ROBOT, index, lambda leaf: table.get(leaf.name, 0.5), params=EngineParams(**params))
+    c = Controller(tree, name, AgentKind.ROBOT, index, lambda leaf: table.get(leaf.name, 0.5), params=EngineParams(**params))
     c.start()
     return c
 
 
 def human(tree, name="human", index=1, **params) -> Controller:
-    c = Controller(tree, name, HUMAN, index, params=EngineParams(**params))
+    c = Controller(tree, name, AgentKind.HUMAN, index, params=EngineParams(**params))
     c.start()
     return c
 
@@ -70,7 +69,7 @@ def potential(result, name) -> float:
 def test_nothing_is_eligible_before_start():
     c = Controller(build_tree(TEA), "robot")
     out = c.tick(0.0)
-    assert set(out.status.states) == {INACTIVE}
+    assert set(out.status.states) == {State.INACTIVE}
     assert out.commands == []
 
 
@@ -78,7 +77,7 @@ def test_then_spreads_to_its_first_open_child_and_and_to_every_open_child():
     c = robot(build_tree(TEA))
     out = c.tick(0.0)
     assert states(out, "tea", "drinks", "cup", "teapot", "food", "apple", "burger") == \
-        [ACTIVE, ACTIVE, ACTIVE, ACTIVE, INACTIVE, INACTIVE, INACTIVE]
+        [State.ACTIVE, State.ACTIVE, State.ACTIVE, State.ACTIVE, State.INACTIVE, State.INACTIVE, State.INACTIVE]
     assert level(out, "cup") == 1.0 and level(out, "food") == 0.0
 
 
@@ -88,7 +87,7 @@ def test_then_moves_on_when_its_child_is_done():
     c.on_exec_result(ExecResult("cup", True))
     c.on_exec_result(ExecResult("teapot", True))
     out = c.tick(0.05)
-    assert states(out, "drinks", "food", "apple", "burger") == [DONE, ACTIVE, ACTIVE, ACTIVE]
+    assert states(out, "drinks", "food", "apple", "burger") == [State.DONE, State.ACTIVE, State.ACTIVE, State.ACTIVE]
 
 
 def test_levels_decay_by_the_falloff_once_no_longer_refreshed():
@@ -101,13 +100,13 @@ def test_levels_decay_by_the_falloff_once_no_longer_refreshed():
     assert level(out["robot"], "veg") == 0.5   # the OR spreads to its claimed child only
     out = team.step()
     assert level(out["robot"], "veg") == 0.25
-    assert states(out["robot"], "veg", "bean") == [INACTIVE, INACTIVE]
+    assert states(out["robot"], "veg", "bean") == [State.INACTIVE, State.INACTIVE]
 
 
 def test_or_spreads_to_every_child_until_one_is_claimed():
     tree = build_tree(MENU)
     out = robot(tree, eff={"fish": 0.2, "bean": 0.9}).tick(0.0)
-    assert states(out, "fish", "veg", "bean", "pea", "tea") == [ACTIVE, ACTIVE, ACTIVE, ACTIVE, INACTIVE]
+    assert states(out, "fish", "veg", "bean", "pea", "tea") == [State.ACTIVE, State.ACTIVE, State.ACTIVE, State.ACTIVE, State.INACTIVE]
 
 
 def test_or_is_done_when_any_child_is_done_and_its_other_children_stop():
@@ -116,7 +115,7 @@ def test_or_is_done_when_any_child_is_done_and_its_other_children_stop():
     c.tick(0.0)
     c.on_exec_result(ExecResult("fish", True))
     out = c.tick(0.05)
-    assert states(out, "main", "veg", "bean", "tea") == [DONE, INACTIVE, INACTIVE, ACTIVE]
+    assert states(out, "main", "veg", "bean", "tea") == [State.DONE, State.INACTIVE, State.INACTIVE, State.ACTIVE]
     assert potential(out, "bean") == 0.0
 
 
@@ -161,11 +160,11 @@ def test_a_leaf_claimed_by_a_peer_has_no_potential():
 def test_an_idle_robot_takes_the_highest_potential_after_one_active_tick():
     c = robot(build_tree(TEA), eff={"cup": 0.3, "teapot": 0.8})
     first = c.tick(0.0)
-    assert first.commands == [] and first.status.state_of("teapot") == ACTIVE
+    assert first.commands == [] and first.status.state_of("teapot") == State.ACTIVE
     second = c.tick(0.05)
-    assert second.commands == [Command(START, "teapot", "teapot")]
-    assert second.status.state_of("teapot") == WORKING     # announced in the same tick
-    assert second.status.state_of("drinks") == WORKING
+    assert second.commands == [Command(Action.START, "teapot", "teapot")]
+    assert second.status.state_of("teapot") == State.WORKING     # announced in the same tick
+    assert second.status.state_of("drinks") == State.WORKING
     assert c.tick(0.1).commands == []                       # one leaf at a time
 
 
@@ -176,11 +175,11 @@ def test_the_injected_executor_gets_every_command():
         def send(self, command):
             sent.append(command)
 
-    c = Controller(build_tree(TEA), "robot", ROBOT, 0, executor=Recorder())
+    c = Controller(build_tree(TEA), "robot", AgentKind.ROBOT, 0, executor=Recorder())
     c.start()
     c.tick(0.0)
     c.tick(0.05)
-    assert sent == [Command(START, "cup", "cup")]
+    assert sent == [Command(Action.START, "cup", "cup")]
 
 
 def test_a_failed_leaf_is_retried_then_left_to_others():
@@ -190,11 +189,11 @@ def test_a_failed_leaf_is_retried_then_left_to_others():
     for _ in range(20):
         out = c.tick(t)
         t += 0.05
-        if any(cmd.action == START for cmd in out.commands):
+        if any(cmd.action == Action.START for cmd in out.commands):
             starts += 1
             c.on_exec_result(ExecResult("a", False, "slipped"))
     assert starts == 2
-    assert potential(out, "a") == 0.0 and out.status.state_of("a") == ACTIVE
+    assert potential(out, "a") == 0.0 and out.status.state_of("a") == State.ACTIVE
 
 
 # ----------------------------------------------------------------------------- done
@@ -210,8 +209,8 @@ def test_a_peer_reporting_done_completes_the_leaf_and_stops_own_work():
     other.on_exec_result(ExecResult("cup", True))
     r.on_peer_status(other.tick(0.05).status, 0.1)
     out = r.tick(0.1)
-    assert Command(CANCEL, "cup", "cup") in out.commands
-    assert out.status.state_of("cup") == DONE and r.executing != "cup"
+    assert Command(Action.CANCEL, "cup", "cup") in out.commands
+    assert out.status.state_of("cup") == State.DONE and r.executing != "cup"
 
 
 def test_done_never_reverts_even_when_the_peer_stops_saying_so():
@@ -220,11 +219,11 @@ def test_done_never_reverts_even_when_the_peer_stops_saying_so():
     peer = robot(tree, "peer", 1)
     peer.on_exec_result(ExecResult("cup", True))
     r.on_peer_status(peer.tick(0.0).status, 0.0)
-    assert r.tick(0.0).status.state_of("cup") == DONE
+    assert r.tick(0.0).status.state_of("cup") == State.DONE
     peer.reset()
     peer.start()
     r.on_peer_status(peer.tick(0.05).status, 0.05)       # a restarted peer: cup not done there
-    assert r.tick(0.05).status.state_of("cup") == DONE
+    assert r.tick(0.05).status.state_of("cup") == State.DONE
 
 
 # ----------------------------------------------------------------------------- peers
@@ -239,7 +238,7 @@ def test_a_silent_peers_claims_lapse_but_its_done_flags_stay():
     assert r1.executing == "cup" and r2.executing == "teapot"
     r1.on_exec_result(ExecResult("cup", True))
     team.step(2)
-    assert r2.tick(team.t).status.state_of("cup") == DONE
+    assert r2.tick(team.t).status.state_of("cup") == State.DONE
     for _ in range(5):                                   # r2 goes silent while on the teapot
         out = r1.tick(team.t)
         team.t += 0.05
@@ -248,7 +247,7 @@ def test_a_silent_peers_claims_lapse_but_its_done_flags_stay():
         out = r1.tick(team.t)
         team.t += 0.05
     assert r1.executing == "teapot"                     # the claim lapsed: r1 took it
-    assert out.status.state_of("cup") == DONE
+    assert out.status.state_of("cup") == State.DONE
 
 
 def test_a_peer_running_a_different_tree_is_ignored_with_a_warning():
@@ -303,8 +302,8 @@ def test_two_robots_on_one_leaf_the_higher_potential_keeps_it_ties_to_the_lower_
     out = team.step()
     loser = "r2" if winner == "r1" else "r1"
     assert dict(r1=r1, r2=r2)[winner].executing == "a"
-    assert Command(CANCEL, "a", "a") in out[loser].commands
-    assert out[loser].status.state_of("a") == ACTIVE
+    assert Command(Action.CANCEL, "a", "a") in out[loser].commands
+    assert out[loser].status.state_of("a") == State.ACTIVE
     assert [c.winner for c in out[loser].conflicts] == [winner]
     team.step()
     assert dict(r1=r1, r2=r2)[loser].executing == "b"
@@ -318,7 +317,7 @@ def test_two_robots_on_alternatives_of_an_or_settle_it_the_same_way():
     team.step(2)
     assert (r1.executing, r2.executing) == ("a", "b")
     out = team.step()
-    assert Command(CANCEL, "b", "b") in out["r2"].commands and r1.executing == "a"
+    assert Command(Action.CANCEL, "b", "b") in out["r2"].commands and r1.executing == "a"
     team.step(2)
     assert r2.executing is None
 
@@ -339,9 +338,9 @@ def test_the_human_model_follows_started_and_done_and_chance():
     out = h.tick(0.05)
     assert potential(out, "cup") == 0.75 and potential(out, "teapot") == 0.25
     see(h, "cup", started=True, chance=8.0)
-    assert h.tick(0.1).status.state_of("cup") == WORKING
+    assert h.tick(0.1).status.state_of("cup") == State.WORKING
     see(h, "cup", done=True)
-    assert h.tick(0.15).status.state_of("cup") == DONE
+    assert h.tick(0.15).status.state_of("cup") == State.DONE
     assert h.tick(0.2).commands == []                    # the model never selects
 
 
@@ -349,7 +348,7 @@ def test_the_human_model_does_not_work_on_a_leaf_the_task_does_not_allow_yet():
     h = human(build_tree(TEA))
     h.tick(0.0)
     see(h, "apple", started=True)
-    assert h.tick(0.05).status.state_of("apple") == INACTIVE
+    assert h.tick(0.05).status.state_of("apple") == State.INACTIVE
 
 
 def collide(obj="cup"):
@@ -375,7 +374,7 @@ def answer(out, winner: str, words: str, *controllers: Controller) -> None:
 def test_a_collision_with_the_human_raises_one_issue_and_holds_the_arm():
     r, h, team, out = collide()
     assert [(i.node, i.other_node, i.agents) for i in out["robot"].issues] == [("cup", "cup", ("robot", "human"))]
-    assert Command(HOLD, "cup", "cup") in out["robot"].commands
+    assert Command(Action.HOLD, "cup", "cup") in out["robot"].commands
     for _ in range(10):
         assert team.step()["robot"].issues == []
     assert r.open_issue is not None and r.executing == "cup"
@@ -385,29 +384,29 @@ def test_yes_the_robot_resumes_and_the_human_model_goes_back_to_active():
     r, h, team, out = collide()
     answer(out, "robot", "yes", r, h)
     out = team.step()
-    assert Command(RESUME, "cup", "cup") in out["robot"].commands
-    assert out["human"].status.state_of("cup") == ACTIVE
+    assert Command(Action.RESUME, "cup", "cup") in out["robot"].commands
+    assert out["human"].status.state_of("cup") == State.ACTIVE
     for _ in range(5):
         out = team.step()
         assert out["robot"].issues == []                    # the stale Started does not ask again
-    assert out["human"].status.state_of("cup") == ACTIVE
+    assert out["human"].status.state_of("cup") == State.ACTIVE
     see(h, "cup", started=False)                             # a new episode from where the hand is
     see(h, "teapot", started=True)
     out = team.step(2)
-    assert out["human"].status.state_of("teapot") == WORKING and r.executing == "cup"
+    assert out["human"].status.state_of("teapot") == State.WORKING and r.executing == "cup"
 
 
 def test_no_the_robot_cancels_goes_active_and_takes_the_next_leaf():
     r, h, team, out = collide()
     answer(out, "human", "no", r, h)
     out = team.step()
-    assert Command(CANCEL, "cup", "cup") in out["robot"].commands
-    assert out["robot"].status.state_of("cup") == ACTIVE
-    assert Command(START, "teapot", "teapot") in out["robot"].commands
+    assert Command(Action.CANCEL, "cup", "cup") in out["robot"].commands
+    assert out["robot"].status.state_of("cup") == State.ACTIVE
+    assert Command(Action.START, "teapot", "teapot") in out["robot"].commands
     r.on_exec_result(ExecResult("teapot", True))
     for _ in range(int(20 / 0.05)):              # the human still works on the cup, beyond yield_hold
         out = team.step()
-        assert not any(c.action == START for c in out["robot"].commands)
+        assert not any(c.action == Action.START for c in out["robot"].commands)
 
 
 def test_the_robot_stays_off_a_yielded_leaf_for_a_while_after_the_human_stops():
@@ -420,7 +419,7 @@ def test_the_robot_stays_off_a_yielded_leaf_for_a_while_after_the_human_stops():
     starts = []
     for _ in range(int(20 / 0.05)):
         out = team.step()
-        starts += [team.t for c in out["robot"].commands if c.action == START and c.leaf == "cup"]
+        starts += [team.t for c in out["robot"].commands if c.action == Action.START and c.leaf == "cup"]
     assert starts and starts[0] - stopped > 15.0             # yield_hold: 15 s after the person stopped
 
 
@@ -434,7 +433,7 @@ def test_a_yes_to_the_follow_up_question_gives_the_yielded_leaf_back():
     team.step(3)
     assert r.executing is None                               # yield_hold: the robot stays off
     r.on_resolution(Resolution(issue.id, "cup", "robot", "yes"))   # "Should I place the cup?" - "yes"
-    starts = [c for c in team.step(2)["robot"].commands if c.action == START]
+    starts = [c for c in team.step(2)["robot"].commands if c.action == Action.START]
     assert r.executing == "cup" or starts
 
 
@@ -443,8 +442,8 @@ def test_an_unanswered_issue_yields_to_the_human():
     r.params.issue_timeout = 1.0
     cancels = []
     for _ in range(30):
-        cancels += [c for c in team.step()["robot"].commands if c.action == CANCEL]
-    assert cancels == [Command(CANCEL, "cup", "cup")]
+        cancels += [c for c in team.step()["robot"].commands if c.action == Action.CANCEL]
+    assert cancels == [Command(Action.CANCEL, "cup", "cup")]
 
 
 def test_a_collision_on_alternatives_under_an_or_names_both():
@@ -457,13 +456,13 @@ def test_a_collision_on_alternatives_under_an_or_names_both():
     see(h, "bean", started=True)
     team.step()
     out = team.step()
-    assert out["human"].status.state_of("bean") == WORKING   # allowed by the order, though claimed
+    assert out["human"].status.state_of("bean") == State.WORKING   # allowed by the order, though claimed
     issue = out["robot"].issues[0]
     assert (issue.node, issue.other_node, issue.other_object) == ("fish", "bean", "bean")
     h.on_resolution(Resolution(issue.id, "fish", "robot", "yes"))
     r.on_resolution(Resolution(issue.id, "fish", "robot", "yes"))
     out = team.step()
-    assert out["human"].status.state_of("bean") != WORKING
+    assert out["human"].status.state_of("bean") != State.WORKING
 
 
 def test_a_silent_human_never_releases_an_open_issue():
@@ -474,7 +473,7 @@ def test_a_silent_human_never_releases_an_open_issue():
         commands += team.step(silent=("human",))["robot"].commands
     assert commands == [] and r.open_issue is not None and r.executing == "cup"
     answer(out, "human", "no", r)                           # only the answer settles it
-    assert Command(CANCEL, "cup", "cup") in team.step(silent=("human",))["robot"].commands
+    assert Command(Action.CANCEL, "cup", "cup") in team.step(silent=("human",))["robot"].commands
 
 
 def test_a_silent_humans_issue_still_yields_after_the_issue_timeout():
@@ -482,14 +481,14 @@ def test_a_silent_humans_issue_still_yields_after_the_issue_timeout():
     r.params.peer_timeout, r.params.issue_timeout = 0.3, 1.0
     cancels = []
     for _ in range(30):
-        cancels += [c for c in team.step(silent=("human",))["robot"].commands if c.action == CANCEL]
-    assert cancels == [Command(CANCEL, "cup", "cup")]
+        cancels += [c for c in team.step(silent=("human",))["robot"].commands if c.action == Action.CANCEL]
+    assert cancels == [Command(Action.CANCEL, "cup", "cup")]
 
 
 def test_a_resolution_for_someone_elses_issue_is_ignored():
     r, h, team, out = collide()
     r.on_resolution(Resolution("other-robot-1", "cup", "human", "no"))
-    assert not any(c.action == CANCEL for c in team.step()["robot"].commands)
+    assert not any(c.action == Action.CANCEL for c in team.step()["robot"].commands)
     assert r.open_issue is not None
 
 
@@ -498,7 +497,7 @@ def test_reset_forgets_progress():
     c.on_exec_result(ExecResult("cup", True))
     c.tick(0.0)
     c.reset()
-    assert set(c.tick(0.05).status.states) == {INACTIVE}
+    assert set(c.tick(0.05).status.states) == {State.INACTIVE}
 
 
 # ----------------------------------------------------------------------------- the world, restarts
@@ -511,10 +510,10 @@ def test_an_object_resting_at_its_goal_is_done_whoever_placed_it():
         c.tick(0.0)
         c.on_world(["cup"], ["cup"])
         out = c.tick(0.05)
-        assert out.status.state_of("cup") == DONE          # no Started, no Done was ever seen
+        assert out.status.state_of("cup") == State.DONE          # no Started, no Done was ever seen
     h.on_world(["cup", "teapot"], ["cup", "teapot"])
     h.tick(0.1)
-    assert h.tick(0.15).status.state_of("apple") == ACTIVE  # the food opens on the world's word
+    assert h.tick(0.15).status.state_of("apple") == State.ACTIVE  # the food opens on the world's word
 
 
 def test_a_leaf_whose_object_is_at_its_goal_is_never_started():
@@ -523,8 +522,8 @@ def test_a_leaf_whose_object_is_at_its_goal_is_never_started():
     r.on_world(["cup"], [])                                  # there, not yet resting: not DONE either
     starts = []
     for k in range(5):
-        starts += [c.leaf for c in r.tick(0.05 * k).commands if c.action == START]
-    assert starts == ["teapot"] and r.state("cup") == ACTIVE
+        starts += [c.leaf for c in r.tick(0.05 * k).commands if c.action == Action.START]
+    assert starts == ["teapot"] and r.state("cup") == State.ACTIVE
 
 
 def test_the_world_finishing_the_robots_own_leaf_cancels_nothing_it_needs():
@@ -535,7 +534,7 @@ def test_the_world_finishing_the_robots_own_leaf_cancels_nothing_it_needs():
     assert r.executing == "cup"
     r.on_world(["cup"], ["cup"])                             # e.g. the person placed it meanwhile
     out = r.tick(0.1)
-    assert Command(CANCEL, "cup", "cup") in out.commands and r.state("cup") == DONE
+    assert Command(Action.CANCEL, "cup", "cup") in out.commands and r.state("cup") == State.DONE
 
 
 def test_a_paused_robot_starts_nothing_and_goes_on_with_what_it_does():
@@ -548,9 +547,9 @@ def test_a_paused_robot_starts_nothing_and_goes_on_with_what_it_does():
     commands = []
     for k in range(10):
         commands += r.tick(0.1 + 0.05 * k).commands
-    assert commands == [] and r.state("cup") == DONE
+    assert commands == [] and r.state("cup") == State.DONE
     r.set_paused(False)
-    assert Command(START, "teapot", "teapot") in r.tick(1.0).commands
+    assert Command(Action.START, "teapot", "teapot") in r.tick(1.0).commands
 
 
 def test_a_restarted_robot_adopts_what_its_arm_is_doing():
@@ -558,17 +557,17 @@ def test_a_restarted_robot_adopts_what_its_arm_is_doing():
     r = robot(tree, eff={"cup": 0.1, "teapot": 0.9})
     r.adopt("cup")                                           # the arm carries the cup
     out = r.tick(0.0)
-    assert out.commands == [Command(START, "cup", "cup")] and r.executing == "cup"
-    assert r.tick(0.05).status.state_of("cup") == WORKING
+    assert out.commands == [Command(Action.START, "cup", "cup")] and r.executing == "cup"
+    assert r.tick(0.05).status.state_of("cup") == State.WORKING
     r.on_exec_result(ExecResult("cup", True))
-    assert r.tick(0.1).status.state_of("cup") == DONE
+    assert r.tick(0.1).status.state_of("cup") == State.DONE
 
 
 def test_a_restarted_robot_adopts_nothing_the_world_shows_done():
     r = robot(build_tree(TEA), eff={"cup": 0.9, "teapot": 0.5})
     r.on_world(["cup"], ["cup"])
     r.adopt("cup")
-    starts = [c.leaf for k in range(3) for c in r.tick(0.05 * k).commands if c.action == START]
+    starts = [c.leaf for k in range(3) for c in r.tick(0.05 * k).commands if c.action == Action.START]
     assert starts == ["teapot"]
 
 
@@ -584,17 +583,17 @@ def test_an_inherited_question_keeps_the_arm_held_until_its_answer():
         out = team.step()
         commands += out["robot"].commands
         issues += out["robot"].issues
-    assert commands == [Command(START, "cup", "cup"), Command(HOLD, "cup", "cup")]
+    assert commands == [Command(Action.START, "cup", "cup"), Command(Action.HOLD, "cup", "cup")]
     assert issues == [] and r.open_issue is not None
     r.on_resolution(Resolution("robot-7", "teapot", "robot", "yes"))   # another leaf: not this one
     assert team.step()["robot"].commands == []
     r.on_resolution(Resolution("robot-7", "cup", "human", "no"))       # the old question's answer
-    assert Command(CANCEL, "cup", "cup") in team.step()["robot"].commands
+    assert Command(Action.CANCEL, "cup", "cup") in team.step()["robot"].commands
 
 
 def test_issue_ids_carry_the_incarnations_prefix():
     tree = build_tree(TEA)
-    r = Controller(tree, "robot", ROBOT, 0, lambda leaf: 0.9, issue_prefix="robot-3f2a")
+    r = Controller(tree, "robot", AgentKind.ROBOT, 0, lambda leaf: 0.9, issue_prefix="robot-3f2a")
     r.start()
     h = human(tree)
     team = Team(r, h)
@@ -611,4 +610,4 @@ def test_a_question_answered_again_otherwise_follows_the_persons_last_word():
     assert r.executing == "cup"
     answer(out, "human", "no", r)                            # asked again (a restarted dialogue): "no"
     out2 = team.step()
-    assert Command(CANCEL, "cup", "cup") in out2["robot"].commands and r.executing != "cup"
+    assert Command(Action.CANCEL, "cup", "cup") in out2["robot"].commands and r.executing != "cup"

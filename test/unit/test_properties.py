@@ -12,8 +12,8 @@ from typing import Any, Dict, List, Set, Tuple
 from hypothesis import given, note, strategies as st
 
 from hrc_tree import dryrun
-from hrc_tree.engine import DONE, HUMAN, ROBOT, WORKING
-from hrc_tree.tree import AND, LEAF, OR, THEN, Node, ObjectSpec, Tree, build_tree, order_met
+from hrc_tree.common import AgentKind, Kind, State
+from hrc_tree.tree import Node, ObjectSpec, Tree, build_tree, order_met
 
 MAX_DEPTH = 4
 
@@ -25,8 +25,8 @@ def task_trees(draw) -> Tree:
 
     def node(depth: int, leaves: int) -> Tuple[Any, ...]:
         if leaves == 1 and (depth == MAX_DEPTH or draw(st.integers(0, 3)) > 0):
-            return (LEAF, "l%d" % next(names))
-        kind = draw(st.sampled_from([THEN, AND, OR]))
+            return (Kind.LEAF, "l%d" % next(names))
+        kind = draw(st.sampled_from([Kind.THEN, Kind.AND, Kind.OR]))
         name = "%s%d" % (kind.lower(), next(names))
         if depth + 1 == MAX_DEPTH:
             sizes = [1] * leaves
@@ -39,8 +39,8 @@ def task_trees(draw) -> Tree:
         return (kind, name, [node(depth + 1, size) for size in sizes])
 
     spec = node(0, draw(st.integers(1, 12)))
-    if spec[0] == LEAF:
-        spec = (THEN, "root", [spec])
+    if spec[0] == Kind.LEAF:
+        spec = (Kind.THEN, "root", [spec])
     coordinate = st.floats(-0.3, 0.3, allow_nan=False)
     tree = build_tree(spec)
     objects = {leaf.object: ObjectSpec(leaf.object, (draw(coordinate), draw(coordinate), 0.0),
@@ -52,9 +52,9 @@ def task_trees(draw) -> Tree:
 def teams(draw) -> List[dryrun.AgentSpec]:
     humans = draw(st.integers(0, 1))
     robots = draw(st.integers(max(1, 2 - humans), 4 - humans))
-    agents = [dryrun.AgentSpec("r%d" % i, ROBOT) for i in range(robots)]
+    agents = [dryrun.AgentSpec("r%d" % i, AgentKind.ROBOT) for i in range(robots)]
     if humans:
-        agents.insert(draw(st.integers(0, robots)), dryrun.AgentSpec("person", HUMAN))
+        agents.insert(draw(st.integers(0, robots)), dryrun.AgentSpec("person", AgentKind.HUMAN))
     return agents
 
 
@@ -82,16 +82,16 @@ def bound(tree: Tree, config: dryrun.DryRunConfig) -> float:
 
 def executed_is_one_way_of_doing(node: Node, executed: Set[str]) -> bool:
     """The executed leaves complete `node` exactly: all children of THEN/AND, one child of an OR."""
-    if node.kind == LEAF:
+    if node.kind == Kind.LEAF:
         return node.name in executed
-    if node.kind == OR:
+    if node.kind == Kind.OR:
         touched = [c for c in node.children if any(l.name in executed for l in _leaves(c))]
         return len(touched) == 1 and executed_is_one_way_of_doing(touched[0], executed)
     return all(executed_is_one_way_of_doing(c, executed) for c in node.children)
 
 
 def _leaves(node: Node) -> List[Node]:
-    return [node] if node.kind == LEAF else [l for c in node.children for l in _leaves(c)]
+    return [node] if node.kind == Kind.LEAF else [l for c in node.children for l in _leaves(c)]
 
 
 @given(tree=task_trees(), agents=teams(), config=timings(), seed=st.integers(0, 2 ** 16))
@@ -119,16 +119,16 @@ def test_random_teams_finish_every_task_by_its_rules(tree, agents, config, seed)
     for k in range(int(round(summary["makespan_s"] / dt)) + 1):
         t = round(k * dt, 6)
         for e in by_time.get(t, []):
-            assert e["old"] != DONE, "%s's %s left DONE at %.2f" % (e["agent"], e["node"], t)
-            working[(e["agent"], e["node"])] = e["state"] == WORKING
-            if e["state"] == WORKING:
+            assert e["old"] != State.DONE, "%s's %s left DONE at %.2f" % (e["agent"], e["node"], t)
+            working[(e["agent"], e["node"])] = e["state"] == State.WORKING
+            if e["state"] == State.WORKING:
                 done_by_then = {leaf for when, leaf in placed if when <= t}
                 assert order_met(tree, e["node"], done_by_then), \
                     "%s WORKING on %s at %.2f before every earlier sibling of a THEN above it was done" % (
                         e["agent"], e["node"], t)
         robots_on: Dict[str, int] = {}
         for (agent, leaf), on in working.items():
-            if on and kinds[agent] == ROBOT:
+            if on and kinds[agent] == AgentKind.ROBOT:
                 robots_on[leaf] = robots_on.get(leaf, 0) + 1
         for leaf in list(overlap_ticks):
             if robots_on.get(leaf, 0) < 2:

@@ -6,8 +6,8 @@ import pytest
 import yaml
 
 from conftest import config_path
-from hrc_tree.tree import (AND, LEAF, OR, THEN, TreeError, available_leaves, build_tree, load_tree, order_met,
-                           tree_from_data)
+from hrc_tree.common import Kind
+from hrc_tree.tree import TreeError, available_leaves, build_tree, load_tree, order_met, tree_from_data
 
 GOOD = {
     "task": {"name": "tea_table", "kind": "THEN", "children": [
@@ -29,9 +29,9 @@ def bad(mutate):
 
 def test_the_paper_tree_loads_with_objects_ranked_for_the_robot():
     tree = load_tree(config_path("tea_table.yaml"))
-    assert tree.shape() == (THEN, "tea_table", None, (
-        (AND, "drinks", None, ((LEAF, "cup", "cup", ()), (LEAF, "teapot", "teapot", ()))),
-        (AND, "food", None, ((LEAF, "apple", "apple", ()), (LEAF, "burger", "burger", ())))))
+    assert tree.shape() == (Kind.THEN, "tea_table", None, (
+        (Kind.AND, "drinks", None, ((Kind.LEAF, "cup", "cup", ()), (Kind.LEAF, "teapot", "teapot", ()))),
+        (Kind.AND, "food", None, ((Kind.LEAF, "apple", "apple", ()), (Kind.LEAF, "burger", "burger", ())))))
     robot_home = (-0.45, 0.0, 0.25)
 
     def distance(name):
@@ -98,14 +98,14 @@ def test_unreadable_and_malformed_files_name_the_file(tmp_path):
 
 
 def test_or_rivals_are_the_leaves_under_the_other_children():
-    tree = build_tree((THEN, "r", [(OR, "o", [(LEAF, "a"), (AND, "b", [(LEAF, "b1"), (LEAF, "b2")])]),
-                                   (LEAF, "c")]))
+    tree = build_tree((Kind.THEN, "r", [(Kind.OR, "o", [(Kind.LEAF, "a"), (Kind.AND, "b", [(Kind.LEAF, "b1"), (Kind.LEAF, "b2")])]),
+                                   (Kind.LEAF, "c")]))
     assert tree.conflicts == {"a": ("b1", "b2"), "b1": ("a",), "b2": ("a",), "c": ()}
 
 
 def test_available_leaves_follow_then_and_or_and_commit_an_or_on_progress():
-    tree = build_tree((THEN, "r", [(OR, "o", [(LEAF, "a"), (THEN, "b", [(LEAF, "b1"), (LEAF, "b2")])]),
-                                   (AND, "n", [(LEAF, "c"), (LEAF, "d")])]))
+    tree = build_tree((Kind.THEN, "r", [(Kind.OR, "o", [(Kind.LEAF, "a"), (Kind.THEN, "b", [(Kind.LEAF, "b1"), (Kind.LEAF, "b2")])]),
+                                   (Kind.AND, "n", [(Kind.LEAF, "c"), (Kind.LEAF, "d")])]))
 
     def names(done):
         return [n.name for n in available_leaves(tree, set(done))]
@@ -117,8 +117,8 @@ def test_available_leaves_follow_then_and_or_and_commit_an_or_on_progress():
 
 
 def test_order_met_checks_the_earlier_siblings_of_every_then_above():
-    tree = build_tree((THEN, "r", [(AND, "a", [(LEAF, "a1"), (LEAF, "a2")]),
-                                   (THEN, "b", [(OR, "o", [(LEAF, "x"), (LEAF, "y")]), (LEAF, "b2")])]))
+    tree = build_tree((Kind.THEN, "r", [(Kind.AND, "a", [(Kind.LEAF, "a1"), (Kind.LEAF, "a2")]),
+                                   (Kind.THEN, "b", [(Kind.OR, "o", [(Kind.LEAF, "x"), (Kind.LEAF, "y")]), (Kind.LEAF, "b2")])]))
     assert order_met(tree, "a2", set())
     assert not order_met(tree, "x", {"a1"})
     assert order_met(tree, "x", {"a1", "a2"})

@@ -8,7 +8,8 @@ from typing import Any, Dict, List, Sequence, Tuple
 import pytest
 
 from hrc_tree import unr
-from hrc_tree.tree import LEAF, THEN, TreeError, load_tree, read_yaml
+from hrc_tree.common import Kind
+from hrc_tree.tree import TreeError, load_tree, read_yaml
 
 PACKAGE = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 UNR_FILE = os.path.join(PACKAGE, "config", "unr", "tea_table.yaml")
@@ -119,7 +120,7 @@ def test_paper_tree_has_the_nested_files_shape_for_both_agents() -> None:
     assert list(trees) == ["human", "robot"]
     for tree in trees.values():
         assert tree.shape() == NESTED.shape()
-        assert tree.root.kind == THEN and tree.root.name == "tea_table"
+        assert tree.root.kind == Kind.THEN and tree.root.name == "tea_table"
 
 
 def test_paper_tree_peers_pair_by_name() -> None:
@@ -253,7 +254,7 @@ def test_or_leaf_peers_need_one_with_its_label() -> None:
 def test_root_with_several_children_becomes_a_then(good: Dict[str, Any]) -> None:
     remove_tea_table(good)
     for tree in load(good).values():
-        assert tree.root.kind == THEN and tree.root.name == "ROOT"
+        assert tree.root.kind == Kind.THEN and tree.root.name == "ROOT"
         assert tree.shape()[3] == NESTED.shape()[3]
 
 
@@ -272,7 +273,7 @@ def test_every_behaviour_type_is_a_leaf(good: Dict[str, Any]) -> None:
     for name, leaf_type in (("cup_6_0_003", 3), ("teapot_6_0_004", 5), ("apple_6_0_006", 7)):
         node(good, name)["mask"]["type"] = leaf_type  # the name's digit 6 is another leaf type: fine
     assert all(tree.shape() == NESTED.shape() for tree in load(good).values())
-    assert all(n.kind == LEAF for n in load(good)["human"].leaves)
+    assert all(n.kind == Kind.LEAF for n in load(good)["human"].leaves)
 
 
 def test_leaf_children_may_be_absent(good: Dict[str, Any]) -> None:

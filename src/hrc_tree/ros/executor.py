@@ -20,7 +20,8 @@ import rospy
 from actionlib_msgs.msg import GoalStatus, GoalStatusArray
 from std_srvs.srv import SetBool
 
-from hrc_tree.engine import CANCEL, HOLD, RESUME, START, Command, ExecResult
+from hrc_tree.common import Action
+from hrc_tree.engine import Command, ExecResult
 from hrc_tree.msg import ArmState, PickPlaceAction, PickPlaceGoal
 from hrc_tree.ros import convert
 
@@ -91,25 +92,25 @@ class ActionExecutor:
 
     def send(self, command: Command) -> None:
         """Executor interface of hrc_tree.engine."""
-        if command.action == START:
+        if command.action == Action.START:
             self.leaf, self.object = command.leaf, command.object
             self.engine_hold = False
             self._send_goal()
-        elif command.action == CANCEL:
+        elif command.action == Action.CANCEL:
             if self.leaf == command.leaf:
                 self.client.cancel_goal()
                 self.leaf = self.object = ""
                 self.resend = False
                 self.engine_hold = self.holding = False        # a cancel ends a hold
-        elif command.action in (HOLD, RESUME):
-            self.engine_hold = command.action == HOLD
+        elif command.action in (Action.HOLD, Action.RESUME):
+            self.engine_hold = command.action == Action.HOLD
             self._sync_hold()
 
     def give_up(self, reason: str) -> None:
         """Cancel the running goal and report it failed (the world has made it moot)."""
         leaf = self.leaf
         if leaf:
-            self.send(Command(CANCEL, leaf, self.object))
+            self.send(Command(Action.CANCEL, leaf, self.object))
             self.report(ExecResult(leaf, False, reason))
 
     def set_careful(self, on: bool) -> None:

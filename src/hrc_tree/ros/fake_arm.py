@@ -34,7 +34,8 @@ import tf2_ros
 from std_srvs.srv import SetBool, SetBoolResponse
 
 from hrc_tree import dryrun
-from hrc_tree.engine import CANCEL, HOLD, RESUME, START, Command
+from hrc_tree.common import Action
+from hrc_tree.engine import Command
 from hrc_tree.msg import ArmState, ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
 from hrc_tree.ros import convert
 from hrc_tree.ros.goal_client import ClientWatch, goal_client
@@ -157,9 +158,9 @@ class FakeArm:
                 leaf = self.arm.leaf.name if self.arm.leaf else ""
                 if not item and self.stop_when_released:     # an orphan's hold released: it stops now
                     self.stop_when_released = False
-                    self.arm.send(Command(CANCEL, leaf, ""))
+                    self.arm.send(Command(Action.CANCEL, leaf, ""))
                 else:
-                    self.arm.send(Command(HOLD if item else RESUME, leaf, ""))
+                    self.arm.send(Command(Action.HOLD if item else Action.RESUME, leaf, ""))
             elif what == "client_gone":
                 self._orphan(item)
 
@@ -199,7 +200,7 @@ class FakeArm:
             rospy.loginfo("fake_arm: %s waits for the arm to finish with %s", goal.object, working)
         else:
             if old is not None:                            # a new goal preempts the running one
-                self.arm.send(Command(CANCEL, old, ""))
+                self.arm.send(Command(Action.CANCEL, old, ""))
             self.goal_leaf = leaf.name
             self._start(leaf.name)
         self.clients.watch(self.goal_id if self.goal_leaf is not None else "")
@@ -207,7 +208,7 @@ class FakeArm:
     def _start(self, leaf: str) -> None:
         self.waiting = None
         self.stop_when_released = False
-        self.arm.send(Command(START, leaf, self.tree.node(leaf).object))
+        self.arm.send(Command(Action.START, leaf, self.tree.node(leaf).object))
 
     def _preempt(self) -> None:
         if self.goal_leaf is None or not self.server.is_preempt_requested() or self.server.is_new_goal_available():
@@ -219,7 +220,7 @@ class FakeArm:
         elif self.arm.phase == "place":
             return                      # at its place pose: the place is finished (and succeeds)
         else:
-            self.arm.send(Command(CANCEL, leaf, ""))
+            self.arm.send(Command(Action.CANCEL, leaf, ""))
             if self.arm.phase != "put_down":               # nothing in the gripper: done at once
                 self._finish(leaf, False, "cancelled")
 
@@ -236,7 +237,7 @@ class FakeArm:
                 self.stop_when_released = True
                 what = "held; back home without it once released"
             else:
-                self.arm.send(Command(CANCEL, leaf, ""))
+                self.arm.send(Command(Action.CANCEL, leaf, ""))
                 what = "back home without it"
         else:
             what = "finishing its place"

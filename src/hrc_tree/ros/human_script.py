@@ -28,7 +28,8 @@ import rospy
 from std_msgs.msg import String
 
 from hrc_tree import dryrun, speech
-from hrc_tree.engine import DONE, WORKING, Resolution
+from hrc_tree.common import State
+from hrc_tree.engine import Resolution
 from hrc_tree.msg import Audio, Issue, ObjectPoses, ObjectStatus, Resolution as ResolutionMsg, TreeStatus
 from hrc_tree.ros import checks, convert
 from hrc_tree.ros.task_tree import list_param, package_file
@@ -240,16 +241,16 @@ class HumanScript:
         view = self.robots.get(msg.agent)
         if view is None:
             return
-        if msg.nodes and msg.nodes[0].state != "INACTIVE":
+        if msg.nodes and msg.nodes[0].state != State.INACTIVE:
             self.waiting.discard(msg.agent)
         view.leaf = None
         for node in msg.nodes:
             leaf = self.tree.by_name.get(node.name)
             if leaf is None or not leaf.is_leaf:
                 continue
-            if node.state == DONE and leaf.name not in self.world.placed_by:
+            if node.state == State.DONE and leaf.name not in self.world.placed_by:
                 self.world.place(leaf, msg.agent, now)      # a robot placed it (the person saw it)
-            elif node.state == WORKING:
+            elif node.state == State.WORKING:
                 view.leaf = leaf
         for obj, holder in list(self.world.holder.items()):   # a robot "holds" what it goes for
             if holder == msg.agent:

@@ -24,6 +24,7 @@ from typing import Any, Dict, List, Optional, Tuple
 import rospy
 from std_msgs.msg import String
 
+from hrc_tree.common import Kind, State
 from hrc_tree.msg import Issue, ObjectPoses, Resolution, TreeStatus
 from hrc_tree.ros import checks, convert
 from hrc_tree.ros.task_tree import list_param, package_file
@@ -98,13 +99,13 @@ class RunReport:
             self.start_sim, self.next_progress = t, t + self.progress_every
         seen = self.states.setdefault(msg.agent, {})
         for node in msg.nodes:
-            old = seen.get(node.name, "INACTIVE")
+            old = seen.get(node.name, State.INACTIVE)
             if old == node.state:
                 continue
             seen[node.name] = node.state
-            if node.kind == "LEAF" or node.name == self.tree.root.name:
+            if node.kind == Kind.LEAF or node.name == self.tree.root.name:
                 self.say("%-6s %-10s %s -> %s" % (msg.agent, node.name, old, node.state), t)
-            if node.kind == "LEAF" and old == "WORKING" and node.state == "DONE":
+            if node.kind == Kind.LEAF and old == State.WORKING and node.state == State.DONE:
                 self.did[node.name] = msg.agent
 
     def _interrupted(self) -> None:
@@ -145,7 +146,7 @@ class RunReport:
 
     def _done(self) -> bool:
         root = self.tree.root.name
-        return all(self.states.get(a, {}).get(root) == "DONE" for a in self.agents)
+        return all(self.states.get(a, {}).get(root) == State.DONE for a in self.agents)
 
     def _finish(self, now: float, done: bool, interrupted: bool = False) -> None:
         if self.finished:

@@ -39,7 +39,8 @@ import tf2_ros
 from std_srvs.srv import Trigger, TriggerResponse
 
 from hrc_tree import unr
-from hrc_tree.engine import HUMAN, ROBOT, Controller, EngineParams
+from hrc_tree.common import AgentKind
+from hrc_tree.engine import Controller, EngineParams
 from hrc_tree.liveness import Silence
 from hrc_tree.msg import Issue, ObjectPoses, ObjectStatus, Resolution, TreeStatus
 from hrc_tree.progress import GoalTolerance, GoalWatch
@@ -144,12 +145,12 @@ class TaskTreeNode:
 
     def __init__(self) -> None:
         self.agent = rospy.get_param("~agent", "robot")
-        self.kind = rospy.get_param("~kind", HUMAN if self.agent == HUMAN else ROBOT)
-        if self.kind not in (ROBOT, HUMAN):
+        self.kind = rospy.get_param("~kind", AgentKind.HUMAN if self.agent == AgentKind.HUMAN else AgentKind.ROBOT)
+        if self.kind not in (AgentKind.ROBOT, AgentKind.HUMAN):
             raise ValueError("parameter ~kind must be robot or human, got %r" % (self.kind,))
         tree_path = rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml")
         self.tree = load_agent_tree(tree_path, self.agent, rospy.get_param("~objects", ""))
-        self.peers = list_param("~peers", [HUMAN] if self.kind == ROBOT else [ROBOT])
+        self.peers = list_param("~peers", [AgentKind.HUMAN] if self.kind == AgentKind.ROBOT else [AgentKind.ROBOT])
         params = engine_params()
         self.log = convert.LogOnce()
         self.inbound = checks.Inbound(self.agent)
@@ -164,8 +165,8 @@ class TaskTreeNode:
         self.person = ""
         self.senses: Optional[RobotSenses] = None
         self.executor: Optional[ActionExecutor] = None
-        if self.kind == ROBOT:
-            self.person = rospy.get_param("~person", HUMAN if HUMAN in self.peers else "")
+        if self.kind == AgentKind.ROBOT:
+            self.person = rospy.get_param("~person", AgentKind.HUMAN if AgentKind.HUMAN in self.peers else "")
             self.senses = RobotSenses(self.tree, self.frame, rospy.get_param("~base_frame", "base"),
                                       list_param("~ee_frames", ["left_gripper", "right_gripper"]),
                                       convert.number_param("~reach", 1.1), self.log)
@@ -184,11 +185,11 @@ class TaskTreeNode:
         rospy.Subscriber("/hrc/resolution", Resolution, self._enqueue("resolution"), queue_size=20)
         self.poses_topic = rospy.resolve_name(rospy.get_param("~object_poses", "/hrc/object_poses"))
         rospy.Subscriber(self.poses_topic, ObjectPoses, self._enqueue("poses"), queue_size=10)
-        if self.kind == HUMAN or self.person:
+        if self.kind == AgentKind.HUMAN or self.person:
             for obj in sorted(self.tree.objects):
                 rospy.Subscriber("/hrc/objects/%s/status" % obj, ObjectStatus, self._enqueue("object", obj),
                                  queue_size=20)
-        if self.kind == HUMAN:
+        if self.kind == AgentKind.HUMAN:
             rospy.Subscriber("/hrc/issue", Issue, self._enqueue("issue"), queue_size=20)
         rospy.Service("~start", Trigger, self._service("start"))
         rospy.Service("~reset", Trigger, self._service("reset"))
@@ -427,7 +428,7 @@ class TaskTreeNode:
             return
         if self.person:
             self.perception.heard("perception", received)
-        if self.kind == HUMAN:
+        if self.kind == AgentKind.HUMAN:
             self.controller.on_object_status(convert.observation_from_msg(msg))
 
     def _resolution(self, msg: Resolution) -> None:

@@ -1,0 +1,49 @@
+"""The package's shared enumerations: a node's state, a node's kind, an agent's kind, and what an
+engine asks of its executor. Each is a `str` enum, so that its members are the very strings that
+travel in messages and files ("DONE", "LEAF", "robot", "start") and compare equal to them."""
+
+import enum
+
+
+class _Named(str, enum.Enum):
+    """A str enum that prints as its value ("DONE", not "State.DONE")."""
+
+    def __str__(self) -> str:
+        return str(self.value)
+
+
+class State(_Named):
+    """A node's display state, the four of the paper's Fig. 5 (docs/DESIGN.md §4)."""
+
+    INACTIVE = "INACTIVE"    # not yet eligible under the task's constraints
+    ACTIVE = "ACTIVE"        # eligible, not done, this agent not on it
+    WORKING = "WORKING"      # this agent is on it
+    DONE = "DONE"            # completed, by anyone; never reverts
+
+
+class Kind(_Named):
+    """A node's kind in the task tree."""
+
+    THEN = "THEN"            # children in order
+    AND = "AND"              # all children, any order
+    OR = "OR"                # exactly one child
+    LEAF = "LEAF"            # a behaviour on one object: pick-and-place
+
+
+COMPOSITES = (Kind.THEN, Kind.AND, Kind.OR)
+
+
+class AgentKind(_Named):
+    """Who runs a tree: a robot (selects and executes leaves) or the robot's model of a person."""
+
+    ROBOT = "robot"
+    HUMAN = "human"
+
+
+class Action(_Named):
+    """What an engine asks of its executor (hrc_tree.engine.Command.action)."""
+
+    START = "start"
+    CANCEL = "cancel"
+    HOLD = "hold"
+    RESUME = "resume"
