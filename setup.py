@@ -4,6 +4,6 @@ from setuptools import setup
 from catkin_pkg.python_setup import generate_distutils_setup
 
 setup(**generate_distutils_setup(
-    packages=['hrc_tree', 'hrc_tree.ros', 'hrc_tree.sim'],
+    packages=['hrc_tree', 'hrc_tree.ros', 'hrc_tree.ros.standins', 'hrc_tree.sim'],
     package_dir={'': 'src'},
 ))

@@ -26,7 +26,7 @@ from std_msgs.msg import String
 
 from hrc_tree import dryrun, reach
 from hrc_tree.ros import convert
-from hrc_tree.ros.human_script import HumanScript
+from hrc_tree.ros.standins.human_script import HumanScript
 from hrc_tree.sim.scene import load_scene
 
 
