@@ -6,7 +6,7 @@ import logging
 import sys
 from typing import Any, Dict, List, Optional, Sequence
 
-from hrc_tree import dryrun, listen, replay, unr
+from hrc_tree import dryrun, listen, replay, simulated, unr
 from hrc_tree.common import AgentKind, State
 from hrc_tree.tree import Tree, TreeError, config_file, read_yaml, tree_from_data
 
@@ -66,7 +66,7 @@ def dry_run_main(argv: Sequence[str]) -> int:
         config = dryrun.load_config(config_path) if config_path else dryrun.DryRunConfig()
         steps = None
         if args.human_script:
-            steps, person = dryrun.load_script(args.human_script, tree)
+            steps, person = simulated.load_script(args.human_script, tree)
             if person:
                 config = dryrun.with_person(config, person, args.human_script)
         if (steps is not None or args.human == "random") and not any(a.kind == AgentKind.HUMAN for a in agents):

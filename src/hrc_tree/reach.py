@@ -67,7 +67,7 @@ def random_reach(rng: np.random.Generator, start: Sequence[float], obj: Sequence
 
 
 class PersonMotion:
-    """A simulated person's hand paths (hrc_tree.dryrun.Motion): reaches drawn by random_reach,
+    """A simulated person's hand paths (hrc_tree.simulated.Motion): reaches drawn by random_reach,
     carries and returns on a minimum-jerk lift arc, grasps and releases in place. A carried
     object keeps its offset from the hand (`carry_offset`, object minus hand, set at the grasp),
     so the carry aims the hand where the object lands on its goal."""

@@ -8,14 +8,14 @@ import sys
 import pytest
 
 from conftest import ROOT, SRC, config_path
-from hrc_tree import dryrun
+from hrc_tree import dryrun, simulated
 from hrc_tree.cli import main
 from hrc_tree.tree import TreeError, load_tree
 
 
 def paper_run(tree_file="tea_table.yaml"):
     tree = load_tree(config_path(tree_file))
-    steps, _ = dryrun.load_script(config_path("scenarios", "paper.yaml"), tree)
+    steps, _ = simulated.load_script(config_path("scenarios", "paper.yaml"), tree)
     return dryrun.run(tree, dryrun.parse_agents("robot:robot,human:human"),
                       dryrun.load_config(config_path("dry_run.yaml")), steps)
 
@@ -120,18 +120,18 @@ def test_script_answers_accept_yaml_booleans_and_repeats(tmp_path):
     script = tmp_path / "s.yaml"
     script.write_text("steps:\n  - {object: cup, answer: yes}\n  - {object: teapot, answer: [banana, no]}\n"
                       "  - {object: apple, answer: null}\n")
-    steps, _ = dryrun.load_script(str(script), tree)
+    steps, _ = simulated.load_script(str(script), tree)
     assert [s.answers for s in steps] == [("yes",), ("banana", "no"), ("", "")]
     with pytest.raises(TreeError, match="steps\\[0\\]: unknown key\\(s\\) when"):
         script.write_text("steps:\n  - {object: cup, when: now}\n")
-        dryrun.load_script(str(script), tree)
+        simulated.load_script(str(script), tree)
 
 
 def test_silence_twice_yields_to_the_human(tmp_path):
     tree = load_tree(config_path("tea_table.yaml"))
     script = tmp_path / "s.yaml"
     script.write_text("steps:\n  - {object: cup, answer: null}\n")
-    steps, _ = dryrun.load_script(str(script), tree)
+    steps, _ = simulated.load_script(str(script), tree)
     events = dryrun.run(tree, dryrun.parse_agents("robot,human:human"), dryrun.DryRunConfig(), steps)
     said = [e["text"] for e in events if e["type"] == "say"]
     assert said[:2] == [said[0], said[0]] and "I will leave the cup to you" in said[2]

@@ -11,7 +11,7 @@ from typing import Any, Dict, List, Set, Tuple
 
 from hypothesis import given, note, strategies as st
 
-from hrc_tree import dryrun
+from hrc_tree import dryrun, simulated
 from hrc_tree.common import AgentKind, Kind, State
 from hrc_tree.tree import Node, ObjectSpec, Tree, build_tree, order_met
 
@@ -63,11 +63,11 @@ def timings(draw) -> dryrun.DryRunConfig:
     seconds = st.floats(0.05, 1.0, allow_nan=False)
     return dryrun.DryRunConfig(
         rate=20.0,
-        arm=dryrun.ArmConfig(speed=draw(st.floats(0.3, 3.0)), grasp_time=draw(seconds), place_time=draw(seconds)),
-        person=dryrun.PersonConfig(reach_time=draw(st.floats(0.2, 1.5)), grasp_time=draw(seconds),
+        arm=simulated.ArmConfig(speed=draw(st.floats(0.3, 3.0)), grasp_time=draw(seconds), place_time=draw(seconds)),
+        person=simulated.PersonConfig(reach_time=draw(st.floats(0.2, 1.5)), grasp_time=draw(seconds),
                                    carry_time=draw(seconds), place_time=draw(seconds),
                                    return_time=draw(seconds), started_after=draw(st.floats(0.1, 0.8))),
-        talk=dryrun.TalkConfig(question_time=draw(seconds), reply_time=draw(seconds), answer_timeout=draw(seconds)))
+        talk=simulated.TalkConfig(question_time=draw(seconds), reply_time=draw(seconds), answer_timeout=draw(seconds)))
 
 
 def bound(tree: Tree, config: dryrun.DryRunConfig) -> float:

@@ -20,7 +20,7 @@ from typing import Any, Dict, List, Optional, Tuple
 
 import rospy
 
-from hrc_tree import dryrun
+from hrc_tree import simulated
 from hrc_tree.ros.task_tree import load_agent_tree
 from hrc_tree.tree import TreeError, load_tree
 
@@ -61,7 +61,7 @@ def check(name: str, value: str, rule: str, args: Dict[str, str]) -> str:
             if rule == "tree":
                 load_agent_tree(value, args.get("agent", "robot"), "")
             elif rule == "scenario":
-                dryrun.load_script(value, load_tree(args["tree"]))
+                simulated.load_script(value, load_tree(args["tree"]))
         except (TreeError, ValueError, KeyError) as err:
             return str(err)
         return ""

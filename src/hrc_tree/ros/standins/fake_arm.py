@@ -33,7 +33,7 @@ import rospy
 import tf2_ros
 from std_srvs.srv import SetBool, SetBoolResponse
 
-from hrc_tree import dryrun
+from hrc_tree import dryrun, simulated
 from hrc_tree.common import Action
 from hrc_tree.engine import Command
 from hrc_tree.msg import ArmState, ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
@@ -53,10 +53,10 @@ class FakeArm:
         self.tree = load_tree(rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml"))
         config_path = rospy.get_param("~config", "") or package_file("config", "dry_run.yaml")
         self.config = dryrun.load_config(config_path).arm
-        self.world = dryrun.World(self.tree)
+        self.world = simulated.World(self.tree)
         self.agent = rospy.get_name()
         self._restore_world()
-        self.arm = dryrun.SimArm(self.agent, self.config, self.world, self.config.home)
+        self.arm = simulated.SimArm(self.agent, self.config, self.world, self.config.home)
         self.frame = rospy.get_param("~frame", "table")
         self.base_frame = rospy.get_param("~base_frame", "base")
         self.ee_frame = rospy.get_param("~ee_frame", "right_gripper")

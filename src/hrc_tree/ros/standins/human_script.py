@@ -27,7 +27,7 @@ import numpy as np
 import rospy
 from std_msgs.msg import String
 
-from hrc_tree import dryrun, speech
+from hrc_tree import dryrun, simulated, speech
 from hrc_tree.common import State
 from hrc_tree.engine import Resolution
 from hrc_tree.msg import Audio, Issue, ObjectPoses, ObjectStatus, Resolution as ResolutionMsg, TreeStatus
@@ -37,14 +37,14 @@ from hrc_tree.tree import Node, load_tree
 
 
 class RobotView:
-    """What the person sees of one robot: the leaf it is going for (duck-types dryrun.SimArm)."""
+    """What the person sees of one robot: the leaf it is going for (duck-types simulated.SimArm)."""
 
     def __init__(self) -> None:
         self.leaf: Optional[Node] = None
 
 
 class HumanScript:
-    """A dryrun.SimPerson and dryrun.SimTalk driven by ROS topics."""
+    """A simulated.SimPerson and dryrun.SimTalk driven by ROS topics."""
 
     def __init__(self) -> None:
         self.agent = rospy.get_param("~agent", "human")
@@ -56,10 +56,10 @@ class HumanScript:
             rng = random.Random(convert.int_param("~seed", 0))
         else:
             script = rospy.get_param("~scenario", "") or package_file("config", "scenarios", "paper.yaml")
-            steps, person = dryrun.load_script(script, self.tree)
+            steps, person = simulated.load_script(script, self.tree)
             if person:
                 config = dryrun.with_person(config, person, script)
-        self.world = dryrun.World(self.tree)
+        self.world = simulated.World(self.tree)
         self.robots = {name: RobotView() for name in list_param("~robots", ["robot"])}
         self.waiting = set(self.robots) if rospy.get_param("~wait_for_robots", True) else set()
         self.inbound = checks.Inbound(rospy.get_name().lstrip("/"))
@@ -67,7 +67,7 @@ class HumanScript:
         self.run_agents = checks.run_agents()
         self.book = checks.IssueBook()
         self.action = ""
-        self.person = dryrun.SimPerson(self.agent, config.person, self.world, steps, rng, list(self.robots.values()),
+        self.person = simulated.SimPerson(self.agent, config.person, self.world, steps, rng, list(self.robots.values()),
                                        self._motion())
         self.talk = dryrun.SimTalk(config.talk)
         self.asked: Dict[str, str] = {}                 # issue id -> object
@@ -135,7 +135,7 @@ class HumanScript:
 
     # ------------------------------------------------------------- what the person shows (hooks)
 
-    def _motion(self) -> Optional[dryrun.Motion]:
+    def _motion(self) -> Optional[simulated.Motion]:
         """How the hand moves (None: the dry run's straight lines)."""
         return None
 

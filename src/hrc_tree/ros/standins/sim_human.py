@@ -24,7 +24,7 @@ import rospy
 from geometry_msgs.msg import PointStamped
 from std_msgs.msg import String
 
-from hrc_tree import dryrun, reach
+from hrc_tree import reach, simulated
 from hrc_tree.ros import convert
 from hrc_tree.ros.standins.human_script import HumanScript
 from hrc_tree.sim.scene import load_scene
@@ -55,7 +55,7 @@ class SimHuman(HumanScript):
             return
         super()._update(event)
 
-    def _motion(self) -> Optional[dryrun.Motion]:
+    def _motion(self) -> Optional[simulated.Motion]:
         return self.motion
 
     def _publishers(self) -> None:

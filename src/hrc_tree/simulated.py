@@ -1,0 +1,433 @@
+"""The simulated agents of the dry run and of the ROS stand-ins (fake_arm, human_script, sim_human):
+the world (where the objects are, who holds and who placed them), a robot's arm whose
+pick-and-place takes the time its distances say, and a person who follows a human script or a
+random policy, seen by an ideal intention tracker. No ROS, no clock: each is advanced by its
+caller with explicit time."""
+
+import math
+import random
+from dataclasses import dataclass
+from typing import Any, Dict, List, Optional, Protocol, Sequence, Tuple
+
+from hrc_tree import settings
+from hrc_tree.common import Action, Kind
+from hrc_tree.engine import Command, ExecResult, Issue, ObjectObservation, Resolution
+from hrc_tree.tree import Node, Point, Tree, TreeError, available_leaves, read_yaml
+
+
+# --------------------------------------------------------------------------- configuration
+
+
+@dataclass
+class ArmConfig:
+    """A simulated robot arm."""
+
+    home: Point = (-0.45, 0.0, 0.25)   # end-effector rest position (table frame)
+    base: Point = (-0.75, 0.0, 0.0)    # where reach is measured from
+    reach: float = 1.1               # m; objects farther from the base are unreachable
+    speed: float = 0.25              # m/s of the end effector
+    grasp_time: float = 1.0
+    place_time: float = 1.0
+
+
+@dataclass
+class PersonConfig:
+    """A simulated person and an ideal intention tracker."""
+
+    home: Point = (0.55, 0.0, 0.15)
+    reach_time: float = 1.2
+    grasp_time: float = 0.5
+    carry_time: float = 1.5
+    place_time: float = 0.5
+    return_time: float = 1.0
+    started_after: float = 0.4       # share of a reach after which the tracker says Started
+
+
+@dataclass
+class TalkConfig:
+    """How long the simulated dialogue takes."""
+
+    question_time: float = 3.0       # s to say the question
+    reply_time: float = 1.0          # s from the end of the question to the end of the answer
+    answer_timeout: float = 5.0      # s of silence before asking again
+
+
+# --------------------------------------------------------------------------- human scripts
+
+
+@dataclass(frozen=True)
+class Step:
+    """One step of a human script: go for `object` (once the task allows it, after `delay` s)
+    and, if the robot asks about it, say `answers` (first answer, then the one to a repeat)."""
+
+    object: str
+    answers: Tuple[str, ...] = ("no",)
+    delay: float = 0.0
+
+
+def load_script(path: str, tree: Tree) -> Tuple[List[Step], Dict[str, Any]]:
+    """Read a human script: `steps:` (object, answer, delay) and optional `person:` overrides."""
+    data = read_yaml(path)
+    if not isinstance(data, dict) or "steps" not in data:
+        raise TreeError(path, "", "a human script is a mapping with a 'steps' list")
+    unknown = sorted(set(data) - {"steps", "person", "description"})
+    if unknown:
+        raise TreeError(path, "", "unknown key(s) %s (expected steps, person, description)"
+                        % ", ".join(unknown))
+    if not isinstance(data["steps"], list):
+        raise TreeError(path, "steps", "expected a list of steps")
+    objects = {leaf.object for leaf in tree.leaves}
+    steps = []
+    for i, item in enumerate(data["steps"]):
+        where = "steps[%d]" % i
+        if not isinstance(item, dict) or "object" not in item:
+            raise TreeError(path, where, "a step is a mapping with at least 'object'")
+        bad = sorted(set(item) - {"object", "answer", "delay"})
+        if bad:
+            raise TreeError(path, where, "unknown key(s) %s (expected object, answer, delay)" % ", ".join(bad))
+        if item["object"] not in objects:
+            raise TreeError(path, where + "/object", "no leaf of the task acts on %r (objects: %s)"
+                            % (item["object"], ", ".join(sorted(objects))))
+        steps.append(Step(item["object"], _answers(item.get("answer", "no"), path, where + "/answer"),
+                          settings.number(item.get("delay", 0.0), path, where + "/delay")))
+    person = data.get("person") or {}
+    return steps, person
+
+
+def _answers(value: Any, source: str, path: str) -> Tuple[str, ...]:
+    # YAML 1.1 reads a bare yes / no as a boolean: take it as the word
+    if isinstance(value, bool):
+        return ("yes" if value else "no",)
+    if value is None:
+        return ("", "")
+    if isinstance(value, str):
+        return (value,)
+    if isinstance(value, list) and all(isinstance(v, (str, bool)) or v is None for v in value) and value:
+        return tuple("yes" if v is True else "no" if v is False else (v or "") for v in value)
+    raise TreeError(source, path, "expected the words said (e.g. yes, no, or a list for a repeat), got %r"
+                    % (value,))
+
+
+# --------------------------------------------------------------------------- the world
+
+
+def _dist(a: Sequence[float], b: Sequence[float]) -> float:
+    return math.sqrt(sum((x - y) ** 2 for x, y in zip(a, b)))
+
+
+def _lerp(a: Sequence[float], b: Sequence[float], s: float) -> Point:
+    s = min(1.0, max(0.0, s))
+    return (a[0] + (b[0] - a[0]) * s, a[1] + (b[1] - a[1]) * s, a[2] + (b[2] - a[2]) * s)
+
+
+class World:
+    """Ground truth: where objects are, who holds them, who placed which leaf."""
+
+    def __init__(self, tree: Tree) -> None:
+        self.tree = tree
+        self.position: Dict[str, Point] = {name: spec.start for name, spec in tree.objects.items()}
+        self.holder: Dict[str, str] = {}
+        self.placed_by: Dict[str, str] = {}       # leaf -> agent
+        self.placed_at: Dict[str, float] = {}
+        self.violations: List[str] = []
+
+    def available(self) -> List[Node]:
+        """Leaves the task's order allows now."""
+        return available_leaves(self.tree, set(self.placed_by))
+
+    def allows(self, leaf: str) -> bool:
+        """May `leaf` be started now?"""
+        return any(n.name == leaf for n in self.available())
+
+    def grasp(self, leaf: Node, agent: str) -> str:
+        """Take the leaf's object; returns why not, or ''."""
+        if leaf.name in self.placed_by:
+            return "already placed by %s" % self.placed_by[leaf.name]
+        if leaf.object in self.holder:
+            return "object held by %s" % self.holder[leaf.object]
+        self.holder[leaf.object] = agent
+        return ""
+
+    def place(self, leaf: Node, agent: str, t: float) -> None:
+        """Put the object at its goal: the leaf is done, by `agent`."""
+        self.holder.pop(leaf.object, None)
+        self.position[leaf.object] = self.tree.objects[leaf.object].goal
+        if leaf.name in self.placed_by:
+            self.violations.append("%.2f s: %s placed %s, already placed by %s"
+                                   % (t, agent, leaf.name, self.placed_by[leaf.name]))
+        for ancestor in self.tree.ancestors(leaf):
+            if ancestor.kind == Kind.OR:
+                others = [n for n in self.tree.leaves_under(ancestor) if n.name in self.placed_by
+                          and leaf.name in self.tree.conflicts[n.name]]
+                if others:
+                    self.violations.append("%.2f s: %s placed %s under OR %s, whose alternative %s was "
+                                           "already done" % (t, agent, leaf.name, ancestor.name,
+                                                             others[0].name))
+        self.placed_by[leaf.name] = agent
+        self.placed_at[leaf.name] = t
+
+    def put_down(self, leaf: Node, at: Point) -> None:
+        """Let go of the object where it is."""
+        self.holder.pop(leaf.object, None)
+        self.position[leaf.object] = (at[0], at[1], 0.0)
+
+
+class SimArm:
+    """A robot's arm: pick-and-place phases timed from distances; honours hold and cancel."""
+
+    def __init__(self, agent: str, config: ArmConfig, world: World, home: Point) -> None:
+        self.agent = agent
+        self.config = config
+        self.world = world
+        self.home = home
+        self.position: Point = home
+        self.leaf: Optional[Node] = None
+        self.phase = "idle"
+        self.phase_from: Point = home
+        self.phase_to: Point = home
+        self.phase_time = 0.0
+        self.elapsed = 0.0
+        self.held = False
+        self.results: List[ExecResult] = []
+
+    def efficiency(self, leaf: Node) -> float:
+        """Higher when the end effector is nearer the object; 0 when the object is out of reach."""
+        position = self.world.position[leaf.object]
+        if _dist(self.config.base, position) > self.config.reach:
+            return 0.0
+        return 1.0 / (1.0 + _dist(self.position, position))
+
+    def send(self, command: Command) -> None:
+        """Executor interface: start / cancel / hold / resume."""
+        if command.action == Action.START:
+            putting_down = self.phase == "put_down" and self.leaf is not None
+            if putting_down:                       # a new goal preempts: let go of the old object first
+                self.world.put_down(self.leaf, self.position)
+            self.leaf = self.world.tree.node(command.leaf)
+            self.held = False
+            self._go("reach", self.world.position[self.leaf.object])
+            if putting_down:
+                self.phase_time += self.config.place_time
+        elif command.action == Action.CANCEL and self.leaf is not None and self.leaf.name == command.leaf:
+            if self.world.holder.get(self.leaf.object) == self.agent:
+                self._go("put_down", self.position, self.config.place_time)
+            else:
+                self.leaf = None
+                self._go("return", self.home)
+            self.held = False
+        elif command.action == Action.HOLD:
+            self.held = True
+        elif command.action == Action.RESUME:
+            self.held = False
+
+    def _go(self, phase: str, target: Point, duration: Optional[float] = None) -> None:
+        self.phase, self.phase_from, self.phase_to, self.elapsed = phase, self.position, target, 0.0
+        self.phase_time = duration if duration is not None else _dist(self.position, target) / self.config.speed
+
+    def update(self, dt: float, t: float) -> None:
+        """Advance by dt; finished behaviours land in `results`."""
+        if self.phase == "idle" or self.held:
+            return
+        self.elapsed += dt
+        progress = self.elapsed / self.phase_time if self.phase_time > 0 else 1.0
+        self.position = _lerp(self.phase_from, self.phase_to, progress)
+        leaf = self.leaf
+        if leaf is not None and self.world.holder.get(leaf.object) == self.agent:
+            self.world.position[leaf.object] = self.position
+        if progress < 1.0:
+            return
+        if self.phase == "reach":
+            self._go("grasp", self.position, self.config.grasp_time)
+        elif self.phase == "grasp":
+            why = self.world.grasp(leaf, self.agent)
+            if why:
+                self.results.append(ExecResult(leaf.name, False, why))
+                self.leaf = None
+                self._go("return", self.home)
+            else:
+                self._go("carry", self.world.tree.objects[leaf.object].goal)
+        elif self.phase == "carry":
+            self._go("place", self.position, self.config.place_time)
+        elif self.phase == "place":
+            self.world.place(leaf, self.agent, t)
+            self.results.append(ExecResult(leaf.name, True))
+            self.leaf = None
+            self._go("return", self.home)
+        elif self.phase == "put_down":
+            self.world.put_down(leaf, self.position)
+            self.results.append(ExecResult(leaf.name, False, "cancelled"))
+            self.leaf = None
+            self._go("return", self.home)
+        else:
+            self.phase = "idle"
+
+
+class Motion(Protocol):
+    """How a person's hand moves in a phase (reach, grasp, carry, place, return)."""
+
+    def plan(self, phase: str, start: Point, target: Point, duration: float) -> Any:
+        """A path with `duration` (s) and `at(t)` (position at t s into the phase)."""
+
+
+class SimPerson:
+    """A person following a script or a random policy, with an ideal intention tracker."""
+
+    def __init__(self, agent: str, config: PersonConfig, world: World, steps: Optional[List[Step]],
+                 rng: Optional[random.Random], robots: Sequence[SimArm], motion: Optional[Motion] = None) -> None:
+        self.agent = agent
+        self.motion = motion                    # None: straight lines at constant speed
+        self.config = config
+        self.world = world
+        self.steps = list(steps) if steps is not None else None
+        self.rng = rng
+        self.robots = robots
+        self.position: Point = config.home
+        self.target: Optional[Node] = None
+        self.step: Optional[Step] = None
+        self.phase = "idle"
+        self.phase_from: Point = config.home
+        self.phase_to: Point = config.home
+        self.phase_time = 0.0
+        self.elapsed = 0.0
+        self.path: Any = None                   # the motion's path of the phase, if any
+        self.wait_until = 0.0
+        self.listening = 0                     # open questions addressed to this person
+        self.reported: Dict[str, ObjectObservation] = {}
+        self.started_at: Dict[str, float] = {}
+        self.reach_starts: List[Tuple[float, str]] = []
+
+    # ------------------------------------------------------------- decisions
+
+    def _next_step(self, t: float) -> None:
+        if self.steps is not None:
+            while self.steps:
+                step = self.steps[0]
+                leaf = next((n for n in self.world.tree.leaves if n.object == step.object), None)
+                if leaf is None or leaf.name in self.world.placed_by:
+                    self.steps.pop(0)                # done by someone already: skip it
+                    continue
+                if not self.world.allows(leaf.name):
+                    return                           # the task does not allow it yet: wait
+                self.steps.pop(0)
+                self._begin(leaf, step, t)
+                return
+            return
+        assert self.rng is not None
+        free = [n for n in self.world.available() if n.object not in self.world.holder]
+        if not free:
+            return
+        robot_targets = {arm.leaf.name for arm in self.robots if arm.leaf is not None}
+        others = [n for n in free if n.name not in robot_targets]
+        pool = others if others and self.rng.random() < 0.7 else free
+        leaf = self.rng.choice(pool)
+        answers = tuple(self.rng.choice(["yes", "no", "no", "yes", "", "banana"]) for _ in range(2))
+        self._begin(leaf, Step(leaf.object, answers, self.rng.uniform(0.0, 1.5)), t)
+
+    def _begin(self, leaf: Node, step: Step, t: float) -> None:
+        self.target, self.step = leaf, step
+        self.phase = "wait"
+        self.wait_until = t + step.delay
+
+    def answers_for(self, issue: Issue) -> Tuple[str, ...]:
+        """What this person says when asked about `issue`."""
+        if self.step is None or self.target is None:
+            return ("yes",)                          # not going for anything: let the robot have it
+        if self.world.holder.get(self.target.object) == self.agent:
+            return ("no",)                           # already holding it
+        return self.step.answers
+
+    def on_resolution(self, resolution: Resolution, t: float) -> None:
+        """The robot keeps the object: go elsewhere, starting from where the hand is."""
+        if resolution.winner == self.agent or self.target is None:
+            return
+        self._abandon(t)
+
+    def _abandon(self, t: float) -> None:
+        if self.target is not None and self.world.holder.get(self.target.object) == self.agent:
+            self.world.put_down(self.target, self.position)
+        self.target, self.step = None, None
+        self._go("return", self.config.home, self.config.return_time)
+
+    # ------------------------------------------------------------- motion
+
+    def _go(self, phase: str, target: Point, duration: float) -> None:
+        self.phase, self.phase_from, self.phase_to = phase, self.position, target
+        self.phase_time, self.elapsed = duration, 0.0
+        self.path = self.motion.plan(phase, self.position, target, duration) if self.motion else None
+        if self.path is not None:
+            self.phase_time = self.path.duration
+
+    def update(self, dt: float, t: float) -> None:
+        """Advance by dt."""
+        if self.listening:
+            return                                   # a person listening to the robot's question
+        if self.phase in ("idle", "return") and self.target is None:
+            if self.phase == "return":
+                self._advance(dt)
+                if self.elapsed >= self.phase_time:
+                    self.phase = "idle"
+            if self.phase == "idle":
+                self._next_step(t)
+            return
+        target = self.target
+        assert target is not None
+        if self.phase == "wait":
+            if t >= self.wait_until:
+                if target.name in self.world.placed_by or not self.world.allows(target.name):
+                    self._abandon(t)
+                    return
+                self.reach_starts.append((t, target.name))
+                self._go("reach", self.world.position[target.object], self.config.reach_time)
+            return
+        self._advance(dt)
+        if self.elapsed < self.phase_time:
+            return
+        if self.phase == "reach":
+            if target.name in self.world.placed_by or not self.world.allows(target.name) \
+                    or self.world.grasp(target, self.agent):
+                self._abandon(t)                     # gone, taken, or no longer allowed
+                return
+            self._go("grasp", self.position, self.config.grasp_time)
+        elif self.phase == "grasp":
+            self._go("carry", self.world.tree.objects[target.object].goal, self.config.carry_time)
+        elif self.phase == "carry":
+            self._go("place", self.position, self.config.place_time)
+        elif self.phase == "place":
+            self.world.place(target, self.agent, t)
+            self.target, self.step = None, None
+            self._go("return", self.config.home, self.config.return_time)
+
+    def _advance(self, dt: float) -> None:
+        self.elapsed += dt
+        if self.path is not None:
+            self.position = tuple(float(v) for v in self.path.at(self.elapsed))   # type: ignore[assignment]
+        else:
+            progress = self.elapsed / self.phase_time if self.phase_time > 0 else 1.0
+            self.position = _lerp(self.phase_from, self.phase_to, progress)
+        if self.target is not None and self.world.holder.get(self.target.object) == self.agent:
+            self.world.position[self.target.object] = self.position
+
+    # ------------------------------------------------------------- the ideal tracker
+
+    def observations(self, t: float) -> List[ObjectObservation]:
+        """Object statuses that changed since the last call."""
+        out = []
+        for name in self.world.tree.objects:
+            started = done = False
+            chance = 0.0
+            leaf = self.target
+            if leaf is not None and leaf.object == name and self.phase != "wait":
+                share = 1.0 if self.phase != "reach" else self.elapsed / max(1e-9, self.phase_time)
+                started = share >= self.config.started_after
+                chance = round(10.0 * share, 3)
+            placed = [l for l in self.world.tree.leaves if l.object == name
+                      and self.world.placed_by.get(l.name) == self.agent]
+            if placed:
+                done, started, chance = True, False, 0.0
+            obs = ObjectObservation(name, chance, started, done)
+            if self.reported.get(name) != obs:
+                self.reported[name] = obs
+                out.append(obs)
+                if started and name not in self.started_at:
+                    self.started_at[name] = t
+        return out
