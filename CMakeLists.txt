@@ -15,6 +15,7 @@ catkin_python_setup()
 add_message_files(DIRECTORY msg FILES
   ArmState.msg
   Audio.msg
+  DialogueEvent.msg
   Issue.msg
   NodeStatus.msg
   ObjectPoses.msg

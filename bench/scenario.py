@@ -54,7 +54,7 @@ def delays(bag_path: str) -> List[Dict[str, Any]]:
                 reaches.setdefault(msg.data.split()[1], t.to_sec())
             elif topic == "/hrc/issue":
                 issues.append((msg.header.stamp.to_sec(), msg))
-            elif topic == "/hrc/dialogue" and " says: " in msg.data and msg.data.rstrip().endswith("?"):
+            elif topic == "/hrc/dialogue" and msg.kind in ("question", "follow_up"):
                 questions.append(t.to_sec())
     seen = set()
     for at, issue in issues:

@@ -1,5 +1,5 @@
-"""The package's shared enumerations: a node's state, a node's kind, an agent's kind, and what an
-engine asks of its executor. Each is a `str` enum, so that its members are the very strings that
+"""The package's shared enumerations: a node's state, a node's kind, an agent's kind, what an
+engine asks of its executor, and what a line of the dialogue is. Each is a `str` enum, so that its members are the very strings that
 travel in messages and files ("DONE", "LEAF", "robot", "start") and compare equal to them."""
 
 import enum
@@ -47,3 +47,13 @@ class Action(_Named):
     CANCEL = "cancel"
     HOLD = "hold"
     RESUME = "resume"
+
+
+class LineKind(_Named):
+    """What a line of the collision dialogue is (hrc_tree/DialogueEvent.kind)."""
+
+    QUESTION = "question"    # the robot asks about a collision
+    FOLLOW_UP = "follow_up"  # the robot asks whether it may take an object the person left
+    SAID = "said"            # the robot's other lines: replies, giving the object up
+    HEARD = "heard"          # what the robot's recogniser heard
+    ANSWER = "answer"        # what a simulated person said (ground truth)

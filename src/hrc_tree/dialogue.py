@@ -13,7 +13,7 @@ actions that `tick(now)` returns. Nothing here blocks, sleeps or starts a thread
                                  Listen  -> open / close the recogniser (recognizer.reset() on open)
                                  Hold    -> the executor of action.agent holds / resumes leaf action.node
                                  Resolve -> publish action.resolution on /hrc/resolution
-                                 Log     -> publish action.line on /hrc/dialogue
+                                 Line    -> publish it on /hrc/dialogue (hrc_tree/DialogueEvent)
 
 Wording. On a collision over one leaf (issue.node == issue.other_node) the robot names the object X:
 "It appears that you are going to grab the X. Should I grab the X?". On an OR collision (the person
@@ -29,6 +29,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Deque, Dict, List, Optional, Set, Tuple, Union
 
 from hrc_tree import settings
+from hrc_tree.common import LineKind
 from hrc_tree.engine import Issue, Resolution
 from hrc_tree.tree import TreeError, config_file, read_yaml
 
@@ -200,23 +201,31 @@ class Resolve:
 
 
 @dataclass(frozen=True)
-class Log:
-    """A line said (by the robot) or heard (from the person) at time `t`, for /hrc/dialogue."""
+class Line:
+    """A line of the dialogue at time `t`: what the robot said (a question, a follow-up question or
+    another line) or what it heard from the person, with the issue it belongs to."""
 
     t: float
     speaker: str
+    kind: LineKind
     text: str
-    heard: bool
+    issue_id: str = ""
 
     @property
-    def line(self) -> str:
-        """'[12.30] robot says: ...' or '[13.10] heard from human: ...'."""
-        if self.heard:
-            return "[%.2f] heard from %s: %s" % (self.t, self.speaker, self.text)
-        return "[%.2f] %s says: %s" % (self.t, self.speaker, self.text)
+    def readable(self) -> str:
+        """For logs: '[12.30] robot asks: …', '[12.90] robot says: …', '[13.10] heard from human: …'."""
+        return "[%.2f] %s" % (self.t, describe(self.speaker, self.kind, self.text))
 
 
-Action = Union[Say, Listen, Hold, Resolve, Log]
+def describe(speaker: str, kind: str, text: str) -> str:
+    """A dialogue line for people to read: 'robot asks: …', 'robot says: …', 'heard from human: …'
+    (nothing parses it: /hrc/dialogue carries the fields)."""
+    if kind == LineKind.HEARD:
+        return "heard from %s: %s" % (speaker, text)
+    return "%s %s: %s" % (speaker, "asks" if kind in (LineKind.QUESTION, LineKind.FOLLOW_UP) else "says", text)
+
+
+Action = Union[Say, Listen, Hold, Resolve, Line]
 
 
 # --------------------------------------------------------------------------- configuration
@@ -441,8 +450,9 @@ class Negotiator:
     def _take_words(self, words: str, t: float) -> None:
         q = self._current
         echo = self._is_echo(words)
-        self._out.append(Log(t, q.human if q is not None else "human",
-                             words + (" (the robot's own words: ignored)" if echo else ""), heard=True))
+        self._out.append(Line(t, q.human if q is not None else "human", LineKind.HEARD,
+                              words + (" (the robot's own words: ignored)" if echo else ""),
+                              q.issue.id if q is not None else ""))
         if q is None or q.phase == "closing" or q.cancelled or echo:
             return
         if classify(words, self.config.answers) is None and (
@@ -517,7 +527,7 @@ class Negotiator:
     def _ask(self, q: _Question, t: float) -> None:
         q.asked += 1
         q.phase = "asking"
-        self._say(q, q.text(), t)
+        self._say(q, q.text(), t, LineKind.FOLLOW_UP if q.follow_up else LineKind.QUESTION)
         self._listen(True)              # barge-in: the person may answer before the question ends
 
     def _answer(self, q: _Question, words: str, t: float) -> None:
@@ -578,9 +588,9 @@ class Negotiator:
 
     # ------------------------------------------------------------------ helpers
 
-    def _say(self, q: _Question, text: str, t: float) -> None:
+    def _say(self, q: _Question, text: str, t: float, kind: LineKind = LineKind.SAID) -> None:
         self._out.append(Say(text))
-        self._out.append(Log(t, q.robot, text, heard=False))
+        self._out.append(Line(t, q.robot, kind, text, q.issue.id))
         self._speaking_since = t
         self._saying += 1
         self._robot_words |= set(words_of(text))

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from hrc_tree import dialogue, settings
-from hrc_tree.common import Action, AgentKind, Kind, State
+from hrc_tree.common import Action, AgentKind, Kind, LineKind, State
 from hrc_tree.engine import Controller, EngineParams, Issue, Resolution
 from hrc_tree.simulated import ArmConfig, PersonConfig, SimArm, SimPerson, Step, TalkConfig, World
 from hrc_tree.tree import Tree, TreeError, order_met, read_yaml
@@ -82,8 +82,8 @@ class SimTalk:
         if self.current is None and self.queue:
             issue, answers = self.queue.pop(0)
             self.current = (issue, answers, t, 0)
-            events.append({"type": "say", "t": t, "agent": issue.agents[0],
-                           "text": dialogue.question(issue.object)})
+            events.append({"type": "say", "t": t, "issue": issue.id, "agent": issue.agents[0],
+                           "kind": LineKind.QUESTION, "text": dialogue.question(issue.object)})
         if self.current is None:
             return events
         issue, answers, since, attempt = self.current
@@ -93,17 +93,21 @@ class SimTalk:
             return events
         robot, human = issue.agents[0], issue.agents[1]
         if words:
-            events.append({"type": "hear", "t": t, "agent": human, "text": words})
+            events.append({"type": "hear", "t": t, "issue": issue.id, "agent": human, "kind": LineKind.HEARD,
+                           "text": words})
         answer = dialogue.classify(words)
         if answer is None and attempt == 0:
             self.current = (issue, answers, t, 1)
-            events.append({"type": "say", "t": t, "agent": robot, "text": dialogue.question(issue.object)})
+            events.append({"type": "say", "t": t, "issue": issue.id, "agent": robot, "kind": LineKind.QUESTION,
+                           "text": dialogue.question(issue.object)})
             return events
         if answer is None:
-            events.append({"type": "say", "t": t, "agent": robot, "text": dialogue.yield_line(issue.object)})
+            events.append({"type": "say", "t": t, "issue": issue.id, "agent": robot, "kind": LineKind.SAID,
+                           "text": dialogue.yield_line(issue.object)})
             winner = human
         else:
-            events.append({"type": "say", "t": t, "agent": robot, "text": dialogue.reply(answer, issue.object)})
+            events.append({"type": "say", "t": t, "issue": issue.id, "agent": robot, "kind": LineKind.SAID,
+                           "text": dialogue.reply(answer, issue.object)})
             winner = robot if answer == dialogue.YES else human
         events.append({"type": "resolution", "t": t, "issue": issue.id, "node": issue.node,
                        "object": issue.object, "winner": winner, "heard": words,

@@ -10,6 +10,7 @@ import time
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Sequence
 
+from hrc_tree import dialogue
 from hrc_tree.common import State
 from hrc_tree.tree import Tree
 
@@ -137,7 +138,7 @@ def render(views: Sequence[AgentView], node_depths: Dict[str, int], footer: Foot
     if footer.resolution:
         lines.append("answer:     %s" % footer.resolution)
     lines.append("dialogue:%s" % ("" if footer.dialogue else " none"))
-    lines.extend("  " + dialogue_text(line) for line in footer.dialogue)
+    lines.extend("  " + line for line in footer.dialogue)
     if width is not None:       # plain lines that would wrap (and break an in-place redraw)
         lines = [line if visible_len(line) <= width or "\x1b" in line else line[:max(1, width - 1)] + "…"
                  for line in lines]
@@ -172,14 +173,9 @@ def resolution_text(issue_id: str, winner: str, heard: str, t: float) -> str:
                                                 clock(t))
 
 
-def dialogue_text(line: str) -> str:
-    """A /hrc/dialogue line; a leading stamp ("1797145236.65 robot: …") shown as a clock time."""
-    head, _, rest = line.partition(" ")
-    try:
-        t = float(head)
-    except ValueError:
-        return line
-    return "%s %s" % (clock(t), rest) if rest and t == t else line
+def dialogue_text(t: float, speaker: str, kind: str, text: str) -> str:
+    """One dialogue line (a hrc_tree/DialogueEvent's fields) stamped `t`: '12.50 s robot asks: …'."""
+    return "%s %s" % (clock(t), dialogue.describe(speaker, kind, text))
 
 
 def agent_order(agents: Sequence[str], kinds: Dict[str, str]) -> List[str]:

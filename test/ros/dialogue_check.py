@@ -11,17 +11,16 @@ from typing import List
 import numpy as np
 import rospy
 import rostest
-from std_msgs.msg import String
 from std_srvs.srv import SetBool, SetBoolResponse
 
 from hrc_tree import speech
-from hrc_tree.msg import Audio, Issue, Resolution
+from hrc_tree.msg import Audio, DialogueEvent, Issue, Resolution
 
 
 class DialogueCheck(unittest.TestCase):
     def test_a_spoken_yes_keeps_the_object_and_releases_the_hold(self) -> None:
         holds: List[bool] = []
-        lines: List[str] = []
+        lines: List[DialogueEvent] = []
         resolutions: List[Resolution] = []
 
         def hold(request):                       # the executor's hold service, as fake_arm serves it
@@ -29,7 +28,7 @@ class DialogueCheck(unittest.TestCase):
             return SetBoolResponse(success=True, message="")
         rospy.Service("/pick_place/hold", SetBool, hold)
         rospy.Subscriber("/hrc/resolution", Resolution, resolutions.append)
-        rospy.Subscriber("/hrc/dialogue", String, lambda msg: lines.append(msg.data))
+        rospy.Subscriber("/hrc/dialogue", DialogueEvent, lines.append)
         issue_pub = rospy.Publisher("/hrc/issue", Issue, queue_size=5, latch=True)
         old_pub = rospy.Publisher("/hrc/issue", Issue, queue_size=5, latch=True)
         old = Issue(id="robot-0", node="teapot", object="teapot", other_node="teapot", other_object="teapot",
@@ -47,7 +46,8 @@ class DialogueCheck(unittest.TestCase):
         rate = rospy.Rate(20)                                 # a microphone: 50 ms chunks, real time
         asked_at = None
         while not rospy.is_shutdown() and not resolutions and rospy.get_time() < deadline:
-            if asked_at is None and any("Should I grab the cup?" in line for line in lines):
+            if asked_at is None and any(e.kind == DialogueEvent.QUESTION and e.issue_id == "robot-1"
+                                        and "Should I grab the cup?" in e.text for e in lines):
                 asked_at = rospy.get_time()
             speaking = asked_at is not None and rospy.get_time() > asked_at + 1.0   # a person's pause
             chunk = answer.pop(0) if speaking and answer else rng.normal(0, 5, speech.RATE // 20).astype(np.int16)
@@ -59,8 +59,11 @@ class DialogueCheck(unittest.TestCase):
         self.assertEqual(resolutions[0].heard, "yes")
         self.assertEqual(holds[:1], [True], "the arm was not held: %r" % holds)
         self.assertEqual(holds[-1], False, "the hold was not released: %r" % holds)
-        self.assertTrue(any("Alright I will place the cup." in line for line in lines), lines)
-        self.assertFalse(any("teapot" in line for line in lines), "an old issue was asked: %r" % lines)
+        self.assertIn((DialogueEvent.SAID, "robot-1", "Alright I will place the cup."),
+                      [(e.kind, e.issue_id, e.text) for e in lines])
+        self.assertIn((DialogueEvent.HEARD, "human", "yes"), [(e.kind, e.speaker, e.text) for e in lines])
+        self.assertFalse(any("teapot" in e.text or e.issue_id == "robot-0" for e in lines),
+                         "an old issue was asked: %r" % lines)
 
 
 if __name__ == "__main__":

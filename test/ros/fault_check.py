@@ -38,7 +38,7 @@ import rospy
 import rostest
 from std_msgs.msg import String
 
-from hrc_tree.msg import PickPlaceActionFeedback
+from hrc_tree.msg import DialogueEvent, PickPlaceActionFeedback
 from rosgraph_msgs.msg import Log
 from hrc_tree import dialogue
 from hrc_tree.tree import config_file, load_tree
@@ -56,14 +56,14 @@ class World:
         self.rec = rec
         self.tree = load_tree(rospy.get_param("~tree", "") or config_file("tea_table.yaml"))
         self.actions: List[Tuple[float, str]] = []
-        self.lines: List[Tuple[float, str]] = []
+        self.lines: List[Tuple[float, DialogueEvent]] = []
         self.phases: List[Tuple[float, str, str]] = []        # time, phase, the robot's WORKING leaf
         self.arrivals: Dict[str, List[float]] = {name: [] for name in self.tree.objects}
         self.departures: Dict[str, List[float]] = {name: [] for name in self.tree.objects}
         self.at_goal: Dict[str, bool] = {}
         rospy.Subscriber("/sim/human/action", String, lambda m: self.actions.append((rospy.get_time(), m.data)),
                          queue_size=50)
-        rospy.Subscriber("/hrc/dialogue", String, lambda m: self.lines.append((rospy.get_time(), m.data)),
+        rospy.Subscriber("/hrc/dialogue", DialogueEvent, lambda m: self.lines.append((rospy.get_time(), m)),
                          queue_size=50)
         rospy.Subscriber("/pick_place/feedback", PickPlaceActionFeedback, self._feedback, queue_size=50)
         self.timer = rospy.Timer(rospy.Duration(0.05), self._poses)
@@ -114,8 +114,8 @@ class FaultCheck(unittest.TestCase):
         kind, _, obj = trigger.partition(":")
         if kind == "question":
             obj = "" if obj == "any" else obj
-            return any(t > since and " says: " in line and line.rstrip().endswith("?") and obj in line
-                       for t, line in self.world.lines)
+            return any(t > since and e.kind in (DialogueEvent.QUESTION, DialogueEvent.FOLLOW_UP) and obj in e.text
+                       for t, e in self.world.lines)
         if kind == "carry":
             return any(t > since and phase in ("carry", "lift") and leaf == obj for t, phase, leaf in self.world.phases)
         if kind == "reach":
@@ -180,8 +180,7 @@ class FaultCheck(unittest.TestCase):
                                  % (name, len(arrivals), len(by_person)))
 
     def check_answers(self) -> None:
-        said = {line.split(" says: ", 1)[1].strip() for _, line in self.world.lines
-                if " says: " in line and not line.split("] ", 1)[-1].startswith("robot")}
+        said = {e.text for _, e in self.world.lines if e.kind == DialogueEvent.ANSWER}
         answers = dialogue.load_config(config_file("dialogue.yaml")).answers
         polarities = {dialogue.classify(words, answers) for words in said}       # the recogniser may add fillers
         for r in self.rec.resolutions:

@@ -9,10 +9,9 @@ from typing import List
 
 import rospy
 import rostest
-from std_msgs.msg import String
 from std_srvs.srv import SetBool, SetBoolResponse
 
-from hrc_tree.msg import Audio, Issue, Resolution
+from hrc_tree.msg import Audio, DialogueEvent, Issue, Resolution
 
 
 class MicrophoneCheck(unittest.TestCase):
@@ -20,11 +19,11 @@ class MicrophoneCheck(unittest.TestCase):
         chunks: List[Audio] = []
         stamps: List[float] = []
         resolutions: List[Resolution] = []
-        lines: List[str] = []
+        lines: List[DialogueEvent] = []
         rospy.Service("/pick_place/hold", SetBool, lambda request: SetBoolResponse(success=True, message=""))
         rospy.Subscriber("/hrc/audio", Audio, lambda msg: (chunks.append(msg), stamps.append(rospy.get_time())))
         rospy.Subscriber("/hrc/resolution", Resolution, resolutions.append)
-        rospy.Subscriber("/hrc/dialogue", String, lambda msg: lines.append(msg.data))
+        rospy.Subscriber("/hrc/dialogue", DialogueEvent, lines.append)
         issue_pub = rospy.Publisher("/hrc/issue", Issue, queue_size=5, latch=True)
         deadline = rospy.get_time() + 20.0
         while len(chunks) < 30 and rospy.get_time() < deadline:

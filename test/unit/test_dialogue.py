@@ -8,8 +8,9 @@ import yaml
 
 from conftest import config_path
 from hrc_tree import dialogue
-from hrc_tree.dialogue import (NO, YES, DialogueConfig, Hold, Listen, Log, Negotiator, Resolve, Say,
+from hrc_tree.dialogue import (NO, YES, DialogueConfig, Hold, Line, Listen, Negotiator, Resolve, Say,
                                classify)
+from hrc_tree.common import LineKind
 from hrc_tree.engine import Issue, Resolution
 from hrc_tree.tree import TreeError
 
@@ -65,15 +66,16 @@ def test_classify_reads_the_documented_vocabulary_only(words, answer):
 def test_yes_gives_the_object_to_the_robot_and_releases_its_hold():
     n = Negotiator(CONFIG)
     n.on_issue(CUP, 0.0)
-    assert n.tick(0.0) == [Hold("cup", True, "robot"), Say(QUESTION), Log(0.0, "robot", QUESTION, False),
+    assert n.tick(0.0) == [Hold("cup", True, "robot"), Say(QUESTION), Line(0.0, "robot", LineKind.QUESTION, QUESTION, "robot-1"),
                            Listen(True)]                     # barge-in: listening while it asks
     assert n.tick(2.0) == []
     n.on_speech_done(3.0)
     assert n.tick(3.0) == []
     assert answered(n, "yes", 4.2) == [
-        Log(4.2, "human", "yes", True), Listen(False),
+        Line(4.2, "human", LineKind.HEARD, "yes", "robot-1"), Listen(False),
         Resolve(Resolution("robot-1", "cup", "robot", "yes")), Hold("cup", False, "robot"),
-        Say("Alright I will place the cup."), Log(4.2, "robot", "Alright I will place the cup.", False)]
+        Say("Alright I will place the cup."), Line(4.2, "robot", LineKind.SAID, "Alright I will place the cup.",
+                                                  "robot-1")]
     n.on_speech_done(5.5)
     assert n.tick(5.5) == [] and not n.busy
 
@@ -92,7 +94,7 @@ def test_words_that_are_neither_ask_again_then_a_yes_counts():
     asked(n, CUP)
     out = answered(n, "banana", 4.0)
     assert said(out) == [QUESTION] and not resolutions(out)
-    assert out[-4:] == [Listen(False), Say(QUESTION), Log(4.0, "robot", QUESTION, False), Listen(True)]
+    assert out[-4:] == [Listen(False), Say(QUESTION), Line(4.0, "robot", LineKind.QUESTION, QUESTION, "robot-1"), Listen(True)]
     n.on_speech_done(7.0)
     assert n.tick(7.0) == []
     assert resolutions(answered(n, "yes", 8.0)) == [Resolution("robot-1", "cup", "robot", "yes")]
@@ -147,11 +149,11 @@ def test_while_the_robot_asks_unclear_words_and_its_own_words_are_ignored():
     n = Negotiator(CONFIG)
     n.on_issue(CUP, 0.0)
     n.tick(0.0)
-    assert answered(n, "banana", 1.0) == [Log(1.0, "human", "banana", True)]       # not asked again
+    assert answered(n, "banana", 1.0) == [Line(1.0, "human", LineKind.HEARD, "banana", "robot-1")]       # not asked again
     out = answered(n, "should I grab the cup", 2.0)
-    assert out == [Log(2.0, "human", "should I grab the cup (the robot's own words: ignored)", True)]
+    assert out == [Line(2.0, "human", LineKind.HEARD, "should I grab the cup (the robot's own words: ignored)", "robot-1")]
     n.on_speech_done(3.0)
-    assert answered(n, "grab the", 3.4) == [Log(3.4, "human", "grab the (the robot's own words: ignored)", True)]
+    assert answered(n, "grab the", 3.4) == [Line(3.4, "human", LineKind.HEARD, "grab the (the robot's own words: ignored)", "robot-1")]
     assert said(answered(n, "maybe", 3.5)) == []           # begun while the robot spoke (echo_tail)
     assert said(answered(n, "maybe", 4.0)) == [QUESTION]    # after it: asked again
     n.on_speech_done(7.0)
@@ -167,7 +169,7 @@ def test_blank_words_are_nothing_heard():
 
 def test_words_heard_without_a_question_are_logged_and_ignored():
     n = Negotiator(CONFIG)
-    assert answered(n, "yes", 1.0) == [Log(1.0, "human", "yes", True)]
+    assert answered(n, "yes", 1.0) == [Line(1.0, "human", LineKind.HEARD, "yes")]
 
 
 def test_a_tts_that_never_reports_the_end_of_a_line_is_timed_out():
@@ -194,9 +196,10 @@ def test_an_issue_without_a_robot_and_a_human_is_refused():
         Negotiator().on_issue(Issue("robot-1", "cup", "cup", "cup", "cup", ("robot",)), 0.0)
 
 
-def test_the_log_lines_carry_the_time_and_who_spoke():
-    assert Log(12.3, "robot", "Hello.", False).line == "[12.30] robot says: Hello."
-    assert Log(13.1, "human", "yes", True).line == "[13.10] heard from human: yes"
+def test_the_readable_lines_carry_the_time_who_spoke_and_whether_it_was_a_question():
+    assert Line(12.3, "robot", LineKind.SAID, "Hello.").readable == "[12.30] robot says: Hello."
+    assert Line(12.4, "robot", LineKind.QUESTION, "Should I?", "robot-1").readable == "[12.40] robot asks: Should I?"
+    assert Line(13.1, "human", LineKind.HEARD, "yes").readable == "[13.10] heard from human: yes"
 
 
 # --------------------------------------------------------------------------- two issues
@@ -262,6 +265,15 @@ def test_after_a_no_the_robot_offers_to_place_an_object_the_person_left_alone():
     assert said(out) == ["Alright I will place the cup."]
     n.on_speech_done(20.0)
     assert n.tick(60.0) == [] and not n.busy                 # asked once
+
+
+def test_the_follow_up_question_is_a_line_of_its_own_kind_for_its_issue():
+    n = Negotiator(CONFIG)
+    said_no(n)
+    n.on_object_status("cup", False, False, 7.0)
+    lines = [a for a in n.tick(17.0) if isinstance(a, Line)]
+    assert [(line.kind, line.issue_id, line.text) for line in lines] == [
+        (LineKind.FOLLOW_UP, "robot-1", "Should I place the cup?")]
 
 
 def test_the_follow_up_clock_restarts_when_the_person_takes_the_object_up_again():

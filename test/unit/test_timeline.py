@@ -85,7 +85,6 @@ def write_bag(path):
     """The paper's story, coarsely: both on the cup, the robot keeps it, the human the teapot."""
     import rosbag
     import rospy
-    from std_msgs.msg import String
     msg = messages()
     t0 = 1000.0
     robot = [(0.0, "AAAAIII"), (0.5, "WWWAIII"), (4.0, "AADAIII"), (6.0, "DDDDAAA"), (8.0, "DDDDDDD")]
@@ -110,7 +109,9 @@ def write_bag(path):
         answer = msg.Resolution(issue_id="robot-1", node="cup", object="cup", winner="robot", heard="yes")
         answer.header.stamp = rospy.Time.from_sec(t0 + 3.0)
         bag.write("/hrc/resolution", answer, answer.header.stamp)
-        bag.write("/hrc/dialogue", String("robot: Should I grab the cup?"), rospy.Time.from_sec(t0 + 1.1))
+        line = msg.DialogueEvent(issue_id="robot-1", speaker="robot", kind="question", text="Should I grab the cup?")
+        line.header.stamp = rospy.Time.from_sec(t0 + 1.1)
+        bag.write("/hrc/dialogue", line, line.header.stamp)
 
 
 @pytest.fixture(scope="module")
@@ -189,13 +190,13 @@ def test_errors_are_one_line_and_exit_2(tmp_path):
 
 
 def test_a_bag_without_tree_statuses_is_an_error(tmp_path, capsys):
-    messages()
+    msg = messages()
     import rosbag
     import rospy
-    from std_msgs.msg import String
     path = str(tmp_path / "empty.bag")
     with rosbag.Bag(path, "w") as bag:
-        bag.write("/hrc/dialogue", String("hello"), rospy.Time.from_sec(5.0))
+        bag.write("/hrc/dialogue", msg.DialogueEvent(speaker="robot", kind="said", text="hello"),
+                  rospy.Time.from_sec(5.0))
     assert timeline.main([path, "-o", str(tmp_path / "x.png")]) == 2
     err = capsys.readouterr().err
     assert err.startswith("hrc_tree: error: ") and "no /hrc/<agent>/tree_status" in err

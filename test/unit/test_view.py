@@ -54,12 +54,13 @@ def test_colours_are_the_fig5_256_colour_codes_and_take_no_width():
 def test_footer_has_the_issue_answer_and_last_dialogue_lines():
     footer = view.Footer(issue=view.issue_text("robot-1", "cup", ["robot", "human"], 12.5),
                          resolution=view.resolution_text("robot-1", "robot", "yes", 16.0),
-                         dialogue=["1797145236.65 robot: Should I grab the cup?", "human: yes"])
+                         dialogue=[view.dialogue_text(1797145236.65, "robot", "question", "Should I grab the cup?"),
+                                   view.dialogue_text(17.0, "human", "heard", "yes")])
     text = snapshot(footer=footer)
     assert "last issue: robot-1 on cup (robot vs human) at 12.50 s" in text
     assert 'robot-1: robot keeps it (heard "yes") at 16.00 s' in text
-    assert "robot: Should I grab the cup?" in text and "1797145236" not in text
-    assert "  human: yes" in text
+    assert "robot asks: Should I grab the cup?" in text and "1797145236" not in text
+    assert "  17.00 s heard from human: yes" in text
 
 
 def test_narrow_terminal_stacks_the_columns_and_cuts_long_plain_lines():

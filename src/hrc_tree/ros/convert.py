@@ -9,8 +9,8 @@ from typing import Any, Callable, List, Optional, Sequence
 import rospy
 from geometry_msgs.msg import Pose, TransformStamped
 
-from hrc_tree import engine
-from hrc_tree.msg import Issue, NodeStatus, ObjectStatus, Resolution, TreeStatus
+from hrc_tree import dialogue, engine
+from hrc_tree.msg import DialogueEvent, Issue, NodeStatus, ObjectStatus, Resolution, TreeStatus
 from hrc_tree.tree import TreeError
 
 
@@ -64,6 +64,13 @@ def resolution_msg(resolution: engine.Resolution, obj: str, stamp: rospy.Time) -
 def resolution_from_msg(msg: Resolution) -> engine.Resolution:
     """A hrc_tree/Resolution for the engine."""
     return engine.Resolution(msg.issue_id, msg.node, msg.winner, msg.heard)
+
+
+def dialogue_event_msg(line: dialogue.Line) -> DialogueEvent:
+    """A line of the dialogue as a hrc_tree/DialogueEvent (stamped with the line's time)."""
+    msg = DialogueEvent(issue_id=line.issue_id, speaker=line.speaker, kind=str(line.kind), text=line.text)
+    msg.header.stamp = rospy.Time.from_sec(line.t)
+    return msg
 
 
 def timer_callback(callback: Callable[[Any], None]) -> Callable[[Any], None]:

@@ -23,7 +23,7 @@ import rospy
 from std_msgs.msg import String
 
 from hrc_tree import dialogue, speech
-from hrc_tree.msg import Audio, Issue, ObjectStatus, Resolution
+from hrc_tree.msg import Audio, DialogueEvent, Issue, ObjectStatus, Resolution
 from hrc_tree.ros import checks, convert
 from hrc_tree.ros.executor import HoldCaller
 from hrc_tree.ros.task_tree import package_file
@@ -64,7 +64,7 @@ class DialogueNode:
         self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
         self.hold = HoldCaller(rospy.get_param("~action", "pick_place").rstrip("/") + "/hold")
         self.resolution_pub = rospy.Publisher("/hrc/resolution", Resolution, queue_size=10)
-        self.dialogue_pub = rospy.Publisher("/hrc/dialogue", String, queue_size=20)
+        self.dialogue_pub = rospy.Publisher("/hrc/dialogue", DialogueEvent, queue_size=20)
         rospy.Subscriber("/hrc/issue", Issue, lambda msg: self.inbox.put(("issue", msg)), queue_size=10)
         tree = load_tree(rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml"))
         self.tree = tree
@@ -181,9 +181,9 @@ class DialogueNode:
             r = action.resolution
             self.resolution_pub.publish(convert.resolution_msg(r, self.objects.get(r.node, ""), rospy.Time.from_sec(now)))
             rospy.loginfo("dialogue: %s keeps %s (heard %r)", r.winner, r.node, r.heard)
-        elif isinstance(action, dialogue.Log):
-            self.dialogue_pub.publish(String(action.line))
-            rospy.loginfo("dialogue: %s", action.line)
+        elif isinstance(action, dialogue.Line):
+            self.dialogue_pub.publish(convert.dialogue_event_msg(action))
+            rospy.loginfo("dialogue: %s", action.readable)
 
 
 def main(argv: Optional[List[str]] = None) -> int:

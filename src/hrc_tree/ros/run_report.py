@@ -22,10 +22,10 @@ import time
 from typing import Any, Dict, List, Optional, Tuple
 
 import rospy
-from std_msgs.msg import String
 
+from hrc_tree import dialogue
 from hrc_tree.common import Kind, State
-from hrc_tree.msg import Issue, ObjectPoses, Resolution, TreeStatus
+from hrc_tree.msg import DialogueEvent, Issue, ObjectPoses, Resolution, TreeStatus
 from hrc_tree.ros import checks, convert
 from hrc_tree.ros.task_tree import list_param, package_file
 from hrc_tree.tree import load_tree
@@ -61,7 +61,7 @@ class RunReport:
                              queue_size=50)
         rospy.Subscriber("/hrc/issue", Issue, lambda m: self.inbox.put(("issue", m)), queue_size=20)
         rospy.Subscriber("/hrc/resolution", Resolution, lambda m: self.inbox.put(("resolution", m)), queue_size=20)
-        rospy.Subscriber("/hrc/dialogue", String, lambda m: self.inbox.put(("line", m)), queue_size=50)
+        rospy.Subscriber("/hrc/dialogue", DialogueEvent, lambda m: self.inbox.put(("line", m)), queue_size=50)
         rospy.Subscriber("/hrc/object_poses", ObjectPoses, lambda m: self.inbox.put(("poses", m)), queue_size=5)
         self.timer = rospy.Timer(rospy.Duration(0.1), convert.timer_callback(self._update))
         rospy.on_shutdown(self._interrupted)
@@ -129,16 +129,10 @@ class RunReport:
             self.say("answer to %s: heard %r, %s keeps %s" % (msg.issue_id, msg.heard, msg.winner, msg.node),
                      msg.header.stamp.to_sec())
 
-    def _on_line(self, msg: String) -> None:
-        """A dialogue line, at the time it carries ("[12.34] robot says: ...") or when it came."""
-        text, t = msg.data, rospy.get_time()
-        if text.startswith("[") and "] " in text:
-            stamp, rest = text[1:].split("] ", 1)
-            try:
-                text, t = rest, float(stamp)
-            except ValueError:
-                pass
-        self.say("dialogue: %s" % text, t)
+    def _on_line(self, msg: DialogueEvent) -> None:
+        """A dialogue line, at the time it carries."""
+        self.say("dialogue: %s" % dialogue.describe(msg.speaker, msg.kind, msg.text),
+                 msg.header.stamp.to_sec() or rospy.get_time())
 
     def _on_poses(self, msg: ObjectPoses) -> None:
         for name, pose in zip(msg.names, msg.poses):

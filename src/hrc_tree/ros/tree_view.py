@@ -22,10 +22,9 @@ from typing import Any, Deque, Dict, List, Optional, Tuple
 import rosgraph
 import rospkg
 import rospy
-from std_msgs.msg import String
 
 from hrc_tree import view
-from hrc_tree.msg import Issue, Resolution, TreeStatus
+from hrc_tree.msg import DialogueEvent, Issue, Resolution, TreeStatus
 from hrc_tree.ros.task_tree import package_file
 from hrc_tree.tree import TreeError, load_tree
 
@@ -76,7 +75,8 @@ class TreeView:
             self.watch(agent)
         rospy.Subscriber("/hrc/issue", Issue, self._store("issue"), queue_size=10)
         rospy.Subscriber("/hrc/resolution", Resolution, self._store("resolution"), queue_size=10)
-        rospy.Subscriber("/hrc/dialogue", String, lambda msg: self.dialogue.append(msg.data), queue_size=20)
+        rospy.Subscriber("/hrc/dialogue", DialogueEvent, lambda msg: self.dialogue.append(
+            view.dialogue_text(msg.header.stamp.to_sec(), msg.speaker, msg.kind, msg.text)), queue_size=20)
 
     def _store(self, what: str) -> Any:
         def callback(msg: Any) -> None:

@@ -5,7 +5,8 @@ robots as a person would (what they placed, what they are going for: their tree 
 publishes what an ideal intention tracker would see on /hrc/objects/<object>/status every tick.
 It answers each Issue addressed to it: with ~answers `resolution` (no dialogue node) by publishing
 the Resolution itself after the time speaking takes, and the lines on /hrc/dialogue; with `voice`
-it hears the dialogue node's question on /hrc/dialogue and says its answer with espeak-ng as
+it hears the dialogue node's questions (hrc_tree/DialogueEvent of kind question or follow_up, for an
+issue it was asked) on /hrc/dialogue and says its answer (published as kind answer) with espeak-ng as
 16 kHz hrc_tree/Audio on /hrc/audio (so the real recogniser decides); with `topic` it types it on
 /hrc/answer.
 
@@ -28,9 +29,10 @@ import rospy
 from std_msgs.msg import String
 
 from hrc_tree import dryrun, simulated, speech
-from hrc_tree.common import State
+from hrc_tree import dialogue
+from hrc_tree.common import LineKind, State
 from hrc_tree.engine import Resolution
-from hrc_tree.msg import Audio, Issue, ObjectPoses, ObjectStatus, Resolution as ResolutionMsg, TreeStatus
+from hrc_tree.msg import Audio, DialogueEvent, Issue, ObjectPoses, ObjectStatus, Resolution as ResolutionMsg, TreeStatus
 from hrc_tree.ros import checks, convert
 from hrc_tree.ros.task_tree import list_param, package_file
 from hrc_tree.tree import Node, load_tree
@@ -77,7 +79,7 @@ class HumanScript:
             raise ValueError("parameter ~answers must be resolution, voice or topic, got %r" % (self.answers,))
         self.reply_time = config.talk.reply_time
         self.plans: Dict[str, List[str]] = {}            # issue id -> the words still to say
-        self.due: List[Tuple[float, str]] = []            # (when, words) to say
+        self.due: List[Tuple[float, str, str]] = []       # (when, words, issue id) to say
         self.audio: List[Any] = []                        # 50 ms chunks still to publish
         self.rng = np.random.default_rng(0)
         self.voice = (rospy.get_param("~voice", "en-us"), convert.int_param("~speed", 150),
@@ -89,11 +91,12 @@ class HumanScript:
             convert.serve(self.to_voice, self._synthesize, "voice")
         self._publishers()
         self.resolution_pub = rospy.Publisher("/hrc/resolution", ResolutionMsg, queue_size=10)
-        self.dialogue_pub = rospy.Publisher("/hrc/dialogue", String, queue_size=20)
+        self.dialogue_pub = rospy.Publisher("/hrc/dialogue", DialogueEvent, queue_size=20)
         self.audio_pub = rospy.Publisher("/hrc/audio", Audio, queue_size=50)
         self.answer_pub = rospy.Publisher("/hrc/answer", String, queue_size=10)
         if self.answers != "resolution":
-            rospy.Subscriber("/hrc/dialogue", String, lambda msg: self.inbox.put(("line", msg)), queue_size=20)
+            rospy.Subscriber("/hrc/dialogue", DialogueEvent, lambda msg: self.inbox.put(("line", msg)),
+                             queue_size=20)
         for name in self.robots:
             rospy.Subscriber("/hrc/%s/tree_status" % name, TreeStatus,
                              lambda msg: self.inbox.put(("robot", msg)), queue_size=10)
@@ -128,7 +131,7 @@ class HumanScript:
         self._speak(now, stamp)
         for event in self.talk.update(now):
             if event["type"] in ("say", "hear"):
-                self.dialogue_pub.publish(String("%.2f %s: %s" % (now, event["agent"], event["text"])))
+                self._line(now, event["agent"], event["kind"], event["text"], event["issue"])
             elif event["type"] == "resolution":
                 resolution = Resolution(event["issue"], event["node"], event["winner"], event["heard"])
                 self.resolution_pub.publish(convert.resolution_msg(resolution, event["object"], stamp))
@@ -187,11 +190,12 @@ class HumanScript:
                     self.talk.ask(convert.issue_from_msg(msg), answers)
                 else:
                     self.plans[msg.id] = list(answers)
-            elif what == "line" and " says: " in msg.data and msg.data.rstrip().endswith("?") and self.asked:
-                plan = self.plans.get(list(self.asked)[-1], [""])   # the robot asks about the latest issue
+            elif (what == "line" and msg.kind in (LineKind.QUESTION, LineKind.FOLLOW_UP)
+                  and msg.issue_id in self.asked):
+                plan = self.plans.get(msg.issue_id, [""])
                 words = plan.pop(0) if len(plan) > 1 else plan[0]   # the last answer is said again
                 if words:                                            # '' is silence
-                    self.due.append((now + self.reply_time, words))
+                    self.due.append((now + self.reply_time, words, msg.issue_id))
                     if self.answers == "voice" and words not in self.voiced:
                         self.to_voice.put(words)
             elif what == "voiced":
@@ -220,11 +224,11 @@ class HumanScript:
 
     def _speak(self, now: float, stamp: rospy.Time) -> None:
         """Say what is due: as audio, one tick's worth a tick (real time), or typed on /hrc/answer."""
-        for when, words in [d for d in self.due if d[0] <= now]:
+        for when, words, issue_id in [d for d in self.due if d[0] <= now]:
             if self.answers == "voice" and words not in self.voiced:
                 continue                                  # still being synthesised: said when ready
-            self.due.remove((when, words))
-            self.dialogue_pub.publish(String("[%.2f] %s says: %s" % (now, self.agent, words)))
+            self.due.remove((when, words, issue_id))
+            self._line(now, self.agent, LineKind.ANSWER, words, issue_id)
             if self.answers == "topic":
                 self.answer_pub.publish(String(words))
             else:
@@ -236,6 +240,10 @@ class HumanScript:
             msg = Audio(sample_rate=speech.RATE, samples=chunk.tolist())
             msg.header.stamp = stamp
             self.audio_pub.publish(msg)
+
+    def _line(self, now: float, speaker: str, kind: str, text: str, issue_id: str) -> None:
+        """Publish one line of the dialogue."""
+        self.dialogue_pub.publish(convert.dialogue_event_msg(dialogue.Line(now, speaker, LineKind(kind), text, issue_id)))
 
     def _see_robot(self, msg: TreeStatus, now: float) -> None:
         view = self.robots.get(msg.agent)
