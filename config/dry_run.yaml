@@ -17,10 +17,9 @@ person:             # the simulated human, and an ideal intention tracker
   place_time: 0.5
   return_time: 1.0
   started_after: 0.4         # share of a reach after which the tracker says Started
-talk:               # the simulated dialogue
-  question_time: 3.0         # s to say the question
+talk:               # simulated speech (the dialogue's own timings, retries and follow-up: config/dialogue.yaml's defaults)
+  question_time: 3.0         # s to say a line (the question, a reply)
   reply_time: 1.0            # s from the question's end to the answer's end
-  answer_timeout: 5.0        # s of silence before asking again (then the robot yields)
 engine:             # hrc_tree.engine.EngineParams
   threshold: 0.1
   falloff: 0.5

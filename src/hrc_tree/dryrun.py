@@ -2,19 +2,21 @@
 
 Robots get simulated arms (a pick-and-place takes the time the distances and the arm speed say);
 a human agent gets a simulated person (a script, or a random policy with random answers) and an
-ideal intention tracker (Started a set share into each reach). Collisions are negotiated by a
-simulated dialogue that takes the time speaking takes. Statuses reach peers one tick later, as over
+ideal intention tracker (Started a set share into each reach). Collisions are negotiated by the
+robot's dialogue (hrc_tree.dialogue.Negotiator, as the dialogue node runs it) with simulated speech
+that takes the time speaking takes (simulated.SimDialogue). Statuses reach peers one tick later, as over
 ROS. The run records every state change, issue and answer, and checks the task's rules as it goes.
 """
 
 import random
 from dataclasses import dataclass, field, replace
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence
 
 from hrc_tree import dialogue, settings
 from hrc_tree.common import Action, AgentKind, Kind, LineKind, State
-from hrc_tree.engine import Controller, EngineParams, Issue, Resolution
-from hrc_tree.simulated import ArmConfig, PersonConfig, SimArm, SimPerson, Step, TalkConfig, World
+from hrc_tree.dialogue import DialogueConfig
+from hrc_tree.engine import Controller, EngineParams
+from hrc_tree.simulated import ArmConfig, PersonConfig, SimArm, SimDialogue, SimPerson, Step, TalkConfig, World
 from hrc_tree.tree import Tree, TreeError, order_met, read_yaml
 
 
@@ -32,6 +34,7 @@ class DryRunConfig:
     person: PersonConfig = field(default_factory=PersonConfig)
     talk: TalkConfig = field(default_factory=TalkConfig)
     engine: EngineParams = field(default_factory=EngineParams)
+    dialogue: DialogueConfig = field(default_factory=DialogueConfig)   # its code defaults
 
 
 def config_from_data(data: Any, source: str) -> DryRunConfig:
@@ -62,58 +65,6 @@ def load_config(path: str) -> DryRunConfig:
 def with_person(config: DryRunConfig, data: Any, source: str) -> DryRunConfig:
     """`config` with the `person:` overrides of a human script applied."""
     return replace(config, person=settings.fill(config.person, data, source, "person"))
-
-
-class SimTalk:
-    """The dialogue, simulated: one question at a time, taking the time speech takes."""
-
-    def __init__(self, config: TalkConfig) -> None:
-        self.config = config
-        self.queue: List[Tuple[Issue, Tuple[str, ...]]] = []
-        self.current: Optional[Tuple[Issue, Tuple[str, ...], float, int]] = None
-
-    def ask(self, issue: Issue, answers: Tuple[str, ...]) -> None:
-        """Queue an Issue with what the person will say."""
-        self.queue.append((issue, answers))
-
-    def update(self, t: float) -> List[Dict[str, Any]]:
-        """Events: lines said and heard, and resolutions ({'type': 'resolution', ...})."""
-        events: List[Dict[str, Any]] = []
-        if self.current is None and self.queue:
-            issue, answers = self.queue.pop(0)
-            self.current = (issue, answers, t, 0)
-            events.append({"type": "say", "t": t, "issue": issue.id, "agent": issue.agents[0],
-                           "kind": LineKind.QUESTION, "text": dialogue.question(issue.object)})
-        if self.current is None:
-            return events
-        issue, answers, since, attempt = self.current
-        words = answers[attempt] if attempt < len(answers) else ""
-        wait = self.config.question_time + (self.config.reply_time if words else self.config.answer_timeout)
-        if t - since < wait:
-            return events
-        robot, human = issue.agents[0], issue.agents[1]
-        if words:
-            events.append({"type": "hear", "t": t, "issue": issue.id, "agent": human, "kind": LineKind.HEARD,
-                           "text": words})
-        answer = dialogue.classify(words)
-        if answer is None and attempt == 0:
-            self.current = (issue, answers, t, 1)
-            events.append({"type": "say", "t": t, "issue": issue.id, "agent": robot, "kind": LineKind.QUESTION,
-                           "text": dialogue.question(issue.object)})
-            return events
-        if answer is None:
-            events.append({"type": "say", "t": t, "issue": issue.id, "agent": robot, "kind": LineKind.SAID,
-                           "text": dialogue.yield_line(issue.object)})
-            winner = human
-        else:
-            events.append({"type": "say", "t": t, "issue": issue.id, "agent": robot, "kind": LineKind.SAID,
-                           "text": dialogue.reply(answer, issue.object)})
-            winner = robot if answer == dialogue.YES else human
-        events.append({"type": "resolution", "t": t, "issue": issue.id, "node": issue.node,
-                       "object": issue.object, "winner": winner, "heard": words,
-                       "agents": list(issue.agents)})
-        self.current = None
-        return events
 
 
 # --------------------------------------------------------------------------- the run
@@ -149,112 +100,143 @@ def parse_agents(text: str) -> List[AgentSpec]:
 def run(tree: Tree, agents: Sequence[AgentSpec], config: Optional[DryRunConfig] = None,
         steps: Optional[List[Step]] = None, random_human: bool = False, seed: int = 0) -> List[Dict[str, Any]]:
     """Run the task to the end (or max_time) and return the events; the last is the summary."""
-    config = config or DryRunConfig()
-    world = World(tree)
-    dt = 1.0 / config.rate
-    controllers: List[Controller] = []
-    arms: Dict[str, SimArm] = {}
-    robots = [a for a in agents if a.kind == AgentKind.ROBOT]
-    for index, spec in enumerate(agents):
-        if spec.kind == AgentKind.ROBOT:
-            k = robots.index(spec)
-            offset = (k - (len(robots) - 1) / 2.0) * config.robot_spacing
-            home = (config.arm.home[0], config.arm.home[1] + offset, config.arm.home[2])
-            base = (config.arm.base[0], config.arm.base[1] + offset, config.arm.base[2])
-            arm = SimArm(spec.name, replace(config.arm, base=base), world, home)
-            arms[spec.name] = arm
-            controllers.append(Controller(tree, spec.name, AgentKind.ROBOT, index, arm.efficiency, arm, config.engine))
-        else:
-            controllers.append(Controller(tree, spec.name, AgentKind.HUMAN, index, params=config.engine))
-    human = next((c for c in controllers if c.kind == AgentKind.HUMAN), None)
-    person: Optional[SimPerson] = None
-    if human is not None and (steps is not None or random_human):
-        person = SimPerson(human.agent, config.person, world, steps,
-                           random.Random(seed) if random_human else None, list(arms.values()))
-    talk = SimTalk(config.talk)
-    events: List[Dict[str, Any]] = []
-    issues = 0
-    answers: List[Dict[str, Any]] = []
-    conflicts = 0
-    overlap: Dict[str, int] = {}
-    question_delays: List[float] = []
-    finished_at: Optional[float] = None
-    for controller in controllers:
-        controller.start()
-    step = 0
-    while True:
-        t = round(step * dt, 6)
-        for arm in arms.values():
-            arm.update(dt if step else 0.0, t)
-        if person is not None:
-            person.update(dt if step else 0.0, t)
-            for obs in person.observations(t):
-                human.on_object_status(obs)
-        for name, arm in arms.items():
+    return DryRun(tree, agents, config or DryRunConfig(), steps, random_human, seed).run()
+
+
+class DryRun:
+    """One dry run: the agents, the world, the dialogue and what has been recorded so far."""
+
+    def __init__(self, tree: Tree, agents: Sequence[AgentSpec], config: DryRunConfig,
+                 steps: Optional[List[Step]], random_human: bool, seed: int) -> None:
+        self.tree = tree
+        self.config = config
+        self.world = World(tree)
+        self.controllers: List[Controller] = []
+        self.arms: Dict[str, SimArm] = {}
+        robots = [a for a in agents if a.kind == AgentKind.ROBOT]
+        for index, spec in enumerate(agents):
+            if spec.kind == AgentKind.ROBOT:
+                offset = (robots.index(spec) - (len(robots) - 1) / 2.0) * config.robot_spacing
+                home = (config.arm.home[0], config.arm.home[1] + offset, config.arm.home[2])
+                base = (config.arm.base[0], config.arm.base[1] + offset, config.arm.base[2])
+                arm = SimArm(spec.name, replace(config.arm, base=base), self.world, home)
+                self.arms[spec.name] = arm
+                self.controllers.append(Controller(tree, spec.name, AgentKind.ROBOT, index, arm.efficiency, arm,
+                                                   config.engine))
+            else:
+                self.controllers.append(Controller(tree, spec.name, AgentKind.HUMAN, index, params=config.engine))
+        self.human = next((c for c in self.controllers if c.kind == AgentKind.HUMAN), None)
+        self.person: Optional[SimPerson] = None
+        if self.human is not None and (steps is not None or random_human):
+            self.person = SimPerson(self.human.agent, config.person, self.world, steps,
+                                    random.Random(seed) if random_human else None, list(self.arms.values()))
+        self.talk = SimDialogue(config.talk, config.dialogue, self.person)
+        self.events: List[Dict[str, Any]] = []
+        self.issues = 0
+        self.answers: List[Dict[str, Any]] = []
+        self.conflicts = 0
+        self.overlap: Dict[str, int] = {}
+        self.question_delays: List[float] = []
+
+    def run(self) -> List[Dict[str, Any]]:
+        """Tick every agent at the config's rate until every root is DONE or max_time."""
+        finished_at: Optional[float] = None
+        for controller in self.controllers:
+            controller.start()
+        dt = 1.0 / self.config.rate
+        step = 0
+        while True:
+            t = round(step * dt, 6)
+            self._advance_world(dt if step else 0.0, t)
+            self._advance_dialogue(t)
+            results = [c.tick(t) for c in self.controllers]
+            for controller, result in zip(self.controllers, results):
+                self._record(controller, result, t)
+            _check_overlap(results, self.overlap, t, self.world.violations)
+            for sender in results:                  # statuses reach the peers one tick later
+                for controller in self.controllers:
+                    if controller.agent != sender.status.agent:
+                        controller.on_peer_status(sender.status, t)
+            if all(r.status.states[0] == State.DONE for r in results):
+                finished_at = t
+                break
+            if t >= self.config.max_time:
+                self.world.violations.append("%.0f s: the task did not finish (max_time)" % self.config.max_time)
+                break
+            step += 1
+        self.events.append(_summary(self.tree, self.world, self.controllers, self.issues, self.conflicts,
+                                    self.answers, finished_at, self.question_delays))
+        return self.events
+
+    def _advance_world(self, dt: float, t: float) -> None:
+        """The arms and the person move; the tracker's statuses and the arms' results reach the engines."""
+        for arm in self.arms.values():
+            arm.update(dt, t)
+        if self.person is not None and self.human is not None:
+            self.person.update(dt, t)
+            observations = self.person.observations(t)
+            for obs in observations:
+                self.human.on_object_status(obs)
+            self.talk.see(observations, t)
+        for name, arm in self.arms.items():
             for result in arm.results:
-                _controller(controllers, name).on_exec_result(result)
+                _controller(self.controllers, name).on_exec_result(result)
             arm.results = []
-        for event in talk.update(t):
-            events.append(event)
-            if event["type"] == "resolution":
-                answers.append(event)
-                resolution = Resolution(event["issue"], event["node"], event["winner"], event["heard"])
-                for controller in controllers:
-                    controller.on_resolution(resolution)
-                if person is not None and person.agent in event["agents"]:
-                    person.listening -= 1
-                    person.on_resolution(resolution, t)
-        results = [c.tick(t) for c in controllers]
-        for controller, result in zip(controllers, results):
-            for change in result.changes:
-                if change.old == State.DONE:
-                    world.violations.append("%.2f s: %s's %s left DONE" % (t, controller.agent, change.node))
-                node = tree.node(change.node)
-                if change.new == State.DONE and node.is_leaf and node.name not in world.placed_by:
-                    world.violations.append("%.2f s: %s's %s DONE but not placed" % (t, controller.agent, node.name))
-                events.append({"type": "state", "t": t, "agent": controller.agent, "node": change.node,
-                               "state": change.new, "old": change.old, "leaf": node.is_leaf})
-            for command in result.commands:
-                events.append({"type": "command", "t": t, "agent": controller.agent,
-                               "action": command.action, "node": command.leaf})
-                if command.action == Action.START and not order_met(tree, command.leaf, set(world.placed_by)):
-                    world.violations.append("%.2f s: %s started %s before the THEN order allowed it"
-                                            % (t, controller.agent, command.leaf))
-            for issue in result.issues:
-                issues += 1
-                events.append({"type": "issue", "t": t, "id": issue.id, "node": issue.node,
-                               "object": issue.object, "other_node": issue.other_node,
-                               "agents": list(issue.agents)})
-                if person is not None and person.agent in issue.agents:
-                    reaches = [s for s, leaf in person.reach_starts if leaf == issue.other_node]
-                    if reaches:
-                        question_delays.append(round(t - reaches[-1], 3))
-                    person.listening += 1
-                    talk.ask(issue, person.answers_for(issue))
-                else:
-                    talk.ask(issue, ("",))
-            for conflict in result.conflicts:
-                if conflict.winner != controller.agent:
-                    conflicts += 1
-                    events.append({"type": "conflict", "t": t, "node": conflict.node,
-                                   "agents": list(conflict.agents), "winner": conflict.winner})
-            for warning in result.warnings:
-                events.append({"type": "warning", "t": t, "agent": controller.agent, "text": warning})
-        _check_overlap(results, overlap, t, world.violations)
-        for sender in results:
-            for controller in controllers:
-                if controller.agent != sender.status.agent:
-                    controller.on_peer_status(sender.status, t)
-        if all(r.status.states[0] == State.DONE for r in results):
-            finished_at = t
-            break
-        if t >= config.max_time:
-            world.violations.append("%.0f s: the task did not finish (max_time)" % config.max_time)
-            break
-        step += 1
-    events.append(_summary(tree, world, controllers, issues, conflicts, answers, finished_at,
-                           question_delays))
-    return events
+
+    def _advance_dialogue(self, t: float) -> None:
+        """The dialogue's lines become events; its resolutions reach every engine and the person."""
+        for output in self.talk.update(t):
+            if isinstance(output, dialogue.Line):
+                self.events.append({"type": "hear" if output.kind == LineKind.HEARD else "say", "t": t,
+                                    "issue": output.issue_id, "agent": output.speaker, "kind": output.kind,
+                                    "text": output.text})
+                continue
+            resolution = output.resolution
+            issue = self.talk.issues[resolution.issue_id]
+            event = {"type": "resolution", "t": t, "issue": resolution.issue_id, "node": resolution.node,
+                     "object": self.tree.node(resolution.node).object, "winner": resolution.winner,
+                     "heard": resolution.heard, "agents": list(issue.agents)}
+            self.events.append(event)
+            self.answers.append(event)
+            for controller in self.controllers:
+                controller.on_resolution(resolution)
+            if self.person is not None:
+                self.person.on_resolution(resolution, t)
+
+    def _record(self, controller: Controller, result: Any, t: float) -> None:
+        """One engine's tick: its changes, commands, issues, conflicts and warnings, checked and kept."""
+        tree, world = self.tree, self.world
+        for change in result.changes:
+            if change.old == State.DONE:
+                world.violations.append("%.2f s: %s's %s left DONE" % (t, controller.agent, change.node))
+            node = tree.node(change.node)
+            if change.new == State.DONE and node.is_leaf and node.name not in world.placed_by:
+                world.violations.append("%.2f s: %s's %s DONE but not placed" % (t, controller.agent, node.name))
+            self.events.append({"type": "state", "t": t, "agent": controller.agent, "node": change.node,
+                                "state": change.new, "old": change.old, "leaf": node.is_leaf})
+        for command in result.commands:
+            self.events.append({"type": "command", "t": t, "agent": controller.agent,
+                                "action": command.action, "node": command.leaf})
+            if command.action == Action.START and not order_met(tree, command.leaf, set(world.placed_by)):
+                world.violations.append("%.2f s: %s started %s before the THEN order allowed it"
+                                        % (t, controller.agent, command.leaf))
+        for issue in result.issues:
+            self.issues += 1
+            self.events.append({"type": "issue", "t": t, "id": issue.id, "node": issue.node,
+                                "object": issue.object, "other_node": issue.other_node,
+                                "agents": list(issue.agents)})
+            if self.person is not None and self.person.agent in issue.agents:
+                reaches = [s for s, leaf in self.person.reach_starts if leaf == issue.other_node]
+                if reaches:
+                    self.question_delays.append(round(t - reaches[-1], 3))
+            self.talk.ask(issue, t)
+        for conflict in result.conflicts:
+            if conflict.winner != controller.agent:
+                self.conflicts += 1
+                self.events.append({"type": "conflict", "t": t, "node": conflict.node,
+                                    "agents": list(conflict.agents), "winner": conflict.winner})
+        for warning in result.warnings:
+            self.events.append({"type": "warning", "t": t, "agent": controller.agent, "text": warning})
 
 
 def _controller(controllers: Sequence[Controller], name: str) -> Controller:

@@ -1,16 +1,17 @@
 """The simulated agents of the dry run and of the ROS stand-ins (fake_arm, human_script, sim_human):
 the world (where the objects are, who holds and who placed them), a robot's arm whose
 pick-and-place takes the time its distances say, and a person who follows a human script or a
-random policy, seen by an ideal intention tracker. No ROS, no clock: each is advanced by its
-caller with explicit time."""
+random policy, seen by an ideal intention tracker, and the robot's dialogue (the real
+hrc_tree.dialogue.Negotiator) with simulated speech between them. No ROS, no clock: each is advanced
+by its caller with explicit time."""
 
 import math
 import random
 from dataclasses import dataclass
-from typing import Any, Dict, List, Optional, Protocol, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Protocol, Sequence, Set, Tuple, Union
 
-from hrc_tree import settings
-from hrc_tree.common import Action, Kind
+from hrc_tree import dialogue, settings
+from hrc_tree.common import Action, Kind, LineKind
 from hrc_tree.engine import Command, ExecResult, Issue, ObjectObservation, Resolution
 from hrc_tree.tree import Node, Point, Tree, TreeError, available_leaves, read_yaml
 
@@ -45,11 +46,10 @@ class PersonConfig:
 
 @dataclass
 class TalkConfig:
-    """How long the simulated dialogue takes."""
+    """How long simulated speech takes (the dialogue's own timings: config/dialogue.yaml)."""
 
-    question_time: float = 3.0       # s to say the question
+    question_time: float = 3.0       # s to say a line (the question, a reply)
     reply_time: float = 1.0          # s from the end of the question to the end of the answer
-    answer_timeout: float = 5.0      # s of silence before asking again
 
 
 # --------------------------------------------------------------------------- human scripts
@@ -292,6 +292,8 @@ class SimPerson:
         self.path: Any = None                   # the motion's path of the phase, if any
         self.wait_until = 0.0
         self.listening = 0                     # open questions addressed to this person
+        self.plans: Dict[str, List[str]] = {}  # issue id -> the answers still to say when asked
+        self.settled: Set[str] = set()         # issue ids answered (an open one is published again)
         self.reported: Dict[str, ObjectObservation] = {}
         self.started_at: Dict[str, float] = {}
         self.reach_starts: List[Tuple[float, str]] = []
@@ -336,8 +338,29 @@ class SimPerson:
             return ("no",)                           # already holding it
         return self.step.answers
 
+    def hear_issue(self, issue: Issue) -> None:
+        """The robot raised `issue` with this person: stand still, listen, and know the answers to give
+        (each issue once: one published again while open, or after it was settled, changes nothing)."""
+        if self.agent not in issue.agents or issue.id in self.plans or issue.id in self.settled:
+            return
+        self.plans[issue.id] = list(self.answers_for(issue))
+        self.listening += 1
+
+    def answer(self, issue_id: str) -> str:
+        """The words for the robot's next question about an issue this person heard ('' is silence):
+        the planned answers in turn, the last one again; nothing for an issue not open with it."""
+        plan = self.plans.get(issue_id)
+        if not plan:
+            return ""
+        return plan.pop(0) if len(plan) > 1 else plan[0]
+
     def on_resolution(self, resolution: Resolution, t: float) -> None:
-        """The robot keeps the object: go elsewhere, starting from where the hand is."""
+        """An issue with this person is settled; when the robot keeps the object, go elsewhere,
+        starting from where the hand is. Resolutions of other issues change nothing."""
+        if self.plans.pop(resolution.issue_id, None) is None:
+            return
+        self.settled.add(resolution.issue_id)
+        self.listening -= 1
         if resolution.winner == self.agent or self.target is None:
             return
         self._abandon(t)
@@ -430,4 +453,63 @@ class SimPerson:
                 out.append(obs)
                 if started and name not in self.started_at:
                     self.started_at[name] = t
+        return out
+
+
+# --------------------------------------------------------------------------- the dialogue
+
+
+DialogueOutput = Union[dialogue.Line, dialogue.Resolve]
+
+
+class SimDialogue:
+    """The robot's dialogue as the `dialogue` node runs it (a hrc_tree.dialogue.Negotiator: its
+    retries, its OR questions, its follow-up), with simulated speech: every line the robot says
+    takes `question_time`; the person (if any) answers each question `reply_time` after its end
+    with SimPerson.answer. The robot's Hold actions are not simulated: the engine's own hold
+    keeps a simulated arm still while its issue is open."""
+
+    def __init__(self, talk: TalkConfig, config: dialogue.DialogueConfig,
+                 person: Optional[SimPerson] = None) -> None:
+        self.talk = talk
+        self.person = person
+        self.negotiator = dialogue.Negotiator(config)
+        self.issues: Dict[str, Issue] = {}
+        self._speech_ends: List[float] = []          # when each line being said ends
+        self._words: List[Tuple[float, str]] = []    # (when heard, words) still to come
+
+    def ask(self, issue: Issue, t: float) -> None:
+        """A new Issue (each id once)."""
+        if issue.id in self.issues:
+            return
+        self.issues[issue.id] = issue
+        if self.person is not None:
+            self.person.hear_issue(issue)
+        self.negotiator.on_issue(issue, t)
+
+    def see(self, observations: Sequence[ObjectObservation], t: float) -> None:
+        """What the intention tracker says of the objects (the follow-up question watches them)."""
+        for obs in observations:
+            self.negotiator.on_object_status(obs.object, obs.started, obs.done, t)
+
+    def update(self, t: float) -> List[DialogueOutput]:
+        """Advance to `t`: the lines said and heard and the resolutions decided, in order."""
+        for end in [e for e in self._speech_ends if e <= t]:
+            self._speech_ends.remove(end)
+            self.negotiator.on_speech_done(t)
+        for when, words in [w for w in self._words if w[0] <= t]:
+            self._words.remove((when, words))
+            self.negotiator.on_heard(words, t)
+        out: List[DialogueOutput] = []
+        for action in self.negotiator.tick(t):
+            if isinstance(action, dialogue.Say):
+                self._speech_ends.append(max([t] + self._speech_ends) + self.talk.question_time)
+            elif isinstance(action, dialogue.Line):
+                out.append(action)
+                if action.kind in (LineKind.QUESTION, LineKind.FOLLOW_UP) and self.person is not None:
+                    words = self.person.answer(action.issue_id)
+                    if words:
+                        self._words.append((self._speech_ends[-1] + self.talk.reply_time, words))
+            elif isinstance(action, dialogue.Resolve):
+                out.append(action)
         return out

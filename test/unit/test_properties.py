@@ -13,6 +13,7 @@ from hypothesis import given, note, strategies as st
 
 from hrc_tree import dryrun, simulated
 from hrc_tree.common import AgentKind, Kind, State
+from hrc_tree.dialogue import DialogueConfig
 from hrc_tree.tree import Node, ObjectSpec, Tree, build_tree, order_met
 
 MAX_DEPTH = 4
@@ -67,16 +68,20 @@ def timings(draw) -> dryrun.DryRunConfig:
         person=simulated.PersonConfig(reach_time=draw(st.floats(0.2, 1.5)), grasp_time=draw(seconds),
                                    carry_time=draw(seconds), place_time=draw(seconds),
                                    return_time=draw(seconds), started_after=draw(st.floats(0.1, 0.8))),
-        talk=simulated.TalkConfig(question_time=draw(seconds), reply_time=draw(seconds), answer_timeout=draw(seconds)))
+        talk=simulated.TalkConfig(question_time=draw(seconds), reply_time=draw(seconds)),
+        dialogue=DialogueConfig(answer_timeout=draw(seconds), retries=draw(st.integers(0, 2))))
 
 
 def bound(tree: Tree, config: dryrun.DryRunConfig) -> float:
     """A generous upper bound on the makespan: every leaf done one after the other, each with a
-    dialogue asked twice, a failed attempt per robot, and the robot's stand-off after yielding."""
+    dialogue asked as often as it may be and its follow-up, a failed attempt per robot, and the
+    robot's stand-off after yielding."""
     arm = 2.0 / config.arm.speed + config.arm.grasp_time + config.arm.place_time
     person = sum((config.person.reach_time, config.person.grasp_time, config.person.carry_time,
                   config.person.place_time, config.person.return_time)) + 1.5
-    talk = 2 * (config.talk.question_time + config.talk.answer_timeout + config.talk.reply_time)
+    asked = (config.dialogue.retries + 2) * (config.talk.question_time + config.dialogue.answer_timeout
+                                             + config.talk.reply_time)
+    talk = asked + 2 * config.talk.question_time + config.dialogue.follow_up_timeout
     return 30.0 + len(tree.leaves) * (2 * arm + person + talk + config.engine.yield_hold)
 
 

@@ -3,8 +3,9 @@
 Plays a human script of the dry run (config/scenarios/*.yaml) or a random policy, watching the
 robots as a person would (what they placed, what they are going for: their tree statuses), and
 publishes what an ideal intention tracker would see on /hrc/objects/<object>/status every tick.
-It answers each Issue addressed to it: with ~answers `resolution` (no dialogue node) by publishing
-the Resolution itself after the time speaking takes, and the lines on /hrc/dialogue; with `voice`
+It answers each Issue addressed to it: with ~answers `resolution` (no dialogue node) it runs the
+robot's dialogue itself (simulated.SimDialogue: the real Negotiator, speech simulated) and publishes
+its Resolutions and its lines on /hrc/dialogue; with `voice`
 it hears the dialogue node's questions (hrc_tree/DialogueEvent of kind question or follow_up, for an
 issue it was asked) on /hrc/dialogue and says its answer (published as kind answer) with espeak-ng as
 16 kHz hrc_tree/Audio on /hrc/audio (so the real recogniser decides); with `topic` it types it on
@@ -22,7 +23,7 @@ by the robot's nodes: /sim/human/action (std_msgs/String, "<phase> <object>" on 
 import queue
 import random
 import sys
-from typing import Any, Dict, List, Optional, Set, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 import rospy
@@ -31,7 +32,6 @@ from std_msgs.msg import String
 from hrc_tree import dryrun, simulated, speech
 from hrc_tree import dialogue
 from hrc_tree.common import LineKind, State
-from hrc_tree.engine import Resolution
 from hrc_tree.msg import Audio, DialogueEvent, Issue, ObjectPoses, ObjectStatus, Resolution as ResolutionMsg, TreeStatus
 from hrc_tree.ros import checks, convert
 from hrc_tree.ros.task_tree import list_param, package_file
@@ -46,7 +46,7 @@ class RobotView:
 
 
 class HumanScript:
-    """A simulated.SimPerson and dryrun.SimTalk driven by ROS topics."""
+    """A simulated.SimPerson (and with ~answers resolution a simulated.SimDialogue) driven by ROS topics."""
 
     def __init__(self) -> None:
         self.agent = rospy.get_param("~agent", "human")
@@ -71,14 +71,11 @@ class HumanScript:
         self.action = ""
         self.person = simulated.SimPerson(self.agent, config.person, self.world, steps, rng, list(self.robots.values()),
                                        self._motion())
-        self.talk = dryrun.SimTalk(config.talk)
-        self.asked: Dict[str, str] = {}                 # issue id -> object
-        self.answered: Set[str] = set()                 # issue ids settled (an open one is published again)
         self.answers = rospy.get_param("~answers", "resolution")
         if self.answers not in ("resolution", "voice", "topic"):
             raise ValueError("parameter ~answers must be resolution, voice or topic, got %r" % (self.answers,))
+        self.talk = simulated.SimDialogue(config.talk, config.dialogue, self.person)
         self.reply_time = config.talk.reply_time
-        self.plans: Dict[str, List[str]] = {}            # issue id -> the words still to say
         self.due: List[Tuple[float, str, str]] = []       # (when, words, issue id) to say
         self.audio: List[Any] = []                        # 50 ms chunks still to publish
         self.rng = np.random.default_rng(0)
@@ -129,12 +126,8 @@ class HumanScript:
         stamp = rospy.Time.from_sec(now)
         self._publish_person(now, stamp)
         self._speak(now, stamp)
-        for event in self.talk.update(now):
-            if event["type"] in ("say", "hear"):
-                self._line(now, event["agent"], event["kind"], event["text"], event["issue"])
-            elif event["type"] == "resolution":
-                resolution = Resolution(event["issue"], event["node"], event["winner"], event["heard"])
-                self.resolution_pub.publish(convert.resolution_msg(resolution, event["object"], stamp))
+        if self.answers == "resolution":
+            self._talk(now, stamp)
 
     # ------------------------------------------------------------- what the person shows (hooks)
 
@@ -160,7 +153,7 @@ class HumanScript:
     def _publish_person(self, now: float, stamp: rospy.Time) -> None:
         """What an ideal intention tracker sees, for every object on every tick."""
         self._publish_action(now)
-        self.person.observations(now)
+        self.talk.see(self.person.observations(now), now)
         for obj, obs in self.person.reported.items():
             msg = ObjectStatus(object=obj, sim_score=obs.sim_score, chance=obs.chance, started=obs.started,
                                done=obs.done)
@@ -181,30 +174,21 @@ class HumanScript:
                 for name, pose in zip(msg.names, msg.poses):
                     if name in self.world.position and self.world.holder.get(name) != self.agent:
                         self.world.position[name] = (pose.position.x, pose.position.y, pose.position.z)
-            elif (what == "issue" and self.agent in msg.agents and msg.id not in self.asked
-                  and msg.id not in self.answered):
-                self.asked[msg.id] = msg.object
-                self.person.listening += 1
-                answers = self.person.answers_for(convert.issue_from_msg(msg))
+            elif what == "issue" and self.agent in msg.agents:
                 if self.answers == "resolution":
-                    self.talk.ask(convert.issue_from_msg(msg), answers)
+                    self.talk.ask(convert.issue_from_msg(msg), now)      # the person hears it there
                 else:
-                    self.plans[msg.id] = list(answers)
-            elif (what == "line" and msg.kind in (LineKind.QUESTION, LineKind.FOLLOW_UP)
-                  and msg.issue_id in self.asked):
-                plan = self.plans.get(msg.issue_id, [""])
-                words = plan.pop(0) if len(plan) > 1 else plan[0]   # the last answer is said again
-                if words:                                            # '' is silence
+                    self.person.hear_issue(convert.issue_from_msg(msg))
+            elif what == "line" and msg.kind in (LineKind.QUESTION, LineKind.FOLLOW_UP):
+                words = self.person.answer(msg.issue_id)             # '' is silence
+                if words:
                     self.due.append((now + self.reply_time, words, msg.issue_id))
                     if self.answers == "voice" and words not in self.voiced:
                         self.to_voice.put(words)
             elif what == "voiced":
                 words, samples = msg
                 self.voiced[words] = samples if samples is not None else np.zeros(0, np.int16)
-            elif what == "resolution" and msg.issue_id in self.asked:
-                del self.asked[msg.issue_id]
-                self.answered.add(msg.issue_id)
-                self.person.listening -= 1
+            elif what == "resolution":
                 self.person.on_resolution(convert.resolution_from_msg(msg), now)
 
     def _believed(self, what: str, msg: Any) -> bool:
@@ -228,7 +212,8 @@ class HumanScript:
             if self.answers == "voice" and words not in self.voiced:
                 continue                                  # still being synthesised: said when ready
             self.due.remove((when, words, issue_id))
-            self._line(now, self.agent, LineKind.ANSWER, words, issue_id)
+            line = dialogue.Line(now, self.agent, LineKind.ANSWER, words, issue_id)
+            self.dialogue_pub.publish(convert.dialogue_event_msg(line))
             if self.answers == "topic":
                 self.answer_pub.publish(String(words))
             else:
@@ -241,9 +226,15 @@ class HumanScript:
             msg.header.stamp = stamp
             self.audio_pub.publish(msg)
 
-    def _line(self, now: float, speaker: str, kind: str, text: str, issue_id: str) -> None:
-        """Publish one line of the dialogue."""
-        self.dialogue_pub.publish(convert.dialogue_event_msg(dialogue.Line(now, speaker, LineKind(kind), text, issue_id)))
+    def _talk(self, now: float, stamp: rospy.Time) -> None:
+        """The simulated dialogue: its lines on /hrc/dialogue, its answers on /hrc/resolution (the
+        person and the robots take them from there, as from a dialogue node)."""
+        for output in self.talk.update(now):
+            if isinstance(output, dialogue.Line):
+                self.dialogue_pub.publish(convert.dialogue_event_msg(output))
+            else:
+                issue = self.talk.issues[output.resolution.issue_id]
+                self.resolution_pub.publish(convert.resolution_msg(output.resolution, issue.object, stamp))
 
     def _see_robot(self, msg: TreeStatus, now: float) -> None:
         view = self.robots.get(msg.agent)
