@@ -30,11 +30,13 @@ try:
     import hrc_tree  # noqa: F401
 except ImportError:  # run from a checkout: use src/ next to bench/
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "src"))
-from hrc_tree.hand import CameraModel, HandDetectorConfig, detect_hand, load_hand_config, look_at  # noqa: E402
+from hrc_tree.geometry import look_at  # noqa: E402
+from hrc_tree.hand import CameraModel, HandDetectorConfig, detect_hand, load_hand_config  # noqa: E402
 from hrc_tree.intention import (RULES, IntentionConfig, IntentionTracker, default_config_path,  # noqa: E402
                                 load_intention_config)
+from hrc_tree.files import read_yaml  # noqa: E402
 from hrc_tree.reach import random_reach  # noqa: E402
-from hrc_tree.tree import objects_from_data, read_yaml  # noqa: E402
+from hrc_tree.tree import objects_from_data  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 SHARES = tuple(round(0.1 * k, 1) for k in range(1, 11))

@@ -96,7 +96,8 @@ def in_process(tree: Any) -> Dict[str, List[Dict[str, Any]]]:
 
 def bench(rtf: str) -> Dict[str, Any]:
     """Every object moved by both paths; per object and path: the times and successes."""
-    from hrc_tree.tree import config_file, load_tree
+    from hrc_tree.files import config_file
+    from hrc_tree.task_file import load_tree
     tree = load_tree(config_file("tea_table.yaml"))
     api, direct = over_ros(rtf, tree), in_process(tree)
     return {"rtf": rtf, "objects": {name: {"api": api[name], "direct": direct[name]} for name in api}}

@@ -6,9 +6,10 @@ import logging
 import sys
 from typing import Any, Dict, List, Optional, Sequence
 
-from hrc_tree import dryrun, listen, replay, simulated, unr
+from hrc_tree import dryrun, listen, replay, simulated, task_file
 from hrc_tree.common import AgentKind, State
-from hrc_tree.tree import Tree, TreeError, config_file, read_yaml, tree_from_data
+from hrc_tree.files import config_file
+from hrc_tree.tree import Tree, TreeError
 
 
 def _prog_error(message: str) -> int:
@@ -25,17 +26,6 @@ def parse_agent_names(text: str) -> Dict[int, str]:
             raise ValueError("--unr-agents: %r is not DIGIT=NAME (e.g. 0=human,1=robot)" % part)
         names[int(digit)] = name
     return names
-
-
-def load_task(tree_path: str, objects: Optional[str] = None, unr_agents: Optional[str] = None) -> Tree:
-    """A task file in either format; for the UNR format, the first agent's tree with `objects`' poses."""
-    data = read_yaml(tree_path)
-    if isinstance(data, dict) and "NodeList" in data:
-        names = parse_agent_names(unr_agents) if unr_agents else None
-        return next(iter(unr.load_unr(tree_path, agent_names=names, objects_path=objects).values()))
-    if objects or unr_agents:
-        raise ValueError("--objects and --unr-agents are only for trees in the UNR format")
-    return tree_from_data(data, tree_path)
 
 
 def dry_run_main(argv: Sequence[str]) -> int:
@@ -60,7 +50,8 @@ def dry_run_main(argv: Sequence[str]) -> int:
     parser.add_argument("--json", action="store_true", help="one JSON object per line instead of text")
     args = parser.parse_args(argv)
     try:
-        tree = load_task(args.tree, args.objects, args.unr_agents)
+        names = parse_agent_names(args.unr_agents) if args.unr_agents else None
+        tree = task_file.load_tree(args.tree, objects=args.objects or "", agent_names=names)
         agents = dryrun.parse_agents(args.agents)
         config_path = args.config or config_file("dry_run.yaml")
         config = dryrun.load_config(config_path) if config_path else dryrun.DryRunConfig()

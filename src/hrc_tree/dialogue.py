@@ -31,7 +31,8 @@ from typing import Any, Deque, Dict, List, Optional, Set, Tuple, Union
 from hrc_tree import settings
 from hrc_tree.common import LineKind
 from hrc_tree.engine import Issue, Resolution
-from hrc_tree.tree import TreeError, config_file, read_yaml
+from hrc_tree.files import config_file, read_yaml
+from hrc_tree.tree import TreeError
 
 YES = "yes"
 NO = "no"

@@ -16,8 +16,12 @@ from hrc_tree import dialogue, settings
 from hrc_tree.common import Action, AgentKind, Kind, LineKind, State
 from hrc_tree.dialogue import DialogueConfig
 from hrc_tree.engine import Controller, EngineParams
+from hrc_tree.files import read_yaml
 from hrc_tree.simulated import ArmConfig, PersonConfig, SimArm, SimDialogue, SimPerson, Step, TalkConfig, World
-from hrc_tree.tree import Tree, TreeError, order_met, read_yaml
+
+
+# --------------------------------------------------------------------------- configuration
+from hrc_tree.tree import Tree, TreeError, order_met
 
 
 # --------------------------------------------------------------------------- configuration

@@ -137,20 +137,6 @@ class CameraModel:
         return self._coefficients
 
 
-def look_at(eye: Sequence[float], target: Sequence[float]) -> np.ndarray:
-    """camera_to_table (4×4) of an optical frame (x right, y down, z forward) at `eye` looking at
-    `target`, z up in the world."""
-    eye_v = np.asarray(eye, dtype=float)
-    forward = np.asarray(target, dtype=float) - eye_v
-    forward /= np.linalg.norm(forward)
-    right = np.cross(forward, (0.0, 0.0, 1.0))
-    right /= np.linalg.norm(right)
-    transform = np.eye(4)
-    transform[:3, 0], transform[:3, 1], transform[:3, 2], transform[:3, 3] = (
-        right, np.cross(forward, right), forward, eye_v)
-    return transform
-
-
 def check_depth_encoding(encoding: str, depth: np.ndarray) -> None:
     """FrameError unless `depth` is an array of a supported ROS encoding (16UC1 or 32FC1)."""
     expected = DEPTH_ENCODINGS.get(encoding)

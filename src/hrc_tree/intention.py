@@ -40,7 +40,9 @@ from typing import Any, Callable, Deque, Dict, List, Mapping, Optional, Sequence
 
 import numpy as np
 
-from hrc_tree.tree import TreeError, config_file, read_yaml
+from hrc_tree.geometry import min_jerk
+from hrc_tree.files import config_file, read_yaml
+from hrc_tree.tree import TreeError
 
 Vec3 = Tuple[float, float, float]
 Track = Sequence[Tuple[float, np.ndarray]]   # (t, hand position) samples, oldest first
@@ -114,12 +116,6 @@ def paper_scores(h0: np.ndarray, hand: np.ndarray, objects: np.ndarray) -> np.nd
     dot = np.einsum("ij,ij->i", a, b)
     degenerate = (na < _EPS) | (nb < _EPS)
     return np.where(degenerate, 1.0, dot / np.maximum(na * nb, _EPS * _EPS))
-
-
-def min_jerk(tau: np.ndarray) -> np.ndarray:
-    """The share of a minimum-jerk movement done at time share `tau` (clipped to [0, 1])."""
-    tau = np.clip(tau, 0.0, 1.0)
-    return tau * tau * tau * (10.0 + tau * (6.0 * tau - 15.0))
 
 
 _REST_LEAD = 0.25   # s before H0 that the hand is taken to be still at rest

@@ -28,8 +28,9 @@ from typing import Any, Callable, Dict, List, NamedTuple, Optional, Sequence, Tu
 import numpy as np
 
 from hrc_tree import settings
-from hrc_tree.intention import min_jerk
-from hrc_tree.tree import TreeError, config_file, read_yaml
+from hrc_tree.files import config_file, read_yaml
+from hrc_tree.geometry import min_jerk, rotation_matrix
+from hrc_tree.tree import TreeError
 
 ARMS = ("left", "right")
 JOINTS = ("s0", "s1", "e0", "e1", "w0", "w1", "w2")
@@ -492,17 +493,9 @@ def placement(config: Config, name: str, bottom: Sequence[float], orientation: S
     return "%s placed %.3f m from its goal%s" % (name, off, "" if upright else ", tipped over")
 
 
-def rotation(orientation: Sequence[float]) -> np.ndarray:
-    """The rotation matrix of a unit quaternion (x, y, z, w)."""
-    x, y, z, w = orientation
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
-
-
 def is_upright(orientation: Sequence[float], tolerance: float = 0.2) -> bool:
     """Whether the z axis of an (x, y, z, w) orientation is within `tolerance` rad of vertical."""
-    return math.acos(max(-1.0, min(1.0, float(rotation(orientation)[2, 2])))) <= tolerance
+    return math.acos(max(-1.0, min(1.0, float(rotation_matrix(orientation)[2, 2])))) <= tolerance
 
 
 class Job:

@@ -8,7 +8,7 @@ from typing import Sequence, Tuple
 
 import numpy as np
 
-from hrc_tree.intention import min_jerk
+from hrc_tree.geometry import min_jerk
 
 UP = np.array([0.0, 0.0, 1.0])
 

@@ -19,7 +19,8 @@ from typing import List, Optional, Sequence, Tuple
 
 from hrc_tree.intention import (RULES, IntentionConfig, IntentionTracker, ObjectStatusView,
                                 default_config_path, load_intention_config)
-from hrc_tree.tree import TreeError, objects_from_data, read_yaml
+from hrc_tree.files import read_yaml
+from hrc_tree.tree import TreeError, objects_from_data
 
 Frame = Tuple[float, Optional[Tuple[float, float, float]]]
 

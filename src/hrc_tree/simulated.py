@@ -13,7 +13,11 @@ from typing import Any, Dict, List, Optional, Protocol, Sequence, Set, Tuple, Un
 from hrc_tree import dialogue, settings
 from hrc_tree.common import Action, Kind, LineKind
 from hrc_tree.engine import Command, ExecResult, Issue, ObjectObservation, Resolution
-from hrc_tree.tree import Node, Point, Tree, TreeError, available_leaves, read_yaml
+from hrc_tree.files import read_yaml
+
+
+# --------------------------------------------------------------------------- configuration
+from hrc_tree.tree import Node, Point, Tree, TreeError, available_leaves
 
 
 # --------------------------------------------------------------------------- configuration
@@ -111,10 +115,6 @@ def _answers(value: Any, source: str, path: str) -> Tuple[str, ...]:
 # --------------------------------------------------------------------------- the world
 
 
-def _dist(a: Sequence[float], b: Sequence[float]) -> float:
-    return math.sqrt(sum((x - y) ** 2 for x, y in zip(a, b)))
-
-
 def _lerp(a: Sequence[float], b: Sequence[float], s: float) -> Point:
     s = min(1.0, max(0.0, s))
     return (a[0] + (b[0] - a[0]) * s, a[1] + (b[1] - a[1]) * s, a[2] + (b[2] - a[2]) * s)
@@ -193,9 +193,9 @@ class SimArm:
     def efficiency(self, leaf: Node) -> float:
         """Higher when the end effector is nearer the object; 0 when the object is out of reach."""
         position = self.world.position[leaf.object]
-        if _dist(self.config.base, position) > self.config.reach:
+        if math.dist(self.config.base, position) > self.config.reach:
             return 0.0
-        return 1.0 / (1.0 + _dist(self.position, position))
+        return 1.0 / (1.0 + math.dist(self.position, position))
 
     def send(self, command: Command) -> None:
         """Executor interface: start / cancel / hold / resume."""
@@ -222,7 +222,7 @@ class SimArm:
 
     def _go(self, phase: str, target: Point, duration: Optional[float] = None) -> None:
         self.phase, self.phase_from, self.phase_to, self.elapsed = phase, self.position, target, 0.0
-        self.phase_time = duration if duration is not None else _dist(self.position, target) / self.config.speed
+        self.phase_time = duration if duration is not None else math.dist(self.position, target) / self.config.speed
 
     def update(self, dt: float, t: float) -> None:
         """Advance by dt; finished behaviours land in `results`."""

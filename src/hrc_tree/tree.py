@@ -16,15 +16,14 @@ A task file is YAML::
       cup: {start: [x, y, z], goal: [x, y, z]}   # metres, table frame
 
 Every error names the file, the node's path in the file and the problem (:class:`TreeError`).
-The original UNR format is read by :mod:`hrc_tree.unr`; both give a :class:`Tree`.
+The original UNR format is read by :mod:`hrc_tree.unr`; both give a :class:`Tree`, and
+:func:`hrc_tree.task_file.load_tree` loads a file in either.
 """
 
 import math
-import os
 from dataclasses import dataclass, field
 from typing import Any, Dict, Iterator, List, Optional, Sequence, Set, Tuple
 
-import yaml
 
 from hrc_tree.common import Kind
 
@@ -133,47 +132,6 @@ def _preorder(node: Node) -> Iterator[Node]:
 
 
 # --------------------------------------------------------------------------- loading
-
-
-def load_tree(path: str) -> Tree:
-    """Load a task file in either format (nested YAML, or the original UNR format)."""
-    data = read_yaml(path)
-    if isinstance(data, dict) and "NodeList" in data:
-        from hrc_tree import unr  # local import: unr builds on this module
-        trees = unr.trees_from_data(data, path)
-        return next(iter(trees.values()))
-    return tree_from_data(data, path)
-
-
-def config_file(name: str) -> str:
-    """A file of the package's config/ folder: the checkout's, or the installed package's
-    (share/hrc_tree/config); '' when neither has it."""
-    return share_file("config", name)
-
-
-def share_file(folder: str, name: str) -> str:
-    """A file of one of the package's data folders (config/, urdf/): the checkout's, or the
-    installed package's (share/hrc_tree/<folder>); '' when neither has it."""
-    here = os.path.dirname(os.path.abspath(__file__))
-    candidates = [os.path.join(here, "..", "..", folder, name)]
-    parent = here
-    while os.path.dirname(parent) != parent:
-        parent = os.path.dirname(parent)
-        candidates.append(os.path.join(parent, "share", "hrc_tree", folder, name))
-    return next((os.path.normpath(c) for c in candidates if os.path.exists(c)), "")
-
-
-def read_yaml(path: str) -> Any:
-    """Parse a YAML file; unreadable or malformed files raise TreeError naming the file."""
-    try:
-        with open(path, "r", encoding="utf-8") as stream:
-            return yaml.safe_load(stream)
-    except OSError as err:
-        raise TreeError(path, "", "cannot read the file (%s)" % (err.strerror or err)) from None
-    except yaml.YAMLError as err:
-        mark = getattr(err, "problem_mark", None)
-        where = " at line %d, column %d" % (mark.line + 1, mark.column + 1) if mark else ""
-        raise TreeError(path, "", "not valid YAML%s: %s" % (where, getattr(err, "problem", err))) from None
 
 
 def tree_from_data(data: Any, source: str = "<tree>") -> Tree:

@@ -38,7 +38,8 @@ from dataclasses import dataclass
 from typing import Any, Dict, Iterator, List, Mapping, Optional, Tuple
 
 from hrc_tree.common import Kind
-from hrc_tree.tree import Node, ObjectSpec, Tree, TreeError, objects_from_data, read_yaml
+from hrc_tree.files import read_yaml
+from hrc_tree.tree import Node, ObjectSpec, Tree, TreeError, objects_from_data
 
 LOG = logging.getLogger(__name__)
 

@@ -41,7 +41,8 @@ from std_msgs.msg import String
 from hrc_tree.msg import DialogueEvent, PickPlaceActionFeedback
 from rosgraph_msgs.msg import Log
 from hrc_tree import dialogue
-from hrc_tree.tree import config_file, load_tree
+from hrc_tree.files import config_file
+from hrc_tree.task_file import load_tree
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from scenario_check import Recorder  # noqa: E402  (a sibling test script)

@@ -16,8 +16,9 @@ once /fault/forge is true.
 
 import rospy
 from geometry_msgs.msg import Pose
+from hrc_tree.files import config_file
 from hrc_tree.msg import Issue, ObjectPoses, ObjectStatus, Resolution
-from hrc_tree.tree import config_file, load_tree
+from hrc_tree.task_file import load_tree
 
 OBJECTS = ("cup", "teapot", "apple", "burger")
 

@@ -26,7 +26,8 @@ import rosgraph
 from hrc_tree import dialogue
 from hrc_tree.msg import Issue, NodeStatus, ObjectPoses, ObjectStatus, Resolution, TreeStatus
 from rosgraph_msgs.msg import Log
-from hrc_tree.tree import config_file, load_tree
+from hrc_tree.files import config_file
+from hrc_tree.task_file import load_tree
 
 Transition = Tuple[float, str, str, str]   # time, node, old state, new state
 

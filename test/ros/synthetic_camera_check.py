@@ -22,9 +22,11 @@ from cv_bridge import CvBridge
 from geometry_msgs.msg import Pose, PointStamped, TransformStamped
 from sensor_msgs.msg import CameraInfo, Image
 
-from hrc_tree.hand import CameraModel, look_at
+from hrc_tree.files import config_file
+from hrc_tree.geometry import look_at
+from hrc_tree.hand import CameraModel
 from hrc_tree.msg import ObjectPoses, ObjectStatus
-from hrc_tree.tree import config_file, load_tree
+from hrc_tree.task_file import load_tree
 
 W, H, F = 640, 480, 525.0                 # Kinect v1
 CAMERA_AT = np.array([1.3, 0.0, 0.9])            # on the human's side, above the table

@@ -89,7 +89,7 @@ def test_every_script_is_installed_and_its_entry_point_imports(install):
 
 def test_the_data_files_and_launch_files_are_found_in_the_install_space(install):
     run = in_install(install, "rospack find hrc_tree && %s -c %s && roslaunch --files hrc_tree tea_table_sim.launch"
-                     % (PYTHON, _quote("from hrc_tree.tree import config_file, share_file; "
+                     % (PYTHON, _quote("from hrc_tree.files import config_file, share_file; "
                                        "print(config_file('tea_table.yaml')); print(share_file('urdf', 'baxter.urdf'))")))
     assert run.returncode == 0, run.stderr[-3000:]
     lines = run.stdout.split()

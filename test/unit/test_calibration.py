@@ -7,7 +7,7 @@ import xml.etree.ElementTree as ElementTree
 
 import numpy as np
 
-from hrc_tree.hand import look_at
+from hrc_tree.geometry import look_at
 from hrc_tree.sim.scene import load_scene
 
 from conftest import ROOT, config_path

@@ -10,7 +10,8 @@ import pytest
 from conftest import ROOT, SRC, config_path
 from hrc_tree import dryrun, simulated
 from hrc_tree.cli import main
-from hrc_tree.tree import TreeError, load_tree
+from hrc_tree.task_file import load_tree
+from hrc_tree.tree import TreeError
 
 
 def paper_run(tree_file="tea_table.yaml"):

@@ -7,8 +7,9 @@ import numpy as np
 import pytest
 
 from conftest import config_path
+from hrc_tree.geometry import look_at
 from hrc_tree.hand import (CameraModel, FrameError, HandDetectorConfig, check_depth_encoding, detect_hand,
-                           load_hand_config, look_at)
+                           load_hand_config)
 from hrc_tree.tree import TreeError
 
 SKIN = (120, 160, 220)    # BGR; HSV (9, 116, 220): inside the default skin range

@@ -10,7 +10,10 @@ from conftest import config_path
 from hrc_tree.intention import (BayesRule, IntentionConfig, IntentionTracker, ReachRule,
                                 load_intention_config, min_jerk, paper_scores)
 from hrc_tree.reach import HandPath
-from hrc_tree.tree import TreeError, load_tree
+from hrc_tree.task_file import load_tree
+
+# The paper's rule with no home zone and no minimum displacement: every hand frame after the
+from hrc_tree.tree import TreeError
 
 # The paper's rule with no home zone and no minimum displacement: every hand frame after the
 # first is scored, and H0 is the first hand position.

@@ -5,7 +5,7 @@ import pytest
 pytest.importorskip("rospy")
 launch_check = pytest.importorskip("hrc_tree.ros.launch_check")
 
-from hrc_tree.tree import config_file  # noqa: E402
+from hrc_tree.files import config_file  # noqa: E402
 
 TREE = config_file("tea_table.yaml")
 SCENARIO = config_file("scenarios/paper.yaml")

@@ -7,8 +7,10 @@ import numpy as np
 import pytest
 
 from hrc_tree import pick_place
+from hrc_tree.geometry import min_jerk
 from hrc_tree.pick_place import GRIP, RELEASE, GripperReading, Phase, Planner, Run, along, trajectory_duration
-from hrc_tree.tree import TreeError, load_tree
+from hrc_tree.task_file import load_tree
+from hrc_tree.tree import TreeError
 
 from conftest import config_path
 
@@ -124,7 +126,7 @@ def test_a_trajectory_keeps_every_joint_under_its_share_of_the_limits():
     duration = trajectory_duration(path, limits, 0.6)
     motion = pick_place.Motion()
     times = np.linspace(0.0, duration, 2001)
-    points = np.array([along(path, float(pick_place.min_jerk(np.array(t / duration))), limits) for t in times])
+    points = np.array([along(path, float(min_jerk(np.array(t / duration))), limits) for t in times])
     speeds = np.abs(np.diff(points, axis=0)) / np.diff(times)[:, None]
     assert np.all(speeds.max(axis=0) <= np.asarray(limits) * motion.speed_scale * 1.02)
     assert np.allclose(points[-1], path[-1])

@@ -7,7 +7,7 @@ import pytest
 
 from conftest import config_path
 from hrc_tree import replay
-from hrc_tree.intention import min_jerk
+from hrc_tree.geometry import min_jerk
 
 TEA_TABLE = config_path("tea_table.yaml")
 

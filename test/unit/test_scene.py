@@ -3,7 +3,8 @@
 import pytest
 
 from hrc_tree.sim.scene import SceneSpec, load_scene, scene_from_data
-from hrc_tree.tree import TreeError, load_tree
+from hrc_tree.task_file import load_tree
+from hrc_tree.tree import TreeError
 
 from conftest import config_path
 

@@ -7,7 +7,7 @@ from hrc_tree import simulated
 from hrc_tree.common import LineKind
 from hrc_tree.dialogue import DialogueConfig, Line, Resolve
 from hrc_tree.engine import Issue, ObjectObservation, Resolution
-from hrc_tree.tree import load_tree
+from hrc_tree.task_file import load_tree
 
 CUP = Issue("robot-1", "cup", "cup", "cup", "cup", ("robot", "human"))
 RIVALS = Issue("robot-2", "cup", "cup", "teapot", "teapot", ("robot", "human"))

@@ -7,7 +7,8 @@ import yaml
 
 from conftest import config_path
 from hrc_tree.common import Kind
-from hrc_tree.tree import TreeError, available_leaves, build_tree, load_tree, order_met, tree_from_data
+from hrc_tree.task_file import load_tree
+from hrc_tree.tree import TreeError, available_leaves, build_tree, order_met, tree_from_data
 
 GOOD = {
     "task": {"name": "tea_table", "kind": "THEN", "children": [

@@ -7,9 +7,11 @@ from typing import Any, Dict, List, Sequence, Tuple
 
 import pytest
 
-from hrc_tree import unr
+from hrc_tree import task_file, unr
 from hrc_tree.common import Kind
-from hrc_tree.tree import TreeError, load_tree, read_yaml
+from hrc_tree.files import read_yaml
+from hrc_tree.task_file import load_tree
+from hrc_tree.tree import TreeError
 
 PACKAGE = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 UNR_FILE = os.path.join(PACKAGE, "config", "unr", "tea_table.yaml")
@@ -458,3 +460,13 @@ def test_bad_file_names_the_node_and_the_problem(good: Dict[str, Any], mutate: A
     assert where in error.path
     assert problem in error.problem
     assert str(error).startswith("bad.yaml")
+
+
+def test_one_loader_reads_either_format_and_a_unr_files_agents():
+    assert task_file.load_tree(NESTED_FILE).shape() == task_file.load_tree(UNR_FILE, objects=NESTED_FILE).shape()
+    robot = task_file.load_tree(UNR_FILE, agent="robot", objects=NESTED_FILE)
+    assert robot.objects == NESTED.objects
+    with pytest.raises(TreeError, match="no tree for agent 'bob' in this UNR file"):
+        task_file.load_tree(UNR_FILE, agent="bob", objects=NESTED_FILE)
+    with pytest.raises(TreeError, match="only for trees in the UNR format"):
+        task_file.load_tree(NESTED_FILE, objects=NESTED_FILE)

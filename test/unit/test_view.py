@@ -3,7 +3,7 @@
 from conftest import config_path
 
 from hrc_tree import view
-from hrc_tree.tree import load_tree
+from hrc_tree.task_file import load_tree
 
 TEA = ["tea_table", "drinks", "cup", "teapot", "food", "apple", "burger"]
 KINDS = {"tea_table": "THEN", "drinks": "AND", "food": "AND"}

@@ -23,11 +23,12 @@ import rospy
 from std_msgs.msg import String
 
 from hrc_tree import dialogue, speech
+from hrc_tree.files import config_file
 from hrc_tree.msg import Audio, DialogueEvent, Issue, ObjectStatus, Resolution
 from hrc_tree.ros import checks, convert
 from hrc_tree.ros.executor import HoldCaller
 from hrc_tree.ros.task_tree import package_file
-from hrc_tree.tree import config_file, load_tree
+from hrc_tree.task_file import load_tree
 
 TTS_KINDS = ("espeak", "none")
 ASR_KINDS = ("speech", "topic", "keyboard")

@@ -29,10 +29,11 @@ from geometry_msgs.msg import PointStamped
 from sensor_msgs.msg import CameraInfo, Image
 
 from hrc_tree import hand, intention
+from hrc_tree.files import config_file
 from hrc_tree.msg import ObjectPoses, ObjectStatus, Resolution
 from hrc_tree.ros import checks, convert
 from hrc_tree.ros.task_tree import package_file
-from hrc_tree.tree import config_file, load_tree
+from hrc_tree.task_file import load_tree
 
 Frame = Tuple[Image, Image, CameraInfo]
 

@@ -21,8 +21,8 @@ from typing import Any, Dict, List, Optional, Tuple
 import rospy
 
 from hrc_tree import simulated
-from hrc_tree.ros.task_tree import load_agent_tree
-from hrc_tree.tree import TreeError, load_tree
+from hrc_tree.task_file import load_tree
+from hrc_tree.tree import TreeError
 
 VERDICT = "/hrc/launch_check"
 FATAL = "/hrc/fatal"
@@ -59,7 +59,7 @@ def check(name: str, value: str, rule: str, args: Dict[str, str]) -> str:
             return "no such file: %r" % value
         try:
             if rule == "tree":
-                load_agent_tree(value, args.get("agent", "robot"), "")
+                load_tree(value, args.get("agent", "robot"))
             elif rule == "scenario":
                 simulated.load_script(value, load_tree(args["tree"]))
         except (TreeError, ValueError, KeyError) as err:

@@ -54,13 +54,13 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Bool, Float64
 from std_srvs.srv import SetBool, SetBoolResponse
 
-from hrc_tree import pick_place
+from hrc_tree import geometry, pick_place
 from hrc_tree.msg import ArmState, ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
 from hrc_tree.pick_place import AT_PLACE, ARMS, CANCELLED, GRIP, ArmReading, GripperReading, Job, Planner, joint_names
 from hrc_tree.ros import checks, convert
 from hrc_tree.ros.goal_client import ClientWatch, goal_client
 from hrc_tree.ros.task_tree import package_file
-from hrc_tree.tree import load_tree
+from hrc_tree.task_file import load_tree
 
 SENDER = "hrc_tree_pick_place"
 GRIPPER_RESEND = 0.2        # s between repeats of a gripper command not yet acknowledged
@@ -445,7 +445,7 @@ class PickPlaceNode:
         """A table-frame point in Baxter's base frame (tf; the transform is static)."""
         t = self.tf_buffer.lookup_transform(self.base_frame, self.frame, rospy.Time(0)).transform
         q = t.rotation
-        turned = pick_place.rotation((q.x, q.y, q.z, q.w)) @ np.asarray(point, dtype=float)
+        turned = geometry.rotation_matrix((q.x, q.y, q.z, q.w)) @ np.asarray(point, dtype=float)
         return turned + (t.translation.x, t.translation.y, t.translation.z)
 
     def _readings(self) -> Dict[str, ArmReading]:

@@ -28,7 +28,7 @@ from hrc_tree.common import Kind, State
 from hrc_tree.msg import DialogueEvent, Issue, ObjectPoses, Resolution, TreeStatus
 from hrc_tree.ros import checks, convert
 from hrc_tree.ros.task_tree import list_param, package_file
-from hrc_tree.tree import load_tree
+from hrc_tree.task_file import load_tree
 
 
 class RunReport:

@@ -38,7 +38,6 @@ import rospy
 import tf2_ros
 from std_srvs.srv import Trigger, TriggerResponse
 
-from hrc_tree import unr
 from hrc_tree.common import AgentKind
 from hrc_tree.engine import Controller, EngineParams
 from hrc_tree.liveness import Silence
@@ -46,7 +45,8 @@ from hrc_tree.msg import Issue, ObjectPoses, ObjectStatus, Resolution, TreeStatu
 from hrc_tree.progress import GoalTolerance, GoalWatch
 from hrc_tree.ros import checks, convert
 from hrc_tree.ros.executor import ActionExecutor
-from hrc_tree.tree import Node, Tree, TreeError, load_tree, read_yaml
+from hrc_tree.task_file import load_tree
+from hrc_tree.tree import Node, Tree
 
 WORLD_TIMEOUT = 5.0      # s a starting robot waits for the object poses before it starts without them
 ARM_TIMEOUT = 2.0        # s it waits for the arm's state and the server's goal statuses
@@ -60,18 +60,6 @@ def package_file(*parts: str) -> str:
         return os.path.join(rospkg.RosPack().get_path("hrc_tree"), *parts)
     except rospkg.ResourceNotFound:
         raise ValueError("the hrc_tree package is not on ROS_PACKAGE_PATH: give the file as a parameter") from None
-
-
-def load_agent_tree(path: str, agent: str, objects: str) -> Tree:
-    """This agent's tree from a task file in either format."""
-    data = read_yaml(path)
-    if isinstance(data, dict) and "NodeList" in data:
-        trees = unr.load_unr(path, objects_path=objects or None)
-        if agent not in trees:
-            raise TreeError(path, "", "no tree for agent %r in this UNR file (agents: %s)"
-                            % (agent, ", ".join(trees)))
-        return trees[agent]
-    return load_tree(path)
 
 
 def list_param(name: str, default: List[str]) -> List[str]:
@@ -128,16 +116,12 @@ class RobotSenses:
     def efficiency(self, leaf: Node) -> float:
         """Engine callback (runs inside the tick)."""
         target = self.objects[leaf.object]
-        if self.base is not None and _dist(self.base, target) > self.reach:
+        if self.base is not None and math.dist(self.base, target) > self.reach:
             return 0.0
         origins = self.ees or ([self.base] if self.base is not None else [])
         if not origins:
             return 0.5
-        return 1.0 / (1.0 + min(_dist(o, target) for o in origins))
-
-
-def _dist(a: Point, b: Point) -> float:
-    return math.sqrt(sum((x - y) ** 2 for x, y in zip(a, b)))
+        return 1.0 / (1.0 + min(math.dist(o, target) for o in origins))
 
 
 class TaskTreeNode:
@@ -149,7 +133,7 @@ class TaskTreeNode:
         if self.kind not in (AgentKind.ROBOT, AgentKind.HUMAN):
             raise ValueError("parameter ~kind must be robot or human, got %r" % (self.kind,))
         tree_path = rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml")
-        self.tree = load_agent_tree(tree_path, self.agent, rospy.get_param("~objects", ""))
+        self.tree = load_tree(tree_path, self.agent, rospy.get_param("~objects", ""))
         self.peers = list_param("~peers", [AgentKind.HUMAN] if self.kind == AgentKind.ROBOT else [AgentKind.ROBOT])
         params = engine_params()
         self.log = convert.LogOnce()
@@ -334,9 +318,9 @@ class TaskTreeNode:
             return
         if self.picking is None or self.picking[0] != executor.leaf:
             self.picking = (executor.leaf, where)
-        elif not executor.grasped() and _dist(where, self.picking[1]) > self.taken_distance:
+        elif not executor.grasped() and math.dist(where, self.picking[1]) > self.taken_distance:
             rospy.logwarn("%s: the %s moved %.2f m before the arm grasped it: someone else has it; giving up %s",
-                          self.agent, executor.object, _dist(where, self.picking[1]), executor.leaf)
+                          self.agent, executor.object, math.dist(where, self.picking[1]), executor.leaf)
             self.picking = None
             executor.give_up("the %s was taken" % executor.object)
 

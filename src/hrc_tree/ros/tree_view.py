@@ -26,7 +26,8 @@ import rospy
 from hrc_tree import view
 from hrc_tree.msg import DialogueEvent, Issue, Resolution, TreeStatus
 from hrc_tree.ros.task_tree import package_file
-from hrc_tree.tree import TreeError, load_tree
+from hrc_tree.task_file import load_tree
+from hrc_tree.tree import TreeError
 
 STATUS_TOPIC = re.compile(r"^/hrc/([^/]+)/tree_status$")
 TICK = re.compile(r"tick \d+")

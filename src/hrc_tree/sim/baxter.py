@@ -20,7 +20,7 @@ from typing import Dict, List, Optional, Sequence, Tuple, Union
 import numpy as np
 import pybullet as p
 
-from hrc_tree.tree import share_file
+from hrc_tree.files import share_file
 
 ARMS = ("left", "right")
 ARM_JOINTS: Dict[str, Tuple[str, ...]] = {

@@ -6,7 +6,8 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Dict, Tuple
 
 from hrc_tree import settings
-from hrc_tree.tree import Point, TreeError, config_file, read_yaml
+from hrc_tree.files import config_file, read_yaml
+from hrc_tree.tree import Point, TreeError
 
 Colour = Tuple[float, float, float, float]
 

@@ -12,7 +12,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy as np
 import pybullet as p
 
-from hrc_tree.hand import look_at
+from hrc_tree.geometry import look_at
 from hrc_tree.sim.baxter import ARMS, Baxter, Kinematics, find_urdf
 from hrc_tree.sim.grasp import Grasp
 from hrc_tree.sim.scene import ObjectSpec, SceneSpec

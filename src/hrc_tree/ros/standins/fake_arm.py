@@ -40,7 +40,7 @@ from hrc_tree.msg import ArmState, ObjectPoses, PickPlaceAction, PickPlaceFeedba
 from hrc_tree.ros import convert
 from hrc_tree.ros.goal_client import ClientWatch, goal_client
 from hrc_tree.ros.task_tree import package_file
-from hrc_tree.tree import load_tree
+from hrc_tree.task_file import load_tree
 
 ARM = "right"
 REACHING = ("reach", "grasp")          # SimArm phases before the object is in the gripper

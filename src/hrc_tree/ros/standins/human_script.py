@@ -35,7 +35,8 @@ from hrc_tree.common import LineKind, State
 from hrc_tree.msg import Audio, DialogueEvent, Issue, ObjectPoses, ObjectStatus, Resolution as ResolutionMsg, TreeStatus
 from hrc_tree.ros import checks, convert
 from hrc_tree.ros.task_tree import list_param, package_file
-from hrc_tree.tree import Node, load_tree
+from hrc_tree.task_file import load_tree
+from hrc_tree.tree import Node
 
 
 class RobotView:

@@ -1,0 +1,50 @@
+"""Finding and reading the package's files: its data folders (config/, urdf/) in the checkout or in
+an installed package (share/hrc_tree/…), and YAML files read with errors that name the file."""
+
+import os
+from typing import Any
+
+import yaml
+
+from hrc_tree.tree import TreeError
+
+
+def share_file(*parts: str) -> str:
+    """A file of one of the package's data folders, e.g. share_file("urdf", "baxter.urdf"): the
+    checkout's, or the installed package's (share/hrc_tree/<folder>/…); '' when neither has it."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    candidates = [os.path.join(here, "..", "..", *parts)]
+    parent = here
+    while os.path.dirname(parent) != parent:
+        parent = os.path.dirname(parent)
+        candidates.append(os.path.join(parent, "share", "hrc_tree", *parts))
+    return next((os.path.normpath(c) for c in candidates if os.path.exists(c)), "")
+
+
+def config_file(*parts: str) -> str:
+    """A file of the package's config/ folder, e.g. config_file("scenarios", "paper.yaml"); '' when
+    neither the checkout nor an installed package has it."""
+    return share_file("config", *parts)
+
+
+def default_config(*parts: str) -> str:
+    """config_file(*parts) for a default that must exist: a TreeError naming it when it does not."""
+    path = config_file(*parts)
+    if not path:
+        raise TreeError(os.path.join("config", *parts), "",
+                        "not found in the checkout nor in an installed hrc_tree (share/hrc_tree/config): "
+                        "give the file as a parameter")
+    return path
+
+
+def read_yaml(path: str) -> Any:
+    """Parse a YAML file; unreadable or malformed files raise TreeError naming the file."""
+    try:
+        with open(path, "r", encoding="utf-8") as stream:
+            return yaml.safe_load(stream)
+    except OSError as err:
+        raise TreeError(path, "", "cannot read the file (%s)" % (err.strerror or err)) from None
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = " at line %d, column %d" % (mark.line + 1, mark.column + 1) if mark else ""
+        raise TreeError(path, "", "not valid YAML%s: %s" % (where, getattr(err, "problem", err))) from None
