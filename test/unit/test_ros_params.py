@@ -4,7 +4,7 @@ parameter (which run_node turns into one fatal line and exit status 2)."""
 import pytest
 
 rospy = pytest.importorskip("rospy")
-convert = pytest.importorskip("hrc_tree.ros.convert")
+plumbing = pytest.importorskip("hrc_tree.ros.plumbing")
 
 
 @pytest.fixture
@@ -16,21 +16,21 @@ def params(monkeypatch):
 
 
 def test_a_positive_parameter_takes_numbers_above_zero(params):
-    assert convert.number_param("~rate", 20.0) == 20.0          # the default
+    assert plumbing.number_param("~rate", 20.0) == 20.0          # the default
     params["~rate"] = 5
-    assert convert.number_param("~rate", 20.0) == 5.0
+    assert plumbing.number_param("~rate", 20.0) == 5.0
 
 
 @pytest.mark.parametrize("bad", [0, -1, "fast", True, None, float("nan"), float("inf")])
 def test_a_bad_positive_parameter_is_an_error_naming_it(params, bad):
     params["~rate"] = bad
     with pytest.raises(ValueError, match=r"parameter /node/rate must be a number > 0, got "):
-        convert.number_param("~rate", 20.0)
+        plumbing.number_param("~rate", 20.0)
 
 
 def test_a_parameter_that_may_be_zero(params):
     params["~late_issue"] = 0
-    assert convert.number_param("~late_issue", 5.0, zero_ok=True) == 0.0
+    assert plumbing.number_param("~late_issue", 5.0, zero_ok=True) == 0.0
     params["~late_issue"] = -0.5
     with pytest.raises(ValueError, match=r"/node/late_issue must be a number >= 0, got -0.5"):
-        convert.number_param("~late_issue", 5.0, zero_ok=True)
+        plumbing.number_param("~late_issue", 5.0, zero_ok=True)

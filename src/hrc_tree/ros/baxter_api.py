@@ -18,7 +18,6 @@ commands that would move it; every dropped command is logged once per cause.
 """
 
 import math
-import queue
 from typing import Any, Dict, List, Optional, Tuple
 
 import pybullet as p
@@ -30,7 +29,7 @@ from baxter_core_msgs.srv import SolvePositionIK, SolvePositionIKResponse
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Bool, Empty, Float64
 
-from hrc_tree.ros import convert
+from hrc_tree.ros import convert, plumbing
 from hrc_tree.sim.assembly import Assembly
 from hrc_tree.sim.baxter import ARM_JOINTS, ARMS, HEAD_JOINT
 from hrc_tree.sim.endpoint import endpoint_state, hand_links
@@ -49,7 +48,7 @@ MOVES = {"joint_command": "joint commands", "command_head_pan": "head pan comman
 class BaxterApi:
     """The robot's API in a hrc_tree.sim.world.World; `log` logs each dropped command's cause once."""
 
-    def __init__(self, world: Any, log: convert.LogOnce, rate: float, tf_rate: float) -> None:
+    def __init__(self, world: Any, log: plumbing.LogOnce, rate: float, tf_rate: float) -> None:
         self.world = world
         self.robot = robot = world.robot
         self.log = log
@@ -62,8 +61,8 @@ class BaxterApi:
         self.frames = FrameTree(robot)
         self.ik = IkProcess(world.urdf)                  # solving beside the physics loop, not in it
         self.snapshot: Dict[str, float] = {}          # joint -> rad, for the IK's SEED_CURRENT (replaced whole)
-        self.inbox: "queue.SimpleQueue[Tuple[Any, ...]]" = queue.SimpleQueue()
-        self.schedules = {"state": convert.Schedule(rate), "tf": convert.Schedule(tf_rate)}
+        self.inbox = plumbing.Inbox()
+        self.schedules = {"state": plumbing.Schedule(rate), "tf": plumbing.Schedule(tf_rate)}
         self.tf_buffer = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
         self.tf = tf2_ros.TransformBroadcaster()
@@ -102,11 +101,7 @@ class BaxterApi:
 
     def control(self, now: float, dt: float) -> None:
         """Apply the queued commands, then drive the arms, the grippers and the head for the next step."""
-        while True:
-            try:
-                item = self.inbox.get_nowait()
-            except queue.Empty:
-                break
+        for item in self.inbox.take():
             self._handle(item, now)
         robot = self.robot
         for arm in ARMS:

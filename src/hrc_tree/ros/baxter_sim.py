@@ -22,11 +22,10 @@ Parameters: ~scene (config/scene.yaml), ~gui (false), ~real_time_factor (the sce
 """
 
 import math
-import queue
 import sys
 import time
 from dataclasses import replace
-from typing import Any, List, Optional, Tuple
+from typing import List, Optional, Tuple
 
 import rospy
 from cv_bridge import CvBridge
@@ -36,7 +35,7 @@ from sensor_msgs.msg import CameraInfo, Image, JointState
 from std_msgs.msg import String
 
 from hrc_tree.msg import ObjectPoses
-from hrc_tree.ros import convert
+from hrc_tree.ros import convert, names, plumbing
 from hrc_tree.ros.baxter_api import BaxterApi
 from hrc_tree.sim.scene import load_scene
 from hrc_tree.sim.world import World
@@ -47,7 +46,7 @@ class BaxterSim:
 
     def __init__(self) -> None:
         scene = load_scene(rospy.get_param("~scene", ""))
-        camera = replace(scene.camera, rate=convert.number_param("~camera_rate", scene.camera.rate),
+        camera = replace(scene.camera, rate=plumbing.number_param("~camera_rate", scene.camera.rate),
                          width=int(rospy.get_param("~camera_width", scene.camera.width)),
                          height=int(rospy.get_param("~camera_height", scene.camera.height)))
         if (camera.width, camera.height) not in ((640, 480), (320, 240)):
@@ -65,23 +64,23 @@ class BaxterSim:
         self.frame = rospy.get_param("~frame", "table")
         self.camera_on = bool(rospy.get_param("~camera", True))
         self.bridge = CvBridge()
-        self.log = convert.LogOnce()
-        self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
-        self.schedules = {"clock": convert.Schedule(scene.physics.clock_rate),
-                          "joints": convert.Schedule(convert.number_param("~joint_state_rate", 100.0)),
-                          "poses": convert.Schedule(convert.number_param("~pose_rate", 30.0)),
-                          "camera": convert.Schedule(camera.rate)}
+        self.log = plumbing.LogOnce()
+        self.inbox = plumbing.Inbox()
+        self.schedules = {"clock": plumbing.Schedule(scene.physics.clock_rate),
+                          "joints": plumbing.Schedule(plumbing.number_param("~joint_state_rate", 100.0)),
+                          "poses": plumbing.Schedule(plumbing.number_param("~pose_rate", 30.0)),
+                          "camera": plumbing.Schedule(camera.rate)}
         self.clock_pub = rospy.Publisher("/clock", Clock, queue_size=10)
         self.joints_pub = rospy.Publisher("/robot/joint_states", JointState, queue_size=10)
-        self.poses_pub = rospy.Publisher("/hrc/object_poses", ObjectPoses, queue_size=10)
+        self.poses_pub = rospy.Publisher(names.OBJECT_POSES, ObjectPoses, queue_size=10)
         self.rgb_pub = rospy.Publisher("/camera/rgb/image_color", Image, queue_size=2)
         self.depth_pub = rospy.Publisher("/camera/depth_registered/image_raw", Image, queue_size=2)
         self.info_pub = rospy.Publisher("/camera/rgb/camera_info", CameraInfo, queue_size=2)
-        self.api = BaxterApi(self.world, self.log, convert.number_param("~api_rate", 100.0),
-                             convert.number_param("~tf_rate", 50.0))
-        rospy.Subscriber("/sim/human/hand_command", PointStamped, lambda m: self.inbox.put(("hand", m)),
+        self.api = BaxterApi(self.world, self.log, plumbing.number_param("~api_rate", 100.0),
+                             plumbing.number_param("~tf_rate", 50.0))
+        rospy.Subscriber(names.HUMAN_HAND_COMMAND, PointStamped, lambda m: self.inbox.put(("hand", m)),
                          queue_size=10)
-        rospy.Subscriber("/sim/human/grasp", String, lambda m: self.inbox.put(("grasp", m)), queue_size=10)
+        rospy.Subscriber(names.HUMAN_GRASP, String, lambda m: self.inbox.put(("grasp", m)), queue_size=10)
         rospy.loginfo("baxter_sim: %s (%s), camera %s, real-time factor %s, serving Baxter's API (the robot is disabled)",
                       self.world.urdf, self.world.urdf_origin,
                       "%d×%d at %g Hz" % (camera.width, camera.height, camera.rate) if self.camera_on else "off",
@@ -108,11 +107,7 @@ class BaxterSim:
         self.api.close()
 
     def _drain(self) -> None:
-        while True:
-            try:
-                what, item = self.inbox.get_nowait()
-            except queue.Empty:
-                return
+        for what, item in self.inbox.take():
             if what == "hand":
                 point = (item.point.x, item.point.y, item.point.z)
                 if all(math.isfinite(v) for v in point):
@@ -135,8 +130,8 @@ class BaxterSim:
         if s["clock"].due(now):
             self.clock_pub.publish(Clock(clock=stamp))
         if s["joints"].due(now):
-            names, positions, velocities, efforts = self.world.robot.joint_states()
-            msg = JointState(name=names, position=positions, velocity=velocities, effort=efforts)
+            joints, positions, velocities, efforts = self.world.robot.joint_states()
+            msg = JointState(name=joints, position=positions, velocity=velocities, effort=efforts)
             msg.header.stamp = stamp
             self.joints_pub.publish(msg)
         if s["poses"].due(now):
@@ -170,7 +165,7 @@ class BaxterSim:
 
 def main(argv: Optional[List[str]] = None) -> int:
     """rosrun hrc_tree baxter_sim"""
-    return convert.run_node("baxter_sim", BaxterSim, argv, spin=lambda node: node.spin())
+    return plumbing.run_node("baxter_sim", BaxterSim, argv, spin=lambda node: node.spin())
 
 
 if __name__ == "__main__":

@@ -22,6 +22,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import rospy
 
+from hrc_tree.ros import names
 from hrc_tree.tree import Tree
 
 DEFAULT_SENDERS = {"resolution": ["/dialogue"], "issue": ["/robot_tree"], "object_status": ["/intention"],
@@ -46,12 +47,12 @@ def _names(param: str, default: List[str], absolute: bool) -> List[str]:
 def senders(kind: str) -> List[str]:
     """Caller ids allowed to publish `kind` (resolution, issue, object_status, object_poses):
     /hrc/senders/<kind>."""
-    return _names("/hrc/senders/" + kind, DEFAULT_SENDERS[kind], absolute=True)
+    return _names(names.SENDERS + kind, DEFAULT_SENDERS[kind], absolute=True)
 
 
 def run_agents() -> List[str]:
     """The agents of the run (/hrc/agents, default robot and human)."""
-    return _names("/hrc/agents", DEFAULT_AGENTS, absolute=False)
+    return _names(names.AGENTS, DEFAULT_AGENTS, absolute=False)
 
 
 class Inbound:

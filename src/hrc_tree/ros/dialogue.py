@@ -13,10 +13,9 @@ Parameters: ~tts (espeak), ~asr (speech), ~audio (/hrc/audio), ~answer (/hrc/ans
 node started is still asked; /hrc/issue is latched).
 """
 
-import queue
 import sys
 import threading
-from typing import Any, List, Optional, Tuple
+from typing import Any, List, Optional
 
 import numpy as np
 import rospy
@@ -25,10 +24,8 @@ from std_msgs.msg import String
 from hrc_tree import dialogue, speech
 from hrc_tree.files import config_file
 from hrc_tree.msg import Audio, DialogueEvent, Issue, ObjectStatus, Resolution
-from hrc_tree.ros import checks, convert
+from hrc_tree.ros import checks, convert, names, plumbing
 from hrc_tree.ros.executor import HoldCaller
-from hrc_tree.ros.task_tree import package_file
-from hrc_tree.task_file import load_tree
 
 TTS_KINDS = ("espeak", "none")
 ASR_KINDS = ("speech", "topic", "keyboard")
@@ -60,33 +57,33 @@ class DialogueNode:
         self.echo_until = 0.0       # when the recogniser stops expecting the robot's voice (0: not now)
         # Issues are latched: one raised while this node was starting still reaches it. One raised
         # longer than ~late_issue before it started (a restart mid-run) has been settled: not asked.
-        late = convert.number_param("~late_issue", 5.0, zero_ok=True)
-        self.oldest_issue = convert.start_time() - late
-        self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
-        self.hold = HoldCaller(rospy.get_param("~action", "pick_place").rstrip("/") + "/hold")
-        self.resolution_pub = rospy.Publisher("/hrc/resolution", Resolution, queue_size=10)
-        self.dialogue_pub = rospy.Publisher("/hrc/dialogue", DialogueEvent, queue_size=20)
-        rospy.Subscriber("/hrc/issue", Issue, lambda msg: self.inbox.put(("issue", msg)), queue_size=10)
-        tree = load_tree(rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml"))
+        late = plumbing.number_param("~late_issue", 5.0, zero_ok=True)
+        self.oldest_issue = plumbing.start_time() - late
+        self.inbox = plumbing.Inbox()
+        self.hold = HoldCaller(rospy.get_param("~action", names.PICK_PLACE).rstrip("/") + "/hold")
+        self.resolution_pub = rospy.Publisher(names.RESOLUTION, Resolution, queue_size=10)
+        self.dialogue_pub = rospy.Publisher(names.DIALOGUE, DialogueEvent, queue_size=20)
+        rospy.Subscriber(names.ISSUE, Issue, lambda msg: self.inbox.put(("issue", msg)), queue_size=10)
+        tree = plumbing.tree_param()
         self.tree = tree
         self.objects = {leaf.name: leaf.object for leaf in tree.leaves}
         self.inbound = checks.Inbound("dialogue")            # [J] messages checked against their claims
         self.senders = {kind: checks.senders(kind) for kind in ("issue", "object_status")}
         self.agents = checks.run_agents()
         for obj in sorted(tree.objects):
-            rospy.Subscriber("/hrc/objects/%s/status" % obj, ObjectStatus,
+            rospy.Subscriber(names.object_status(obj), ObjectStatus,
                              lambda msg, obj=obj: self.inbox.put(("object", (msg, obj))), queue_size=10)
         if asr == "speech":
-            rospy.Subscriber(rospy.get_param("~audio", "/hrc/audio"), Audio,
+            rospy.Subscriber(rospy.get_param("~audio", names.AUDIO), Audio,
                              lambda msg: self.inbox.put(("audio", msg)), queue_size=100)
         elif asr == "topic":
-            rospy.Subscriber(rospy.get_param("~answer", "/hrc/answer"), String,
+            rospy.Subscriber(rospy.get_param("~answer", names.ANSWER), String,
                              lambda msg: self.inbox.put(("words", msg.data)), queue_size=10)
         else:
             threading.Thread(target=self._keyboard, name="keyboard", daemon=True).start()
-        self.log = convert.LogOnce()
-        rate = convert.number_param("~rate", 20.0)
-        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), convert.timer_callback(self._tick))
+        self.log = plumbing.LogOnce()
+        rate = plumbing.number_param("~rate", 20.0)
+        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), plumbing.timer_callback(self._tick))
         rospy.on_shutdown(self.tts.close)
         rospy.loginfo("dialogue: tts %s, asr %s, hold via %s", tts, asr, rospy.resolve_name(self.hold.name))
 
@@ -104,11 +101,7 @@ class DialogueNode:
     def _tick(self, _event: Any) -> None:
         now = rospy.get_time()
         n = self.negotiator
-        while True:
-            try:
-                what, item = self.inbox.get_nowait()
-            except queue.Empty:
-                break
+        for what, item in self.inbox.take():
             if what == "issue":
                 if not self._trusted_issue(item):
                     continue
@@ -139,15 +132,15 @@ class DialogueNode:
             self._act(action, now)
 
     def _trusted_issue(self, msg: Issue) -> bool:
-        if not self.inbound.allowed("/hrc/issue", msg, self.senders["issue"]):
+        if not self.inbound.allowed(names.ISSUE, msg, self.senders["issue"]):
             return False
         cause, reason = checks.issue_problem(msg, self.tree, self.agents)
         if cause:
-            self.inbound.drop("/hrc/issue", msg, cause, reason)
+            self.inbound.drop(names.ISSUE, msg, cause, reason)
         return not cause
 
     def _trusted_status(self, msg: ObjectStatus, obj: str) -> bool:
-        topic = "/hrc/objects/%s/status" % obj
+        topic = names.object_status(obj)
         if not self.inbound.allowed(topic, msg, self.senders["object_status"]):
             return False
         cause, reason = checks.object_status_problem(msg, obj)
@@ -189,7 +182,7 @@ class DialogueNode:
 
 def main(argv: Optional[List[str]] = None) -> int:
     """rosrun hrc_tree dialogue"""
-    return convert.run_node("dialogue", DialogueNode, argv)
+    return plumbing.run_node("dialogue", DialogueNode, argv)
 
 
 if __name__ == "__main__":

@@ -23,7 +23,7 @@ from std_srvs.srv import SetBool
 from hrc_tree.common import Action
 from hrc_tree.engine import Command, ExecResult
 from hrc_tree.msg import ArmState, PickPlaceAction, PickPlaceGoal
-from hrc_tree.ros import convert
+from hrc_tree.ros import plumbing
 
 RUNNING = (GoalStatus.PENDING, GoalStatus.ACTIVE, GoalStatus.PREEMPTING, GoalStatus.RECALLING)
 REACHING = ("", "approach", "descend", "reach")   # feedback phases before the grasp (no ArmState)
@@ -38,7 +38,7 @@ class HoldCaller:
         self.name = name
         self._proxy = rospy.ServiceProxy(name, SetBool)
         self._calls: "queue.SimpleQueue[Tuple[bool, str]]" = queue.SimpleQueue()
-        convert.serve(self._calls, self._call, "hold")
+        plumbing.serve(self._calls, self._call, "hold")
 
     def request(self, on: bool, why: str = "") -> None:
         """Hold (True) or resume (False) soon; `why` goes into the log of a failure."""
@@ -59,7 +59,7 @@ class HoldCaller:
 class ActionExecutor:
     """Sends a robot controller's commands to a PickPlace action server."""
 
-    def __init__(self, action: str, report: Callable[[ExecResult], None], log: convert.LogOnce) -> None:
+    def __init__(self, action: str, report: Callable[[ExecResult], None], log: plumbing.LogOnce) -> None:
         self.action = rospy.resolve_name(action)
         self.client = actionlib.SimpleActionClient(action, PickPlaceAction)
         self.hold = HoldCaller(action.rstrip("/") + "/hold")
@@ -71,7 +71,7 @@ class ActionExecutor:
         self.acknowledged = False
         self.resend = False
         self.phase = ""
-        self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
+        self.inbox = plumbing.Inbox()
         self.arm: Optional[ArmState] = None          # the arm's latest state, if it publishes one
         self.status_at: Optional[float] = None       # when the server's goal statuses last came
         self.busy_elsewhere = False                  # a goal of another client runs on the arm
@@ -147,11 +147,7 @@ class ActionExecutor:
 
     def poll(self, now: float) -> None:
         """Take what came from the server and the arm; re-send a lost goal once the server is there."""
-        while True:
-            try:
-                what, item = self.inbox.get_nowait()
-            except queue.Empty:
-                break
+        for what, item in self.inbox.take():
             if what == "state":
                 self.arm = item
             elif what == "status":

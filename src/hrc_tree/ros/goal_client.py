@@ -1,14 +1,15 @@
 """Who sent an actionlib goal, and whether that node is still the one that sent it: the arm's side
 of a restart (README "Faults"), for every pick_place server (the pick_place node, fake_arm)."""
 
-import queue
 import threading
 import time
 import xmlrpc.client
-from typing import Any, Dict, Optional, Tuple
+from typing import Dict, Optional, Tuple
 
 import rosgraph
 import rospy
+
+from hrc_tree.ros.plumbing import Inbox
 
 
 def goal_client(goal_id: str) -> str:
@@ -23,7 +24,7 @@ class ClientWatch:
     URI; a dead one does not answer). A client gone is reported as ("client_gone", goal id) on
     `report`."""
 
-    def __init__(self, period: float, report: "queue.SimpleQueue[Tuple[str, Any]]") -> None:
+    def __init__(self, period: float, report: Inbox) -> None:
         self.period = period
         self.report = report
         self.watched: Optional[Tuple[str, str]] = None      # (goal id, caller)

@@ -31,9 +31,7 @@ from sensor_msgs.msg import CameraInfo, Image
 from hrc_tree import hand, intention
 from hrc_tree.files import config_file
 from hrc_tree.msg import ObjectPoses, ObjectStatus, Resolution
-from hrc_tree.ros import checks, convert
-from hrc_tree.ros.task_tree import package_file
-from hrc_tree.task_file import load_tree
+from hrc_tree.ros import checks, convert, names, plumbing
 
 Frame = Tuple[Image, Image, CameraInfo]
 
@@ -54,14 +52,14 @@ class IntentionNode:
     """Hand detection and the intention tracker behind the camera topics."""
 
     def __init__(self) -> None:
-        tree = load_tree(rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml"))
+        tree = plumbing.tree_param()
         config = rospy.get_param("~config", "") or config_file("intention.yaml")
         self.hand_config = hand.load_hand_config(config) if config else hand.HandDetectorConfig()
         settings = intention.load_intention_config(config) if config else intention.IntentionConfig()
         if rospy.has_param("~frame_rate"):          # the camera's rate: margin_s counts its frames
-            settings = replace(settings, frame_rate=convert.number_param("~frame_rate", settings.frame_rate))
+            settings = replace(settings, frame_rate=plumbing.number_param("~frame_rate", settings.frame_rate))
         self.tracker = intention.IntentionTracker(tree.objects, settings)
-        self.tracker.new_episode(convert.start_time())   # (re)started mid-reach: score from the hand seen
+        self.tracker.new_episode(plumbing.start_time())   # (re)started mid-reach: score from the hand seen
         self.inbound = checks.Inbound("intention")
         self.resolution_senders = checks.senders("resolution")
         self.pose_senders = checks.senders("object_poses")
@@ -69,7 +67,7 @@ class IntentionNode:
         self.frame = rospy.get_param("~frame", "table")
         self.agent = rospy.get_param("~agent", "human")
         self.bridge = CvBridge()
-        self.log = convert.LogOnce()
+        self.log = plumbing.LogOnce()
         self.buffer = tf2_ros.Buffer()
         self.listener = tf2_ros.TransformListener(self.buffer)
         self.lock = threading.Lock()
@@ -77,8 +75,8 @@ class IntentionNode:
         self.poses: Optional[ObjectPoses] = None
         self.resolutions: List[Resolution] = []
         self.frames = self.dropped = 0
-        self.hand_pub = rospy.Publisher("/hrc/hand", PointStamped, queue_size=10)
-        self.status_pubs = {name: rospy.Publisher("/hrc/objects/%s/status" % name, ObjectStatus, queue_size=10)
+        self.hand_pub = rospy.Publisher(names.HAND, PointStamped, queue_size=10)
+        self.status_pubs = {name: rospy.Publisher(names.object_status(name), ObjectStatus, queue_size=10)
                             for name in self.tracker.names}
         self.debug_pub = rospy.Publisher("~debug_image", Image, queue_size=2)
         subscribers = [message_filters.Subscriber(rospy.get_param("~rgb", "/camera/rgb/image_color"), Image),
@@ -86,13 +84,13 @@ class IntentionNode:
                                                   Image),
                        message_filters.Subscriber(rospy.get_param("~camera_info", "/camera/rgb/camera_info"),
                                                   CameraInfo)]
-        self.sync = message_filters.ApproximateTimeSynchronizer(subscribers, 5, convert.number_param("~slop", 0.02))
+        self.sync = message_filters.ApproximateTimeSynchronizer(subscribers, 5, plumbing.number_param("~slop", 0.02))
         self.sync.registerCallback(self._frame)
-        rospy.Subscriber(rospy.get_param("~object_poses", "/hrc/object_poses"), ObjectPoses, self._poses,
+        rospy.Subscriber(rospy.get_param("~object_poses", names.OBJECT_POSES), ObjectPoses, self._poses,
                          queue_size=5)
-        rospy.Subscriber("/hrc/resolution", Resolution, self._resolution, queue_size=10)
-        rate = convert.number_param("~rate", 30.0)
-        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), convert.timer_callback(self._process))
+        rospy.Subscriber(names.RESOLUTION, Resolution, self._resolution, queue_size=10)
+        rate = plumbing.number_param("~rate", 30.0)
+        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), plumbing.timer_callback(self._process))
         rospy.loginfo("intention: watching %s for %s", ", ".join(s.name for s in subscribers),
                       ", ".join(self.tracker.names))
 
@@ -123,7 +121,7 @@ class IntentionNode:
         if poses is not None:
             self._update_objects(poses, now)
         for msg in resolutions:          # the robot keeps the object: a new episode from here
-            if not self.inbound.allowed("/hrc/resolution", msg, self.resolution_senders):
+            if not self.inbound.allowed(names.RESOLUTION, msg, self.resolution_senders):
                 continue
             if msg.winner != self.agent and msg.object == self.tracker.started:
                 self.tracker.new_episode(now)
@@ -149,15 +147,12 @@ class IntentionNode:
             point.point.x, point.point.y, point.point.z = seen.position_table
             self.hand_pub.publish(point)
         for view in views:
-            msg = ObjectStatus(object=view.object, sim_score=view.sim_score, chance=view.chance,
-                               started=view.started, done=view.done)
-            msg.header.stamp = stamp
-            self.status_pubs[view.object].publish(msg)
+            self.status_pubs[view.object].publish(convert.object_status_msg(view, stamp))
         if self.debug_pub.get_num_connections():
             self.debug_pub.publish(self._debug(bgr, seen, camera, rgb.header))
 
     def _update_objects(self, msg: ObjectPoses, now: float) -> None:
-        topic = rospy.resolve_name(rospy.get_param("~object_poses", "/hrc/object_poses"))
+        topic = rospy.resolve_name(rospy.get_param("~object_poses", names.OBJECT_POSES))
         if not self.inbound.allowed(topic, msg, self.pose_senders):
             return
         if msg.header.frame_id and msg.header.frame_id.lstrip("/") != self.frame:
@@ -192,7 +187,7 @@ class IntentionNode:
 
 def main(argv: Optional[List[str]] = None) -> int:
     """rosrun hrc_tree intention"""
-    return convert.run_node("intention", IntentionNode, argv)
+    return plumbing.run_node("intention", IntentionNode, argv)
 
 
 if __name__ == "__main__":

@@ -5,11 +5,11 @@ The package's launch files start it first, `required`, with their arguments and 
 `number > 0 or max`, `bool`, `file`, `tree` (a task file of either format), `scenario` (a human
 script for the ~args' tree). A bad argument is one line naming it (`launch argument seed:=abc: an
 integer, not 'abc'`); the node then exits with status 2, which ends the launch. The other nodes of
-the launch wait for the verdict (/hrc/launch_check: pending, ok or failed; convert.run_node) and
+the launch wait for the verdict (/hrc/launch_check: pending, ok or failed; plumbing.run_node) and
 stay silent when it failed, so the mistake is reported once.
 
 While the launch runs it ends it when any node reports a FATAL (a user's mistake, on /hrc/fatal:
-convert.run_node), so that a node roslaunch would respawn does not fail again and again. Wall-clock
+plumbing.run_node), so that a node roslaunch would respawn does not fail again and again. Wall-clock
 polling off any control loop (~poll, 0.5 s).
 """
 
@@ -21,11 +21,10 @@ from typing import Any, Dict, List, Optional, Tuple
 import rospy
 
 from hrc_tree import simulated
+from hrc_tree.ros import names
 from hrc_tree.task_file import load_tree
 from hrc_tree.tree import TreeError
 
-VERDICT = "/hrc/launch_check"
-FATAL = "/hrc/fatal"
 
 
 def check(name: str, value: str, rule: str, args: Dict[str, str]) -> str:
@@ -97,22 +96,22 @@ def main(argv: Optional[List[str]] = None) -> int:
         bad = problems(_pairs())
     except ValueError as err:
         rospy.logfatal(str(err))
-        rospy.set_param(VERDICT, "failed")
+        rospy.set_param(names.LAUNCH_CHECK, "failed")
         return 2
-    if rospy.has_param(FATAL):
-        rospy.delete_param(FATAL)
+    if rospy.has_param(names.FATAL):
+        rospy.delete_param(names.FATAL)
     if bad:
         name, value, why = bad[0]
         more = " (and %s)" % ", ".join(b[0] for b in bad[1:]) if len(bad) > 1 else ""
         rospy.logfatal("launch argument %s:=%s: %s%s", name, value, why, more)
-        rospy.set_param(VERDICT, "failed")
+        rospy.set_param(names.LAUNCH_CHECK, "failed")
         return 2
-    rospy.set_param(VERDICT, "ok")
+    rospy.set_param(names.LAUNCH_CHECK, "ok")
     period = float(rospy.get_param("~poll", 0.5))
     while not rospy.is_shutdown():
         time.sleep(period)                       # a supervisor's pace, not control logic
         try:
-            fatal: Any = rospy.get_param(FATAL, "")
+            fatal: Any = rospy.get_param(names.FATAL, "")
         except (ConnectionError, OSError):
             return 0                             # the master went away: the launch is ending
         if fatal:

@@ -25,7 +25,7 @@ from std_msgs.msg import Header
 
 from hrc_tree import audio_in, speech
 from hrc_tree.msg import Audio
-from hrc_tree.ros import convert
+from hrc_tree.ros import names, plumbing
 
 
 class MicrophoneNode:
@@ -33,17 +33,17 @@ class MicrophoneNode:
 
     def __init__(self) -> None:
         self.device = str(rospy.get_param("~device", ""))
-        self.chunk = convert.number_param("~chunk", 0.1)
-        self.gain = convert.number_param("~gain", 1.0)
-        self.retry = convert.number_param("~retry", 2.0)
-        self.level_period = convert.number_param("~level", 5.0, zero_ok=True)
-        self.pub = rospy.Publisher(rospy.get_param("~topic", "/hrc/audio"), Audio, queue_size=50)
+        self.chunk = plumbing.number_param("~chunk", 0.1)
+        self.gain = plumbing.number_param("~gain", 1.0)
+        self.retry = plumbing.number_param("~retry", 2.0)
+        self.level_period = plumbing.number_param("~level", 5.0, zero_ok=True)
+        self.pub = rospy.Publisher(rospy.get_param("~topic", names.AUDIO), Audio, queue_size=50)
         self.source: Any = None
         self.next_try = 0.0
         self.last_error = ""
         self.window: List[np.ndarray] = []
         self.window_start = rospy.get_time()
-        self.timer = rospy.Timer(rospy.Duration(min(0.02, self.chunk / 2)), convert.timer_callback(self._tick))
+        self.timer = rospy.Timer(rospy.Duration(min(0.02, self.chunk / 2)), plumbing.timer_callback(self._tick))
         rospy.on_shutdown(self._close)
 
     def _tick(self, _event: Any) -> None:
@@ -100,7 +100,7 @@ class MicrophoneNode:
 
 def main(argv: Optional[List[str]] = None) -> int:
     """rosrun hrc_tree microphone"""
-    return convert.run_node("microphone", MicrophoneNode, argv)
+    return plumbing.run_node("microphone", MicrophoneNode, argv)
 
 
 if __name__ == "__main__":

@@ -57,10 +57,8 @@ from std_srvs.srv import SetBool, SetBoolResponse
 from hrc_tree import geometry, pick_place
 from hrc_tree.msg import ArmState, ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
 from hrc_tree.pick_place import AT_PLACE, ARMS, CANCELLED, GRIP, ArmReading, GripperReading, Job, Planner, joint_names
-from hrc_tree.ros import checks, convert
+from hrc_tree.ros import checks, convert, names, plumbing
 from hrc_tree.ros.goal_client import ClientWatch, goal_client
-from hrc_tree.ros.task_tree import package_file
-from hrc_tree.task_file import load_tree
 
 SENDER = "hrc_tree_pick_place"
 GRIPPER_RESEND = 0.2        # s between repeats of a gripper command not yet acknowledged
@@ -132,17 +130,17 @@ class PickPlaceNode:
 
     def __init__(self) -> None:
         self.config = pick_place.load_config(rospy.get_param("~config", ""))
-        self.tree = load_tree(rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml"))
+        self.tree = plumbing.tree_param()
         self.frame = rospy.get_param("~frame", "table")
         self.base_frame = rospy.get_param("~base_frame", "base")
         self.enable = bool(rospy.get_param("~enable", True))
-        self.busy_grace = convert.number_param("~busy_grace", 0.5)
-        self.ik = ServiceIK(self.base_frame, convert.number_param("~ik_timeout", 2.0))
+        self.busy_grace = plumbing.number_param("~busy_grace", 0.5)
+        self.ik = ServiceIK(self.base_frame, plumbing.number_param("~ik_timeout", 2.0))
         self.planner = Planner(self.config, self.ik)
-        self.log = convert.LogOnce()
+        self.log = plumbing.LogOnce()
         self.inbound = checks.Inbound("pick_place")
         self.pose_senders = checks.senders("object_poses")
-        self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
+        self.inbox = plumbing.Inbox()
         self.plans: "queue.SimpleQueue[pick_place.Request]" = queue.SimpleQueue()
         self.arms = Arms()
         self.poses: Dict[str, Tuple[float, np.ndarray, Tuple[float, ...]]] = {}   # name -> (stamp, bottom, q)
@@ -181,18 +179,18 @@ class PickPlaceNode:
                              lambda m, a=arm: put(("endpoint", (a, m))), queue_size=1, tcp_nodelay=True)
             rospy.Subscriber("/robot/end_effector/%s_gripper/state" % arm, EndEffectorState,
                              lambda m, a=arm: put(("gripper", (a, m))), queue_size=1)
-        rospy.Subscriber(rospy.get_param("~object_poses", "/hrc/object_poses"), ObjectPoses,
+        rospy.Subscriber(rospy.get_param("~object_poses", names.OBJECT_POSES), ObjectPoses,
                          lambda m: put(("poses", m)), queue_size=1)
-        action = rospy.get_param("~action", "pick_place")
+        action = rospy.get_param("~action", names.PICK_PLACE)
         self.server = actionlib.ActionServer(action, PickPlaceAction, lambda gh: put(("goal", gh)),
                                              lambda gh: put(("cancel", gh)), auto_start=False)
         self.hold_service = action.rstrip("/") + "/hold"
         self.state_pub = rospy.Publisher(action.rstrip("/") + "/state", ArmState, queue_size=10, latch=True)
-        self.clients = ClientWatch(convert.number_param("~client_check", 0.5), self.inbox)
+        self.clients = ClientWatch(plumbing.number_param("~client_check", 0.5), self.inbox)
         self.action = action
-        convert.serve(self.plans, self._plan, "pick_place planner")
+        plumbing.serve(self.plans, self._plan, "pick_place planner")
         rate = self.config.motion.rate
-        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), convert.timer_callback(self._tick))
+        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), plumbing.timer_callback(self._tick))
         rospy.loginfo("pick_place: waiting for Baxter (/robot/state, joint states, endpoints, grippers, tf %s -> %s)",
                       self.frame, self.base_frame)
 
@@ -242,7 +240,7 @@ class PickPlaceNode:
             if now - self.ready_at < POSES_WAIT:
                 return                                   # where the objects are (a restart: one may be in a gripper)
             self.log.info("no-poses", "pick_place: no object poses on %s: the task file's start poses are used"
-                          % rospy.resolve_name(rospy.get_param("~object_poses", "/hrc/object_poses")))
+                          % rospy.resolve_name(rospy.get_param("~object_poses", names.OBJECT_POSES)))
         for arm in ARMS:
             self.speed_pub[arm].publish(Float64(1.0))
             self._gripper_command(arm, EndEffectorCommand.CMD_CONFIGURE,
@@ -256,11 +254,7 @@ class PickPlaceNode:
                       rospy.resolve_name(self.action))
 
     def _drain(self, now: float) -> None:
-        while True:
-            try:
-                what, item = self.inbox.get_nowait()
-            except queue.Empty:
-                return
+        for what, item in self.inbox.take():
             if what == "joints":
                 self._on_joints(item)
             elif what == "robot":
@@ -295,7 +289,7 @@ class PickPlaceNode:
                 self.arms.joints[name] = position
 
     def _on_poses(self, msg: ObjectPoses) -> None:
-        topic = rospy.resolve_name(rospy.get_param("~object_poses", "/hrc/object_poses"))
+        topic = rospy.resolve_name(rospy.get_param("~object_poses", names.OBJECT_POSES))
         if not self.inbound.allowed(topic, msg, self.pose_senders):
             return
         if msg.header.frame_id and msg.header.frame_id.lstrip("/") != self.frame:
@@ -593,4 +587,4 @@ class PickPlaceNode:
 
 def main(argv: Optional[List[str]] = None) -> int:
     """rosrun hrc_tree pick_place"""
-    return convert.run_node("pick_place", PickPlaceNode, argv if argv is not None else sys.argv)
+    return plumbing.run_node("pick_place", PickPlaceNode, argv if argv is not None else sys.argv)

@@ -16,7 +16,6 @@ Parameters: ~tree (config/tea_table.yaml), ~agents ([robot, human]; [robot] with
 
 import json
 import os
-import queue
 import sys
 import time
 from typing import Any, Dict, List, Optional, Tuple
@@ -26,23 +25,21 @@ import rospy
 from hrc_tree import dialogue
 from hrc_tree.common import Kind, State
 from hrc_tree.msg import DialogueEvent, Issue, ObjectPoses, Resolution, TreeStatus
-from hrc_tree.ros import checks, convert
-from hrc_tree.ros.task_tree import list_param, package_file
-from hrc_tree.task_file import load_tree
+from hrc_tree.ros import checks, names, plumbing
 
 
 class RunReport:
     """Collects the run's events from the topics; a timer prints them and decides the end."""
 
     def __init__(self) -> None:
-        self.tree = load_tree(rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml"))
+        self.tree = plumbing.tree_param()
         self.human = rospy.get_param("~human", "paper")
-        self.agents = list_param("~agents", ["robot"] if self.human == "none" else ["robot", "human"])
+        self.agents = plumbing.list_param("~agents", ["robot"] if self.human == "none" else ["robot", "human"])
         self.out = os.path.expanduser(rospy.get_param("~out", "~/.ros/hrc_tree_demo"))
-        self.max_time = convert.number_param("~max_time", 300.0)
-        self.progress_every = convert.number_param("~progress_every", 5.0)
+        self.max_time = plumbing.number_param("~max_time", 300.0)
+        self.progress_every = plumbing.number_param("~progress_every", 5.0)
         os.makedirs(self.out, exist_ok=True)
-        self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
+        self.inbox = plumbing.Inbox()
         self.states: Dict[str, Dict[str, str]] = {a: {} for a in self.agents}
         self.did: Dict[str, str] = {}                    # leaf -> agent that took it WORKING -> DONE
         self.issues: Dict[str, Issue] = {}
@@ -57,13 +54,13 @@ class RunReport:
         self.inbound = checks.Inbound("run_report")
         self.senders = {kind: checks.senders(kind) for kind in ("issue", "resolution")}
         for agent in self.agents:
-            rospy.Subscriber("/hrc/%s/tree_status" % agent, TreeStatus, lambda m: self.inbox.put(("status", m)),
+            rospy.Subscriber(names.tree_status(agent), TreeStatus, lambda m: self.inbox.put(("status", m)),
                              queue_size=50)
-        rospy.Subscriber("/hrc/issue", Issue, lambda m: self.inbox.put(("issue", m)), queue_size=20)
-        rospy.Subscriber("/hrc/resolution", Resolution, lambda m: self.inbox.put(("resolution", m)), queue_size=20)
-        rospy.Subscriber("/hrc/dialogue", DialogueEvent, lambda m: self.inbox.put(("line", m)), queue_size=50)
-        rospy.Subscriber("/hrc/object_poses", ObjectPoses, lambda m: self.inbox.put(("poses", m)), queue_size=5)
-        self.timer = rospy.Timer(rospy.Duration(0.1), convert.timer_callback(self._update))
+        rospy.Subscriber(names.ISSUE, Issue, lambda m: self.inbox.put(("issue", m)), queue_size=20)
+        rospy.Subscriber(names.RESOLUTION, Resolution, lambda m: self.inbox.put(("resolution", m)), queue_size=20)
+        rospy.Subscriber(names.DIALOGUE, DialogueEvent, lambda m: self.inbox.put(("line", m)), queue_size=50)
+        rospy.Subscriber(names.OBJECT_POSES, ObjectPoses, lambda m: self.inbox.put(("poses", m)), queue_size=5)
+        self.timer = rospy.Timer(rospy.Duration(0.1), plumbing.timer_callback(self._update))
         rospy.on_shutdown(self._interrupted)
         self.say("run_report: watching %s; the log and the summary go to %s" % (", ".join(self.agents), self.out))
 
@@ -75,11 +72,7 @@ class RunReport:
 
     def _update(self, _event: Any) -> None:
         now = rospy.get_time()
-        while True:
-            try:
-                what, msg = self.inbox.get_nowait()
-            except queue.Empty:
-                break
+        for what, msg in self.inbox.take():
             getattr(self, "_on_" + what)(msg)
         if self.start_sim is None or self.finished:
             return
@@ -115,14 +108,14 @@ class RunReport:
             self._finish(rospy.get_time(), False, interrupted=True)
 
     def _on_issue(self, msg: Issue) -> None:
-        if not self.inbound.allowed("/hrc/issue", msg, self.senders["issue"]):
+        if not self.inbound.allowed(names.ISSUE, msg, self.senders["issue"]):
             return
         if msg.id not in self.issues:
             self.issues[msg.id] = msg
             self.say("collision %s on %s: %s" % (msg.id, msg.node, " and ".join(msg.agents)), msg.header.stamp.to_sec())
 
     def _on_resolution(self, msg: Resolution) -> None:
-        if not self.inbound.allowed("/hrc/resolution", msg, self.senders["resolution"]):
+        if not self.inbound.allowed(names.RESOLUTION, msg, self.senders["resolution"]):
             return
         if msg.issue_id in self.issues and all(a["issue"] != msg.issue_id for a in self.answers):
             self.answers.append({"issue": msg.issue_id, "node": msg.node, "heard": msg.heard, "winner": msg.winner})
@@ -181,7 +174,7 @@ class RunReport:
 
 def main(argv: Optional[List[str]] = None) -> int:
     """rosrun hrc_tree run_report"""
-    return convert.run_node("run_report", RunReport, argv)
+    return plumbing.run_node("run_report", RunReport, argv)
 
 
 if __name__ == "__main__":

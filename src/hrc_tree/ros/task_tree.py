@@ -26,14 +26,11 @@ that long at its goal, an object rests there); robot only: ~action (pick_place),
 """
 
 import math
-import os
-import queue
 import sys
 import time
 from typing import Any, Callable, Dict, List, Optional, Tuple
 
 import rosgraph
-import rospkg
 import rospy
 import tf2_ros
 from std_srvs.srv import Trigger, TriggerResponse
@@ -43,33 +40,14 @@ from hrc_tree.engine import Controller, EngineParams
 from hrc_tree.liveness import Silence
 from hrc_tree.msg import Issue, ObjectPoses, ObjectStatus, Resolution, TreeStatus
 from hrc_tree.progress import GoalTolerance, GoalWatch
-from hrc_tree.ros import checks, convert
+from hrc_tree.ros import checks, convert, names, plumbing
 from hrc_tree.ros.executor import ActionExecutor
-from hrc_tree.task_file import load_tree
 from hrc_tree.tree import Node, Tree
 
 WORLD_TIMEOUT = 5.0      # s a starting robot waits for the object poses before it starts without them
 ARM_TIMEOUT = 2.0        # s it waits for the arm's state and the server's goal statuses
 
 Point = Tuple[float, float, float]
-
-
-def package_file(*parts: str) -> str:
-    """A file of the installed hrc_tree package (config/…, launch/…)."""
-    try:
-        return os.path.join(rospkg.RosPack().get_path("hrc_tree"), *parts)
-    except rospkg.ResourceNotFound:
-        raise ValueError("the hrc_tree package is not on ROS_PACKAGE_PATH: give the file as a parameter") from None
-
-
-def list_param(name: str, default: List[str]) -> List[str]:
-    """A list parameter given as a YAML list or a comma-separated string."""
-    value = rospy.get_param(name, default)
-    if isinstance(value, str):
-        value = [v.strip() for v in value.split(",") if v.strip()]
-    if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
-        raise ValueError("parameter %s must be a list of names, got %r" % (rospy.resolve_name(name), value))
-    return value
 
 
 def engine_params() -> EngineParams:
@@ -89,7 +67,7 @@ class RobotSenses:
     0 when the object is beyond `reach` of the base. Positions from tf and the object poses."""
 
     def __init__(self, tree: Tree, frame: str, base_frame: str, ee_frames: List[str], reach: float,
-                 log: convert.LogOnce) -> None:
+                 log: plumbing.LogOnce) -> None:
         self.tree = tree
         self.frame, self.base_frame, self.ee_frames, self.reach = frame, base_frame, ee_frames, reach
         self.log = log
@@ -132,54 +110,54 @@ class TaskTreeNode:
         self.kind = rospy.get_param("~kind", AgentKind.HUMAN if self.agent == AgentKind.HUMAN else AgentKind.ROBOT)
         if self.kind not in (AgentKind.ROBOT, AgentKind.HUMAN):
             raise ValueError("parameter ~kind must be robot or human, got %r" % (self.kind,))
-        tree_path = rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml")
-        self.tree = load_tree(tree_path, self.agent, rospy.get_param("~objects", ""))
-        self.peers = list_param("~peers", [AgentKind.HUMAN] if self.kind == AgentKind.ROBOT else [AgentKind.ROBOT])
+        tree_path = plumbing.config_param("~tree", "tea_table.yaml")
+        self.tree = plumbing.tree_param(self.agent)
+        self.peers = plumbing.list_param("~peers", [AgentKind.HUMAN] if self.kind == AgentKind.ROBOT else [AgentKind.ROBOT])
         params = engine_params()
-        self.log = convert.LogOnce()
+        self.log = plumbing.LogOnce()
         self.inbound = checks.Inbound(self.agent)
         self.senders = {kind: checks.senders(kind) for kind in checks.DEFAULT_SENDERS}
         self.run_agents = checks.run_agents()
         self.book = checks.IssueBook()
-        self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
+        self.inbox = plumbing.Inbox()
         self.frame = rospy.get_param("~frame", "table")
         self.goals = GoalWatch({name: spec.goal for name, spec in self.tree.objects.items()},
-                               GoalTolerance(distance=convert.number_param("~goal_tolerance", 0.03),
-                                             settle=convert.number_param("~settle", 1.0, zero_ok=True)))
+                               GoalTolerance(distance=plumbing.number_param("~goal_tolerance", 0.03),
+                                             settle=plumbing.number_param("~settle", 1.0, zero_ok=True)))
         self.person = ""
         self.senses: Optional[RobotSenses] = None
         self.executor: Optional[ActionExecutor] = None
         if self.kind == AgentKind.ROBOT:
             self.person = rospy.get_param("~person", AgentKind.HUMAN if AgentKind.HUMAN in self.peers else "")
             self.senses = RobotSenses(self.tree, self.frame, rospy.get_param("~base_frame", "base"),
-                                      list_param("~ee_frames", ["left_gripper", "right_gripper"]),
-                                      convert.number_param("~reach", 1.1), self.log)
-            self.executor = ActionExecutor(rospy.get_param("~action", "pick_place"),
+                                      plumbing.list_param("~ee_frames", ["left_gripper", "right_gripper"]),
+                                      plumbing.number_param("~reach", 1.1), self.log)
+            self.executor = ActionExecutor(rospy.get_param("~action", names.PICK_PLACE),
                                            lambda result: self.controller.on_exec_result(result), self.log)
         # issue ids "<agent>-<incarnation>-<n>": a restarted tree never reuses an id a dialogue has seen
         prefix = "%s-%04x" % (self.agent, int(time.time() * 10) % 0x10000)
-        self.controller = Controller(self.tree, self.agent, self.kind, convert.int_param("~index", 0),
+        self.controller = Controller(self.tree, self.agent, self.kind, plumbing.int_param("~index", 0),
                                      self.senses.efficiency if self.senses else None, self.executor, params,
                                      issue_prefix=prefix)
-        self.status_pub = rospy.Publisher("/hrc/%s/tree_status" % self.agent, TreeStatus, queue_size=10)
+        self.status_pub = rospy.Publisher(names.tree_status(self.agent), TreeStatus, queue_size=10)
         # Latched: a dialogue node that comes up (or connects) after a collision still gets its issue.
-        self.issue_pub = rospy.Publisher("/hrc/issue", Issue, queue_size=10, latch=True)
+        self.issue_pub = rospy.Publisher(names.ISSUE, Issue, queue_size=10, latch=True)
         for peer in self.peers:
-            rospy.Subscriber("/hrc/%s/tree_status" % peer, TreeStatus, self._enqueue("peer", peer), queue_size=20)
-        rospy.Subscriber("/hrc/resolution", Resolution, self._enqueue("resolution"), queue_size=20)
-        self.poses_topic = rospy.resolve_name(rospy.get_param("~object_poses", "/hrc/object_poses"))
+            rospy.Subscriber(names.tree_status(peer), TreeStatus, self._enqueue("peer", peer), queue_size=20)
+        rospy.Subscriber(names.RESOLUTION, Resolution, self._enqueue("resolution"), queue_size=20)
+        self.poses_topic = rospy.resolve_name(rospy.get_param("~object_poses", names.OBJECT_POSES))
         rospy.Subscriber(self.poses_topic, ObjectPoses, self._enqueue("poses"), queue_size=10)
         if self.kind == AgentKind.HUMAN or self.person:
             for obj in sorted(self.tree.objects):
-                rospy.Subscriber("/hrc/objects/%s/status" % obj, ObjectStatus, self._enqueue("object", obj),
+                rospy.Subscriber(names.object_status(obj), ObjectStatus, self._enqueue("object", obj),
                                  queue_size=20)
         if self.kind == AgentKind.HUMAN:
-            rospy.Subscriber("/hrc/issue", Issue, self._enqueue("issue"), queue_size=20)
+            rospy.Subscriber(names.ISSUE, Issue, self._enqueue("issue"), queue_size=20)
         rospy.Service("~start", Trigger, self._service("start"))
         rospy.Service("~reset", Trigger, self._service("reset"))
         self.arm_states = False                   # the arm publishes <action>/state (the restart contract)
         if self.executor is not None:
-            timeout = convert.number_param("~server_timeout", 10.0, zero_ok=True)
+            timeout = plumbing.number_param("~server_timeout", 10.0, zero_ok=True)
             if not self.executor.wait_for_server(timeout):
                 if rospy.is_shutdown():
                     return
@@ -187,27 +165,27 @@ class TaskTreeNode:
                               self.agent, self.executor.action, timeout)
             self.arm_states = self._published(self.executor.action + "/state")
         self.silence = Silence(params.peer_timeout, self.peers, start=rospy.get_time())
-        self.perception = Silence(convert.number_param("~perception_timeout", 1.0), ["perception"] if self.person else [],
+        self.perception = Silence(plumbing.number_param("~perception_timeout", 1.0), ["perception"] if self.person else [],
                                   start=rospy.get_time())
-        self.issue_repeat = convert.number_param("~issue_repeat", 1.0)
-        self.perception_grace = convert.number_param("~perception_grace", 2.0, zero_ok=True)
+        self.issue_repeat = plumbing.number_param("~issue_repeat", 1.0)
+        self.perception_grace = plumbing.number_param("~perception_grace", 2.0, zero_ok=True)
         self.careful_until = 0.0
-        self.taken_distance = convert.number_param("~taken_distance", 0.05)
+        self.taken_distance = plumbing.number_param("~taken_distance", 0.05)
         self.picking: Optional[Tuple[str, Point]] = None     # the goal's leaf, its object where it was
         self.issue_sent = 0.0
         self.paused: Optional[bool] = None
         self.started_at = rospy.get_time()
         self.start_wanted = bool(rospy.get_param("~autostart", False))
         self.running = False
-        rate = convert.number_param("~rate", 20.0)
+        rate = plumbing.number_param("~rate", 20.0)
         rospy.loginfo("%s (%s): %d nodes from %s, peers %s, %.0f Hz", self.agent, self.kind,
-                      len(self.tree), tree_path, convert.names(self.peers), rate)
+                      len(self.tree), tree_path, plumbing.listing(self.peers), rate)
         # Start-up only: wait for the next multiple of the period, so that every agent's ticks fall
         # on the same instants of the shared (ROS or simulated) clock.
         self.period = 1.0 / rate
         self.deferred: List[Tuple[str, Any]] = []
         rospy.sleep(self.period - rospy.get_time() % self.period)
-        self.timer = rospy.Timer(rospy.Duration(self.period), convert.timer_callback(self._tick))
+        self.timer = rospy.Timer(rospy.Duration(self.period), plumbing.timer_callback(self._tick))
 
     def _published(self, topic: str) -> bool:
         """Start-up only: whether the master lists a publisher of `topic`."""
@@ -367,17 +345,12 @@ class TaskTreeNode:
 
     def _drain(self, now: float) -> None:
         c = self.controller
-        items, self.deferred = self.deferred, []
-        while True:
-            try:
-                items.append(self.inbox.get_nowait())
-            except queue.Empty:
-                break
+        items, self.deferred = self.deferred + self.inbox.take(), []
         for what, item in items:
             if what == "peer":
                 msg, received, peer = item
                 if msg.agent != peer:
-                    self.inbound.drop("/hrc/%s/tree_status" % peer, msg, "agent",
+                    self.inbound.drop(names.tree_status(peer), msg, "agent",
                                       "it says it is agent %r" % msg.agent)
                     continue
                 if abs(msg.header.stamp.to_sec() - now) < self.period / 2:
@@ -403,7 +376,7 @@ class TaskTreeNode:
                 self.paused = None
 
     def _object_status(self, msg: ObjectStatus, received: float, obj: str) -> None:
-        topic = "/hrc/objects/%s/status" % obj
+        topic = names.object_status(obj)
         if not self.inbound.allowed(topic, msg, self.senders["object_status"]):
             return
         cause, reason = checks.object_status_problem(msg, obj)
@@ -416,21 +389,21 @@ class TaskTreeNode:
             self.controller.on_object_status(convert.observation_from_msg(msg))
 
     def _resolution(self, msg: Resolution) -> None:
-        if not self.inbound.allowed("/hrc/resolution", msg, self.senders["resolution"]):
+        if not self.inbound.allowed(names.RESOLUTION, msg, self.senders["resolution"]):
             return
         cause, reason = self.book.problem(msg, own_prefix=self.controller.issue_prefix + "-")
         if cause:
-            self.inbound.drop("/hrc/resolution", msg, cause, reason)
+            self.inbound.drop(names.RESOLUTION, msg, cause, reason)
             return
         self.controller.on_resolution(convert.resolution_from_msg(msg))
 
     def _issue(self, msg: Issue) -> None:
         """Human model: the issues naming this agent, to check the answers to them."""
-        if not self.inbound.allowed("/hrc/issue", msg, self.senders["issue"]):
+        if not self.inbound.allowed(names.ISSUE, msg, self.senders["issue"]):
             return
         cause, reason = checks.issue_problem(msg, self.tree, self.run_agents)
         if cause:
-            self.inbound.drop("/hrc/issue", msg, cause, reason)
+            self.inbound.drop(names.ISSUE, msg, cause, reason)
         elif self.agent in msg.agents:
             self.book.add(msg.id, msg.node, msg.agents)
 
@@ -453,7 +426,7 @@ class TaskTreeNode:
 
 def main(argv: Optional[List[str]] = None) -> int:
     """rosrun hrc_tree task_tree [__name:=…] [_agent:=…] …"""
-    return convert.run_node("task_tree", TaskTreeNode, argv)
+    return plumbing.run_node("task_tree", TaskTreeNode, argv)
 
 
 if __name__ == "__main__":

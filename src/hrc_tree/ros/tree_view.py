@@ -20,12 +20,12 @@ import threading
 from typing import Any, Deque, Dict, List, Optional, Tuple
 
 import rosgraph
-import rospkg
 import rospy
 
 from hrc_tree import view
+from hrc_tree.files import default_config
 from hrc_tree.msg import DialogueEvent, Issue, Resolution, TreeStatus
-from hrc_tree.ros.task_tree import package_file
+from hrc_tree.ros import names
 from hrc_tree.task_file import load_tree
 from hrc_tree.tree import TreeError
 
@@ -74,9 +74,9 @@ class TreeView:
         self.changed = threading.Event()
         for agent in agents or []:
             self.watch(agent)
-        rospy.Subscriber("/hrc/issue", Issue, self._store("issue"), queue_size=10)
-        rospy.Subscriber("/hrc/resolution", Resolution, self._store("resolution"), queue_size=10)
-        rospy.Subscriber("/hrc/dialogue", DialogueEvent, lambda msg: self.dialogue.append(
+        rospy.Subscriber(names.ISSUE, Issue, self._store("issue"), queue_size=10)
+        rospy.Subscriber(names.RESOLUTION, Resolution, self._store("resolution"), queue_size=10)
+        rospy.Subscriber(names.DIALOGUE, DialogueEvent, lambda msg: self.dialogue.append(
             view.dialogue_text(msg.header.stamp.to_sec(), msg.speaker, msg.kind, msg.text)), queue_size=20)
 
     def _store(self, what: str) -> Any:
@@ -97,7 +97,7 @@ class TreeView:
             with self.lock:
                 self.latest[agent] = (msg, rospy.get_time())
             self.changed.set()
-        self.subscribers.append(rospy.Subscriber("/hrc/%s/tree_status" % agent, TreeStatus, callback,
+        self.subscribers.append(rospy.Subscriber(names.tree_status(agent), TreeStatus, callback,
                                                  queue_size=1))
 
     def discover(self) -> None:
@@ -184,8 +184,8 @@ def load_depths(path: str) -> Dict[str, int]:
     if path:
         return view.depths(load_tree(path))
     try:
-        return view.depths(load_tree(package_file("config", "tea_table.yaml")))
-    except (TreeError, rospkg.ResourceNotFound) as err:
+        return view.depths(load_tree(default_config("tea_table.yaml")))
+    except TreeError as err:
         rospy.logwarn("tree_view: no default tree file (%s): nodes shown flat", err)
         return {}
 

@@ -37,10 +37,8 @@ from hrc_tree import dryrun, simulated
 from hrc_tree.common import Action
 from hrc_tree.engine import Command
 from hrc_tree.msg import ArmState, ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
-from hrc_tree.ros import convert
+from hrc_tree.ros import convert, names, plumbing
 from hrc_tree.ros.goal_client import ClientWatch, goal_client
-from hrc_tree.ros.task_tree import package_file
-from hrc_tree.task_file import load_tree
 
 ARM = "right"
 REACHING = ("reach", "grasp")          # SimArm phases before the object is in the gripper
@@ -50,8 +48,8 @@ class FakeArm:
     """One simulated arm behind a PickPlace action server."""
 
     def __init__(self) -> None:
-        self.tree = load_tree(rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml"))
-        config_path = rospy.get_param("~config", "") or package_file("config", "dry_run.yaml")
+        self.tree = plumbing.tree_param()
+        config_path = plumbing.config_param("~config", "dry_run.yaml")
         self.config = dryrun.load_config(config_path).arm
         self.world = simulated.World(self.tree)
         self.agent = rospy.get_name()
@@ -60,31 +58,31 @@ class FakeArm:
         self.frame = rospy.get_param("~frame", "table")
         self.base_frame = rospy.get_param("~base_frame", "base")
         self.ee_frame = rospy.get_param("~ee_frame", "right_gripper")
-        self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
+        self.inbox = plumbing.Inbox()
         self.goal_leaf: Optional[str] = None       # the active goal's leaf (its client is there)
         self.goal_id = ""
         self.waiting: Optional[str] = None         # an accepted goal's leaf, waiting for an orphan to end
         self.stop_when_released = False            # an orphan held before its grasp: home once released
-        self.poses_pub = rospy.Publisher(rospy.get_param("~object_poses", "/hrc/object_poses"), ObjectPoses,
+        self.poses_pub = rospy.Publisher(rospy.get_param("~object_poses", names.OBJECT_POSES), ObjectPoses,
                                          queue_size=10)
         self.tf = tf2_ros.TransformBroadcaster()
-        action = rospy.get_param("~action", "pick_place")
+        action = rospy.get_param("~action", names.PICK_PLACE)
         self.state_pub = rospy.Publisher(action.rstrip("/") + "/state", ArmState, queue_size=10, latch=True)
         self.state: Optional[Tuple[Any, ...]] = None
         self.next_state = 0.0
         self.saved: Optional[Any] = None
         self.next_save = 0.0
         self.saves: "queue.SimpleQueue[Any]" = queue.SimpleQueue()
-        convert.serve(self.saves, lambda world: rospy.set_param("~world", world), "save_world")
+        plumbing.serve(self.saves, lambda world: rospy.set_param("~world", world), "save_world")
         self.server = actionlib.SimpleActionServer(action, PickPlaceAction, auto_start=False)
         self.server.register_goal_callback(lambda: self.inbox.put(("goal", None)))
         self.server.register_preempt_callback(lambda: self.inbox.put(("preempt", None)))
         rospy.Service(action.rstrip("/") + "/hold", SetBool, self._hold)
-        self.clients = ClientWatch(convert.number_param("~client_check", 0.5), self.inbox)
-        rate = convert.number_param("~rate", 50.0)
+        self.clients = ClientWatch(plumbing.number_param("~client_check", 0.5), self.inbox)
+        rate = plumbing.number_param("~rate", 50.0)
         self.last = rospy.get_time()
         self._publish_state(self.last)
-        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), convert.timer_callback(self._update))
+        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), plumbing.timer_callback(self._update))
         self.server.start()
         rospy.loginfo("fake_arm: %s serving %s for %s", self.ee_frame, rospy.resolve_name(action),
                       ", ".join(sorted(self.tree.objects)))
@@ -107,7 +105,7 @@ class FakeArm:
                           rospy.resolve_name("~world"))
             return
         rospy.loginfo("fake_arm: the world of this run restored (placed: %s)",
-                      convert.names(sorted(self.world.placed_by)))
+                      plumbing.listing(sorted(self.world.placed_by)))
 
     def _save_world(self) -> None:
         world = {"run_id": rospy.get_param("/run_id", ""),
@@ -145,11 +143,7 @@ class FakeArm:
             self._save_world()
 
     def _drain(self) -> None:
-        while True:
-            try:
-                what, item = self.inbox.get_nowait()
-            except queue.Empty:
-                return
+        for what, item in self.inbox.take():
             if what == "goal":
                 self._accept()
             elif what == "preempt":
@@ -287,7 +281,7 @@ class FakeArm:
 
 def main(argv: Optional[List[str]] = None) -> int:
     """rosrun hrc_tree fake_arm"""
-    return convert.run_node("fake_arm", FakeArm, argv)
+    return plumbing.run_node("fake_arm", FakeArm, argv)
 
 
 if __name__ == "__main__":

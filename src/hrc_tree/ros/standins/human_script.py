@@ -33,9 +33,7 @@ from hrc_tree import dryrun, simulated, speech
 from hrc_tree import dialogue
 from hrc_tree.common import LineKind, State
 from hrc_tree.msg import Audio, DialogueEvent, Issue, ObjectPoses, ObjectStatus, Resolution as ResolutionMsg, TreeStatus
-from hrc_tree.ros import checks, convert
-from hrc_tree.ros.task_tree import list_param, package_file
-from hrc_tree.task_file import load_tree
+from hrc_tree.ros import checks, convert, names, plumbing
 from hrc_tree.tree import Node
 
 
@@ -51,19 +49,19 @@ class HumanScript:
 
     def __init__(self) -> None:
         self.agent = rospy.get_param("~agent", "human")
-        self.tree = load_tree(rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml"))
-        config = dryrun.load_config(rospy.get_param("~config", "") or package_file("config", "dry_run.yaml"))
+        self.tree = plumbing.tree_param()
+        config = dryrun.load_config(plumbing.config_param("~config", "dry_run.yaml"))
         steps = None
         rng = None
         if rospy.get_param("~random", False):
-            rng = random.Random(convert.int_param("~seed", 0))
+            rng = random.Random(plumbing.int_param("~seed", 0))
         else:
-            script = rospy.get_param("~scenario", "") or package_file("config", "scenarios", "paper.yaml")
+            script = plumbing.config_param("~scenario", "scenarios", "paper.yaml")
             steps, person = simulated.load_script(script, self.tree)
             if person:
                 config = dryrun.with_person(config, person, script)
         self.world = simulated.World(self.tree)
-        self.robots = {name: RobotView() for name in list_param("~robots", ["robot"])}
+        self.robots = {name: RobotView() for name in plumbing.list_param("~robots", ["robot"])}
         self.waiting = set(self.robots) if rospy.get_param("~wait_for_robots", True) else set()
         self.inbound = checks.Inbound(rospy.get_name().lstrip("/"))
         self.senders = {kind: checks.senders(kind) for kind in ("issue", "resolution")}
@@ -80,36 +78,36 @@ class HumanScript:
         self.due: List[Tuple[float, str, str]] = []       # (when, words, issue id) to say
         self.audio: List[Any] = []                        # 50 ms chunks still to publish
         self.rng = np.random.default_rng(0)
-        self.voice = (rospy.get_param("~voice", "en-us"), convert.int_param("~speed", 150),
-                      convert.int_param("~pitch", 50))
-        self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
+        self.voice = (rospy.get_param("~voice", "en-us"), plumbing.int_param("~speed", 150),
+                      plumbing.int_param("~pitch", 50))
+        self.inbox = plumbing.Inbox()
         self.voiced: Dict[str, np.ndarray] = {}              # words -> their audio, once synthesised
         self.to_voice: "queue.SimpleQueue[str]" = queue.SimpleQueue()
         if self.answers == "voice":                           # espeak-ng off the timer, in a thread
-            convert.serve(self.to_voice, self._synthesize, "voice")
+            plumbing.serve(self.to_voice, self._synthesize, "voice")
         self._publishers()
-        self.resolution_pub = rospy.Publisher("/hrc/resolution", ResolutionMsg, queue_size=10)
-        self.dialogue_pub = rospy.Publisher("/hrc/dialogue", DialogueEvent, queue_size=20)
-        self.audio_pub = rospy.Publisher("/hrc/audio", Audio, queue_size=50)
-        self.answer_pub = rospy.Publisher("/hrc/answer", String, queue_size=10)
+        self.resolution_pub = rospy.Publisher(names.RESOLUTION, ResolutionMsg, queue_size=10)
+        self.dialogue_pub = rospy.Publisher(names.DIALOGUE, DialogueEvent, queue_size=20)
+        self.audio_pub = rospy.Publisher(names.AUDIO, Audio, queue_size=50)
+        self.answer_pub = rospy.Publisher(names.ANSWER, String, queue_size=10)
         if self.answers != "resolution":
-            rospy.Subscriber("/hrc/dialogue", DialogueEvent, lambda msg: self.inbox.put(("line", msg)),
+            rospy.Subscriber(names.DIALOGUE, DialogueEvent, lambda msg: self.inbox.put(("line", msg)),
                              queue_size=20)
         for name in self.robots:
-            rospy.Subscriber("/hrc/%s/tree_status" % name, TreeStatus,
+            rospy.Subscriber(names.tree_status(name), TreeStatus,
                              lambda msg: self.inbox.put(("robot", msg)), queue_size=10)
-        rospy.Subscriber("/hrc/issue", Issue, lambda msg: self.inbox.put(("issue", msg)), queue_size=10)
-        rospy.Subscriber("/hrc/resolution", ResolutionMsg, lambda msg: self.inbox.put(("resolution", msg)),
+        rospy.Subscriber(names.ISSUE, Issue, lambda msg: self.inbox.put(("issue", msg)), queue_size=10)
+        rospy.Subscriber(names.RESOLUTION, ResolutionMsg, lambda msg: self.inbox.put(("resolution", msg)),
                          queue_size=10)
-        rospy.Subscriber("/hrc/object_poses", ObjectPoses, lambda msg: self.inbox.put(("poses", msg)),
+        rospy.Subscriber(names.OBJECT_POSES, ObjectPoses, lambda msg: self.inbox.put(("poses", msg)),
                          queue_size=10)
-        self.log = convert.LogOnce()
+        self.log = plumbing.LogOnce()
         self.last = rospy.get_time()
-        self.period = 1.0 / convert.number_param("~rate", 20.0)     # s per tick: also per audio chunk
+        self.period = 1.0 / plumbing.number_param("~rate", 20.0)     # s per tick: also per audio chunk
         self.timer = rospy.Timer(rospy.Duration(self.period),
-                                 convert.timer_callback(self._update))
+                                 plumbing.timer_callback(self._update))
         rospy.loginfo("human_script: %s as %s, watching %s", "a random person" if rng else "the script",
-                      self.agent, convert.names(list(self.robots)))
+                      self.agent, plumbing.listing(list(self.robots)))
 
     def _synthesize(self, words: str) -> None:
         try:
@@ -138,9 +136,9 @@ class HumanScript:
 
     def _publishers(self) -> None:
         """The ideal tracker's per-object status topics, and the person's actions (ground truth)."""
-        self.status_pubs = {obj: rospy.Publisher("/hrc/objects/%s/status" % obj, ObjectStatus, queue_size=10)
+        self.status_pubs = {obj: rospy.Publisher(names.object_status(obj), ObjectStatus, queue_size=10)
                             for obj in sorted(self.tree.objects)}
-        self.action_pub = rospy.Publisher("/sim/human/action", String, queue_size=10, latch=True)
+        self.action_pub = rospy.Publisher(names.HUMAN_ACTION, String, queue_size=10, latch=True)
 
     def _publish_action(self, now: float) -> None:
         """The person's phase and target on /sim/human/action, on every change (ground truth)."""
@@ -156,17 +154,10 @@ class HumanScript:
         self._publish_action(now)
         self.talk.see(self.person.observations(now), now)
         for obj, obs in self.person.reported.items():
-            msg = ObjectStatus(object=obj, sim_score=obs.sim_score, chance=obs.chance, started=obs.started,
-                               done=obs.done)
-            msg.header.stamp = stamp
-            self.status_pubs[obj].publish(msg)
+            self.status_pubs[obj].publish(convert.object_status_msg(obs, stamp))
 
     def _drain(self, now: float) -> None:
-        while True:
-            try:
-                what, msg = self.inbox.get_nowait()
-            except queue.Empty:
-                return
+        for what, msg in self.inbox.take():
             if what in ("issue", "resolution") and not self._believed(what, msg):
                 continue
             if what == "robot":
@@ -194,7 +185,7 @@ class HumanScript:
 
     def _believed(self, what: str, msg: Any) -> bool:
         """An Issue or Resolution from its allowed sender, consistent with the run (checks)."""
-        topic = "/hrc/" + what
+        topic = names.ISSUE if what == "issue" else names.RESOLUTION
         if not self.inbound.allowed(topic, msg, self.senders[what]):
             return False
         if what == "issue":
@@ -261,7 +252,7 @@ class HumanScript:
 
 def main(argv: Optional[List[str]] = None) -> int:
     """rosrun hrc_tree human_script"""
-    return convert.run_node("human_script", HumanScript, argv)
+    return plumbing.run_node("human_script", HumanScript, argv)
 
 
 if __name__ == "__main__":

@@ -25,7 +25,7 @@ from geometry_msgs.msg import PointStamped
 from std_msgs.msg import String
 
 from hrc_tree import reach, simulated
-from hrc_tree.ros import convert
+from hrc_tree.ros import names, plumbing
 from hrc_tree.ros.standins.human_script import HumanScript
 from hrc_tree.sim.scene import load_scene
 
@@ -34,11 +34,11 @@ class SimHuman(HumanScript):
     """A human_script person with a body in the simulator."""
 
     def __init__(self) -> None:
-        self.motion = reach.PersonMotion(np.random.default_rng(convert.int_param("~seed", 0) + 1))
-        self.tremor = convert.number_param("~tremor", 0.002, zero_ok=True)
-        self.noise = np.random.default_rng(convert.int_param("~seed", 0) + 2)
+        self.motion = reach.PersonMotion(np.random.default_rng(plumbing.int_param("~seed", 0) + 1))
+        self.tremor = plumbing.number_param("~tremor", 0.002, zero_ok=True)
+        self.noise = np.random.default_rng(plumbing.int_param("~seed", 0) + 2)
         self.holding = ""
-        self.start_after = convert.number_param("~start_after", 0.0, zero_ok=True)
+        self.start_after = plumbing.number_param("~start_after", 0.0, zero_ok=True)
         if not rospy.has_param("~rate"):
             rospy.set_param("~rate", 60.0)
         super().__init__()
@@ -59,10 +59,10 @@ class SimHuman(HumanScript):
         return self.motion
 
     def _publishers(self) -> None:
-        self.hand_pub = rospy.Publisher("/sim/human/hand_command", PointStamped, queue_size=10)
-        self.grasp_pub = rospy.Publisher("/sim/human/grasp", String, queue_size=10, latch=True)
-        self.truth_pub = rospy.Publisher("/sim/human/hand", PointStamped, queue_size=10)
-        self.action_pub = rospy.Publisher("/sim/human/action", String, queue_size=10, latch=True)
+        self.hand_pub = rospy.Publisher(names.HUMAN_HAND_COMMAND, PointStamped, queue_size=10)
+        self.grasp_pub = rospy.Publisher(names.HUMAN_GRASP, String, queue_size=10, latch=True)
+        self.truth_pub = rospy.Publisher(names.HUMAN_HAND, PointStamped, queue_size=10)
+        self.action_pub = rospy.Publisher(names.HUMAN_ACTION, String, queue_size=10, latch=True)
 
     def _publish_person(self, now: float, stamp: rospy.Time) -> None:
         person = self.person
@@ -84,7 +84,7 @@ class SimHuman(HumanScript):
 
 def main(argv: Optional[List[str]] = None) -> int:
     """rosrun hrc_tree sim_human"""
-    return convert.run_node("sim_human", SimHuman, argv)
+    return plumbing.run_node("sim_human", SimHuman, argv)
 
 
 if __name__ == "__main__":
