@@ -79,6 +79,19 @@ class Inbound:
         self.drop(topic, msg, "sender", "only %s may publish it" % ", ".join(allowed))
         return False
 
+    def poses(self, topic: str, msg: Any, allowed: Sequence[str], frame: str) -> bool:
+        """Whether ObjectPoses are the world's: from one of `allowed`, a pose per name, in `frame` (or
+        in no frame); drops (and logs) them otherwise."""
+        if not self.allowed(topic, msg, allowed):
+            return False
+        if len(msg.names) != len(msg.poses):
+            self.drop(topic, msg, "length", "%d names and %d poses" % (len(msg.names), len(msg.poses)))
+            return False
+        if msg.header.frame_id and msg.header.frame_id.lstrip("/") != frame:
+            self.drop(topic, msg, "frame", "poses in frame %r, not %r" % (msg.header.frame_id, frame))
+            return False
+        return True
+
     def total(self) -> int:
         """How many messages were dropped."""
         return sum(self.counts.values())

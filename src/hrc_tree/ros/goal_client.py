@@ -9,6 +9,7 @@ from typing import Dict, Optional, Tuple
 import rosgraph
 import rospy
 
+from hrc_tree.msg import ArmState
 from hrc_tree.ros.plumbing import Inbox
 
 
@@ -59,3 +60,24 @@ class ClientWatch:
                     if self.watched == watched:
                         self.watched = None
                 self.report.put(("client_gone", goal_id))
+
+
+class ArmStatePublisher:
+    """`<action>/state` (hrc_tree/ArmState, latched) of a pick_place server: on every change, and
+    every 0.5 s, so that a restarted tree reads what the arm is doing."""
+
+    def __init__(self, action: str) -> None:
+        self.pub = rospy.Publisher(action.rstrip("/") + "/state", ArmState, queue_size=10, latch=True)
+        self.last: Optional[Tuple[str, str, bool, bool, str]] = None
+        self.next = 0.0
+
+    def publish(self, obj: str, phase: str, grasped: bool, held: bool, client: str, now: float) -> None:
+        """The arm's object ('' none), phase ('idle' without a goal), whether it has grasped the object,
+        whether it is held, and the goal's client ('' none)."""
+        state = (obj, phase, grasped, held, client)
+        if state == self.last and now < self.next:
+            return
+        self.last, self.next = state, now + 0.5
+        msg = ArmState(object=obj, phase=phase, grasped=grasped, held=held, client=client)
+        msg.header.stamp = rospy.Time.from_sec(now)
+        self.pub.publish(msg)

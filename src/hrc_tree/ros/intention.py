@@ -153,10 +153,7 @@ class IntentionNode:
 
     def _update_objects(self, msg: ObjectPoses, now: float) -> None:
         topic = rospy.resolve_name(rospy.get_param("~object_poses", names.OBJECT_POSES))
-        if not self.inbound.allowed(topic, msg, self.pose_senders):
-            return
-        if msg.header.frame_id and msg.header.frame_id.lstrip("/") != self.frame:
-            self.inbound.drop(topic, msg, "frame", "poses in frame %r, not %r" % (msg.header.frame_id, self.frame))
+        if not self.inbound.poses(topic, msg, self.pose_senders, self.frame):
             return
         positions = {name: (p.position.x, p.position.y, p.position.z) for name, p in zip(msg.names, msg.poses)
                      if name in self.status_pubs}

@@ -55,10 +55,10 @@ from std_msgs.msg import Bool, Float64
 from std_srvs.srv import SetBool, SetBoolResponse
 
 from hrc_tree import geometry, pick_place
-from hrc_tree.msg import ArmState, ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
+from hrc_tree.msg import ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
 from hrc_tree.pick_place import AT_PLACE, ARMS, CANCELLED, GRIP, ArmReading, GripperReading, Job, Planner, joint_names
 from hrc_tree.ros import checks, convert, names, plumbing
-from hrc_tree.ros.goal_client import ClientWatch, goal_client
+from hrc_tree.ros.goal_client import ArmStatePublisher, ClientWatch, goal_client
 
 SENDER = "hrc_tree_pick_place"
 GRIPPER_RESEND = 0.2        # s between repeats of a gripper command not yet acknowledged
@@ -154,8 +154,6 @@ class PickPlaceNode:
         self.stop_when_released = False              # an orphan held before its grasp: home once released
         self.finishing = False                       # cancelled at its place pose: the place is finished
         self.placed: set = set()                     # objects placed for a client that died (a goal for one succeeds)
-        self.state: Optional[Tuple[Any, ...]] = None
-        self.next_state = 0.0
         self.started = False
         self.ready_at: Optional[float] = None
         self.gripper_sent: Dict[str, Tuple[str, int, float]] = {}     # arm -> (command, sequence, sent at)
@@ -185,7 +183,7 @@ class PickPlaceNode:
         self.server = actionlib.ActionServer(action, PickPlaceAction, lambda gh: put(("goal", gh)),
                                              lambda gh: put(("cancel", gh)), auto_start=False)
         self.hold_service = action.rstrip("/") + "/hold"
-        self.state_pub = rospy.Publisher(action.rstrip("/") + "/state", ArmState, queue_size=10, latch=True)
+        self.state = ArmStatePublisher(action)
         self.clients = ClientWatch(plumbing.number_param("~client_check", 0.5), self.inbox)
         self.action = action
         plumbing.serve(self.plans, self._plan, "pick_place planner")
@@ -290,10 +288,7 @@ class PickPlaceNode:
 
     def _on_poses(self, msg: ObjectPoses) -> None:
         topic = rospy.resolve_name(rospy.get_param("~object_poses", names.OBJECT_POSES))
-        if not self.inbound.allowed(topic, msg, self.pose_senders):
-            return
-        if msg.header.frame_id and msg.header.frame_id.lstrip("/") != self.frame:
-            self.inbound.drop(topic, msg, "frame", "poses in frame %r, not %r" % (msg.header.frame_id, self.frame))
+        if not self.inbound.poses(topic, msg, self.pose_senders, self.frame):
             return
         stamp = msg.header.stamp.to_sec() or rospy.get_time()
         for name, pose in zip(msg.names, msg.poses):
@@ -575,14 +570,8 @@ class PickPlaceNode:
         job = self.job
         # grasped: the gripper holds the object, or held it in this goal (it moved with the arm)
         grasped = job is not None and (job.grasped or self._gripper_reading(job.arm).gripping)
-        state = (job.name if job else "", job.phase if job else "idle", grasped, self.held,
-                 goal_client(self.handle.get_goal_id().id) if job and self.handle is not None else "")
-        if state == self.state and now < self.next_state:
-            return
-        self.state, self.next_state = state, now + 0.5
-        msg = ArmState(object=state[0], phase=state[1], grasped=state[2], held=state[3], client=state[4])
-        msg.header.stamp = rospy.Time.from_sec(now)
-        self.state_pub.publish(msg)
+        self.state.publish(job.name if job else "", job.phase if job else "idle", grasped, self.held,
+                           goal_client(self.handle.get_goal_id().id) if job and self.handle is not None else "", now)
 
 
 def main(argv: Optional[List[str]] = None) -> int:

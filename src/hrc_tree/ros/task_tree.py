@@ -408,13 +408,7 @@ class TaskTreeNode:
             self.book.add(msg.id, msg.node, msg.agents)
 
     def _poses(self, msg: ObjectPoses, received: float) -> None:
-        if not self.inbound.allowed(self.poses_topic, msg, self.senders["object_poses"]):
-            return
-        if len(msg.names) != len(msg.poses):
-            self.inbound.drop(self.poses_topic, msg, "length", "%d names and %d poses" % (len(msg.names), len(msg.poses)))
-            return
-        if msg.header.frame_id and msg.header.frame_id.lstrip("/") != self.frame:
-            self.inbound.drop(self.poses_topic, msg, "frame", "poses in frame %r, not %r" % (msg.header.frame_id, self.frame))
+        if not self.inbound.poses(self.poses_topic, msg, self.senders["object_poses"], self.frame):
             return
         positions = {name: (pose.position.x, pose.position.y, pose.position.z)
                      for name, pose in zip(msg.names, msg.poses) if name in self.tree.objects}

@@ -26,7 +26,7 @@ default config/dry_run.yaml, its `arm:` section), ~rate (50 Hz), ~frame (table),
 
 import queue
 import sys
-from typing import Any, List, Optional, Tuple
+from typing import Any, List, Optional
 
 import actionlib
 import rospy
@@ -36,9 +36,9 @@ from std_srvs.srv import SetBool, SetBoolResponse
 from hrc_tree import dryrun, simulated
 from hrc_tree.common import Action
 from hrc_tree.engine import Command
-from hrc_tree.msg import ArmState, ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
+from hrc_tree.msg import ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
 from hrc_tree.ros import convert, names, plumbing
-from hrc_tree.ros.goal_client import ClientWatch, goal_client
+from hrc_tree.ros.goal_client import ArmStatePublisher, ClientWatch, goal_client
 
 ARM = "right"
 REACHING = ("reach", "grasp")          # SimArm phases before the object is in the gripper
@@ -67,9 +67,7 @@ class FakeArm:
                                          queue_size=10)
         self.tf = tf2_ros.TransformBroadcaster()
         action = rospy.get_param("~action", names.PICK_PLACE)
-        self.state_pub = rospy.Publisher(action.rstrip("/") + "/state", ArmState, queue_size=10, latch=True)
-        self.state: Optional[Tuple[Any, ...]] = None
-        self.next_state = 0.0
+        self.state = ArmStatePublisher(action)
         self.saved: Optional[Any] = None
         self.next_save = 0.0
         self.saves: "queue.SimpleQueue[Any]" = queue.SimpleQueue()
@@ -260,14 +258,10 @@ class FakeArm:
 
     def _publish_state(self, now: float) -> None:
         arm = self.arm
-        state = (arm.leaf.object if arm.leaf is not None else "", arm.phase if arm.leaf is not None else "idle",
-                 self._holding(), arm.held, goal_client(self.goal_id) if self.goal_leaf is not None else "")
-        if state == self.state and now < self.next_state:
-            return
-        self.state, self.next_state = state, now + 0.5
-        msg = ArmState(object=state[0], phase=state[1], grasped=state[2], held=state[3], client=state[4])
-        msg.header.stamp = rospy.Time.from_sec(now)
-        self.state_pub.publish(msg)
+        working = arm.leaf is not None
+        self.state.publish(arm.leaf.object if arm.leaf is not None else "", arm.phase if working else "idle",
+                           self._holding(), arm.held, goal_client(self.goal_id) if self.goal_leaf is not None else "",
+                           now)
 
     def _publish(self, now: float) -> None:
         stamp = rospy.Time.from_sec(now)
