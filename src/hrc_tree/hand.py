@@ -25,7 +25,9 @@ from typing import Any, Dict, Optional, Sequence, Tuple
 import cv2
 import numpy as np
 
-from hrc_tree.intention import FieldParser, load_section, number, optional, vector
+from hrc_tree import settings
+from hrc_tree.intention import CONFIG_SECTIONS
+from hrc_tree.settings import FieldParser, in_range, optional, vector
 
 Vec3 = Tuple[float, float, float]
 HSV = Tuple[int, int, int]
@@ -310,24 +312,24 @@ def _skin_depths(contour: np.ndarray, skin: np.ndarray, depth: np.ndarray, confi
 
 DEFAULT_CONFIG = HandDetectorConfig()
 
-_HSV = vector(3, number(0, 255, integer=True))
+_HSV = vector(3, in_range(0, 255, integer=True))
 HAND_FIELDS: Dict[str, FieldParser] = {
     "hsv_low": _HSV,
     "hsv_high": _HSV,
     "ycrcb_low": optional(_HSV),
     "ycrcb_high": optional(_HSV),
-    "open_kernel": number(0, 99, integer=True),
-    "close_kernel": number(0, 99, integer=True),
-    "min_area": number(0.0, low_open=True),
-    "depth_window": number(1, 99, integer=True),
-    "workspace_min": vector(3, number()),
-    "workspace_max": vector(3, number()),
-    "depth_unit": number(0.0, low_open=True),
-    "hand_length": number(0.0),
-    "person_side": vector(3, number()),
+    "open_kernel": in_range(0, 99, integer=True),
+    "close_kernel": in_range(0, 99, integer=True),
+    "min_area": in_range(0.0, low_open=True),
+    "depth_window": in_range(1, 99, integer=True),
+    "workspace_min": vector(3, in_range()),
+    "workspace_max": vector(3, in_range()),
+    "depth_unit": in_range(0.0, low_open=True),
+    "hand_length": in_range(0.0),
+    "person_side": vector(3, in_range()),
 }
 
 
 def load_hand_config(path: str) -> HandDetectorConfig:
     """The `hand:` section of a config file such as config/intention.yaml."""
-    return load_section(path, "hand", DEFAULT_CONFIG, HAND_FIELDS)
+    return settings.load_section(path, "hand", DEFAULT_CONFIG, HAND_FIELDS, CONFIG_SECTIONS)

@@ -35,14 +35,15 @@ bench/intention.py measures the three side by side. Chance, Started and Done are
 
 import math
 from collections import deque
-from dataclasses import dataclass, fields, replace
-from typing import Any, Callable, Deque, Dict, List, Mapping, Optional, Sequence, Tuple
+from dataclasses import dataclass
+from typing import Any, Deque, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
+from hrc_tree import settings
+from hrc_tree.files import config_file
 from hrc_tree.geometry import min_jerk
-from hrc_tree.files import config_file, read_yaml
-from hrc_tree.tree import TreeError
+from hrc_tree.settings import FieldParser, choice, in_range, optional, vector
 
 Vec3 = Tuple[float, float, float]
 Track = Sequence[Tuple[float, np.ndarray]]   # (t, hand position) samples, oldest first
@@ -517,108 +518,34 @@ def default_config_path() -> str:
     return config_file("intention.yaml")
 
 
-FieldParser = Callable[[Any, str, str], Any]
-CONFIG_SECTIONS = ("hand", "intention")
-
-
-def number(low: float = -math.inf, high: float = math.inf, integer: bool = False,
-           low_open: bool = False) -> FieldParser:
-    """A parser of one finite number in [low, high] (or (low, high] with low_open)."""
-    def parse(value: Any, source: str, path: str) -> Any:
-        kind = "a whole number" if integer else "a finite number"
-        if (isinstance(value, bool) or not isinstance(value, (int, float))
-                or (integer and not isinstance(value, int)) or not math.isfinite(value)):
-            raise TreeError(source, path, "expected %s, got %r" % (kind, value))
-        if value < low or value > high or (low_open and value == low):
-            raise TreeError(source, path, "expected %s in %s%g, %g], got %r"
-                            % (kind, "(" if low_open else "[", low, high, value))
-        return int(value) if integer else float(value)
-    return parse
-
-
-def vector(size: int, item: FieldParser) -> FieldParser:
-    """A parser of a list of `size` items, each parsed by `item`; gives a tuple."""
-    def parse(value: Any, source: str, path: str) -> Any:
-        if not isinstance(value, (list, tuple)) or len(value) != size:
-            raise TreeError(source, path, "expected a list of %d numbers, got %r" % (size, value))
-        return tuple(item(v, source, path) for v in value)
-    return parse
-
-
-def optional(inner: FieldParser) -> FieldParser:
-    """`inner`, or null."""
-    def parse(value: Any, source: str, path: str) -> Any:
-        return None if value is None else inner(value, source, path)
-    return parse
-
-
-def choice(options: Sequence[str]) -> FieldParser:
-    """One of the strings `options`."""
-    def parse(value: Any, source: str, path: str) -> Any:
-        if value not in options:
-            raise TreeError(source, path, "expected one of %s, got %r" % (", ".join(options), value))
-        return value
-    return parse
-
-
-def load_section(path: str, section: str, default: Any, parsers: Mapping[str, FieldParser]) -> Any:
-    """The dataclass `default` with the keys of `section:` in the YAML file `path` applied.
-
-    The file holds the sections of CONFIG_SECTIONS (each optional). Unknown keys, wrong types and
-    values the dataclass rejects raise TreeError naming the file and the key (or the section).
-    """
-    data = read_yaml(path)
-    if data is None:
-        data = {}
-    if not isinstance(data, dict):
-        raise TreeError(path, "", "expected a mapping with the sections %s" % ", ".join(CONFIG_SECTIONS))
-    unknown = sorted(str(k) for k in data if k not in CONFIG_SECTIONS)
-    if unknown:
-        raise TreeError(path, "", "unknown section(s) %s (expected %s)"
-                        % (", ".join(unknown), ", ".join(CONFIG_SECTIONS)))
-    body = data.get(section)
-    if body is None:
-        return default
-    if not isinstance(body, dict):
-        raise TreeError(path, section, "expected a mapping, got %s" % type(body).__name__)
-    known = [f.name for f in fields(default)]
-    updates = {}
-    for key, value in body.items():
-        where = "%s/%s" % (section, key)
-        if key not in parsers:
-            raise TreeError(path, where, "unknown key (expected one of %s)" % ", ".join(known))
-        updates[key] = parsers[key](value, path, where)
-    try:
-        return replace(default, **updates)
-    except ValueError as err:
-        raise TreeError(path, section, str(err)) from None
+CONFIG_SECTIONS = ("hand", "intention")     # the sections of config/intention.yaml
 
 
 INTENTION_FIELDS: Dict[str, FieldParser] = {
-    "home_centre": optional(vector(3, number())),
-    "home_radius": number(0.0),
-    "min_displacement": number(0.0),
-    "margin": number(0.0, low_open=True),
-    "margin_s": optional(number(0.0, low_open=True)),
-    "frame_rate": number(0.0, low_open=True),
-    "goal_tolerance": number(0.0),
-    "tie_tolerance": number(0.0),
+    "home_centre": optional(vector(3, in_range())),
+    "home_radius": in_range(0.0),
+    "min_displacement": in_range(0.0),
+    "margin": in_range(0.0, low_open=True),
+    "margin_s": optional(in_range(0.0, low_open=True)),
+    "frame_rate": in_range(0.0, low_open=True),
+    "goal_tolerance": in_range(0.0),
+    "tie_tolerance": in_range(0.0),
     "rule": choice(RULES),
-    "path_tolerance": number(0.0, low_open=True),
-    "reach_noise": number(0.0, low_open=True),
-    "reach_confidence": number(0.0, low_open=True),
-    "reach_duration": vector(2, number(0.0, low_open=True)),
-    "reach_slack": number(0.0),
-    "bayes_duration": vector(2, number(0.0, low_open=True)),
-    "bayes_noise": number(0.0, low_open=True),
-    "bayes_noise_time": number(0.0, low_open=True),
-    "bayes_grasp_offset": number(0.0),
-    "bayes_grasp_spread": vector(2, number(0.0, low_open=True)),
-    "bayes_curve": number(0.0, low_open=True),
-    "bayes_odds": number(1.0),
+    "path_tolerance": in_range(0.0, low_open=True),
+    "reach_noise": in_range(0.0, low_open=True),
+    "reach_confidence": in_range(0.0, low_open=True),
+    "reach_duration": vector(2, in_range(0.0, low_open=True)),
+    "reach_slack": in_range(0.0),
+    "bayes_duration": vector(2, in_range(0.0, low_open=True)),
+    "bayes_noise": in_range(0.0, low_open=True),
+    "bayes_noise_time": in_range(0.0, low_open=True),
+    "bayes_grasp_offset": in_range(0.0),
+    "bayes_grasp_spread": vector(2, in_range(0.0, low_open=True)),
+    "bayes_curve": in_range(0.0, low_open=True),
+    "bayes_odds": in_range(1.0),
 }
 
 
 def load_intention_config(path: str) -> IntentionConfig:
     """The `intention:` section of a config file such as config/intention.yaml."""
-    return load_section(path, "intention", IntentionConfig(), INTENTION_FIELDS)
+    return settings.load_section(path, "intention", IntentionConfig(), INTENTION_FIELDS, CONFIG_SECTIONS)

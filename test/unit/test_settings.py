@@ -1,10 +1,11 @@
 """Settings dataclasses filled from YAML: types follow the defaults; errors name file and key."""
 
 from dataclasses import dataclass, field
-from typing import Tuple
+from typing import Optional, Tuple
 
 import pytest
 
+from hrc_tree import settings
 from hrc_tree.settings import fill
 from hrc_tree.tree import TreeError
 
@@ -48,3 +49,33 @@ def test_each_mistake_names_the_file_and_the_key(data, message):
 def test_positive_forbids_zero():
     with pytest.raises(TreeError, match="inner/gain: expected a number > 0"):
         fill(Outer(), {"inner": {"gain": 0}}, "f.yaml", positive=True)
+
+
+def test_field_parsers_check_what_the_default_cannot_say_and_name_the_key():
+    @dataclass(frozen=True)
+    class Rule:
+        rate: float = 30.0
+        mode: str = "fast"
+        centre: Optional[Tuple[float, float, float]] = None
+
+    parsers = {"rate": settings.in_range(1.0, 60.0), "mode": settings.choice(("fast", "slow")),
+               "centre": settings.optional(settings.vector(3, settings.in_range()))}
+    assert settings.fill(Rule(), {"rate": 15, "centre": [0, 1, 2]}, "x.yaml", "rule", parsers=parsers) == \
+        Rule(15.0, "fast", (0.0, 1.0, 2.0))
+    with pytest.raises(TreeError, match=r"x.yaml.*rule/rate.*in \[1, 60\], got 90"):
+        settings.fill(Rule(), {"rate": 90}, "x.yaml", "rule", parsers=parsers)
+    with pytest.raises(TreeError, match=r"rule/mode.*expected one of fast, slow"):
+        settings.fill(Rule(), {"mode": "medium"}, "x.yaml", "rule", parsers=parsers)
+
+
+def test_a_section_of_a_file_fills_its_dataclass_and_other_sections_are_refused(tmp_path):
+    @dataclass(frozen=True)
+    class Part:
+        size: float = 1.0
+
+    path = tmp_path / "c.yaml"
+    path.write_text("a: {size: 2.5}\nb: {}\n")
+    assert settings.load_section(str(path), "a", Part(), {}, ("a", "b")) == Part(2.5)
+    assert settings.load_section(str(path), "b", Part(), {}, ("a", "b")) == Part()
+    with pytest.raises(TreeError, match=r"unknown section\(s\) b \(expected a\)"):
+        settings.load_section(str(path), "a", Part(), {}, ("a",))
