@@ -10,11 +10,17 @@ robot's model of a person: driven by the intention tracker's object statuses, ne
 """
 
 import math
-from dataclasses import dataclass, field
-from typing import Callable, Dict, Iterable, List, NamedTuple, Optional, Sequence, Set, Tuple
+from dataclasses import dataclass
+from typing import Callable, Dict, FrozenSet, Iterable, List, Optional, Set, Tuple
 
 from hrc_tree.common import Action, AgentKind, Kind, State
+from hrc_tree.engine_io import (Adopt, Command, Conflict, ExecResult, InboxMessage, Issue, NodeStatus,
+                                ObjectObservation, Paused, PeerHeard, Resolution, StateChange, TickResult,
+                                TreeStatus, WorldView)
 from hrc_tree.tree import Node, Tree
+
+__all__ = ["Command", "Conflict", "Controller", "EngineParams", "ExecResult", "Executor", "Issue", "NodeStatus",
+           "ObjectObservation", "Resolution", "StateChange", "TickResult", "TreeStatus"]
 
 
 @dataclass
@@ -28,129 +34,6 @@ class EngineParams:
     yield_hold: float = 15.0    # s a robot stays off a leaf it yielded, after the peer stops working on it
     issue_timeout: float = 60.0  # s without a Resolution after which the robot yields to the human
 
-
-@dataclass(frozen=True)
-class NodeStatus:
-    """One node of a TreeStatus, as published (mirrors hrc_tree/NodeStatus.msg)."""
-
-    name: str
-    kind: str
-    state: str
-    activation_level: float
-    activation_potential: float
-    object: str
-    best_leaf: str
-
-
-class TreeStatus(NamedTuple):
-    """An agent's whole tree at one tick. Per-node fields are parallel sequences in tree order."""
-
-    agent: str
-    kind: str
-    index: int
-    tick: int
-    stamp: float
-    names: Sequence[str]
-    states: Sequence[str]
-    levels: Sequence[float]
-    potentials: Sequence[float]
-    best_leaves: Sequence[str]
-    kinds: Sequence[str] = ()
-    objects: Sequence[str] = ()
-
-    def state_of(self, name: str) -> str:
-        """The state of node `name` (ValueError if unknown)."""
-        return self.states[list(self.names).index(name)]
-
-    def nodes(self) -> List[NodeStatus]:
-        """Every node as a NodeStatus."""
-        kinds = self.kinds or [""] * len(self.names)
-        objects = self.objects or [""] * len(self.names)
-        return [NodeStatus(*row) for row in zip(self.names, kinds, self.states, self.levels,
-                                                 self.potentials, objects, self.best_leaves)]
-
-
-@dataclass(frozen=True)
-class ExecResult:
-    """What the executor reports when a leaf's behaviour ends."""
-
-    leaf: str
-    success: bool
-    reason: str = ""
-
-
-@dataclass(frozen=True)
-class ObjectObservation:
-    """The intention tracker's view of one object (mirrors hrc_tree/ObjectStatus.msg)."""
-
-    object: str
-    chance: float = 0.0
-    started: bool = False
-    done: bool = False
-    sim_score: float = 0.0
-
-
-@dataclass(frozen=True)
-class Issue:
-    """A collision between this robot and a human: somebody must ask."""
-
-    id: str
-    node: str
-    object: str
-    other_node: str
-    other_object: str
-    agents: Tuple[str, ...]
-    kind: str = "collision"
-
-
-@dataclass(frozen=True)
-class Resolution:
-    """The answer to an Issue: which agent keeps the node."""
-
-    issue_id: str
-    node: str
-    winner: str
-    heard: str = ""
-
-
-@dataclass(frozen=True)
-class Command:
-    """An order to the executor: start / cancel / hold / resume a leaf."""
-
-    action: str
-    leaf: str
-    object: str
-
-
-@dataclass(frozen=True)
-class StateChange:
-    """A node's display state changed during a tick."""
-
-    node: str
-    old: str
-    new: str
-
-
-@dataclass(frozen=True)
-class Conflict:
-    """Two robots on the same node (or OR alternatives): settled without dialogue."""
-
-    node: str
-    other_node: str
-    agents: Tuple[str, ...]
-    winner: str
-
-
-@dataclass
-class TickResult:
-    """Everything one tick produced."""
-
-    status: TreeStatus
-    commands: List[Command] = field(default_factory=list)
-    issues: List[Issue] = field(default_factory=list)
-    changes: List[StateChange] = field(default_factory=list)
-    conflicts: List[Conflict] = field(default_factory=list)
-    warnings: List[str] = field(default_factory=list)
 
 
 class Executor:
@@ -239,8 +122,10 @@ class Controller:
         self._potential = [0.0] * n
         self._best = [""] * n
         self._states = [State.INACTIVE] * n
+        self._status = TreeStatus(self.agent, self.kind, self.index, 0, 0.0, self._names, self._states,
+                                  self._level, self._potential, self._best, self._kinds, self._objects)
         self._peers: Dict[str, _Peer] = {}
-        self._inbox: List[Tuple[str, object]] = []
+        self._inbox: List[InboxMessage] = []
         self._executing = -1          # robot: the leaf its executor runs
         self._claim_potential = 0.0   # robot: potential frozen when it claimed that leaf
         self._held = False
@@ -262,59 +147,46 @@ class Controller:
 
     def on_peer_status(self, status: TreeStatus, received: float) -> None:
         """Queue a peer's tree status; `received` is the local time it arrived."""
-        self._inbox.append(("peer", (status, received)))
+        self._inbox.append(PeerHeard(status, received))
 
     def on_exec_result(self, result: ExecResult) -> None:
         """Queue the executor's outcome for a leaf."""
-        self._inbox.append(("result", result))
+        self._inbox.append(result)
 
     def on_object_status(self, observation: ObjectObservation) -> None:
         """Queue the intention tracker's latest view of an object (human model)."""
-        self._inbox.append(("object", observation))
+        self._inbox.append(observation)
 
     def on_resolution(self, resolution: Resolution) -> None:
         """Queue the answer to an Issue."""
-        self._inbox.append(("resolution", resolution))
+        self._inbox.append(resolution)
 
     def on_world(self, unavailable: Iterable[str], resting: Iterable[str]) -> None:
         """Queue what the world shows: the objects at their goals or in someone's hand now (their
         leaves are never started) and those resting at their goals (their leaves are DONE, whoever
         placed them)."""
-        self._inbox.append(("world", (frozenset(unavailable), frozenset(resting))))
+        self._inbox.append(WorldView(frozenset(unavailable), frozenset(resting)))
 
     def set_paused(self, paused: bool) -> None:
         """Queue whether this robot may start a new leaf (a leaf under way goes on)."""
-        self._inbox.append(("paused", paused))
+        self._inbox.append(Paused(bool(paused)))
 
     def adopt(self, leaf: str, held: bool = False, peer: str = "") -> None:
         """Queue, for a restarted robot, the leaf its arm is already working on: it becomes this
         robot's execution (a START, which the arm continues). `held`: the arm is held for a question
         a previous incarnation raised with `peer`; it stays open until a Resolution on that leaf
         comes (or issue_timeout passes)."""
-        self._inbox.append(("adopt", (leaf, held, peer)))
+        self._inbox.append(Adopt(leaf, held, peer))
 
     # ------------------------------------------------------------------ the tick
 
     def tick(self, now: float) -> TickResult:
         """Run one control cycle at time `now` (seconds) and return what it produced."""
         self.tick_count += 1
-        out = TickResult(status=None)  # type: ignore[arg-type]
+        out = TickResult(self._status)   # _publish puts this tick's status in
         inbox, self._inbox = self._inbox, []
-        for what, item in inbox:
-            if what == "peer":
-                self._ingest_peer(item[0], item[1], out)  # type: ignore[index]
-            elif what == "result":
-                self._ingest_result(item, out)  # type: ignore[arg-type]
-            elif what == "object":
-                self._ingest_object(item, out)  # type: ignore[arg-type]
-            elif what == "world":
-                self._ingest_world(*item)  # type: ignore[misc]
-            elif what == "paused":
-                self._paused = bool(item)
-            elif what == "adopt":
-                self._adopt(*item, now, out)  # type: ignore[misc]
-            else:
-                self._ingest_resolution(item, now, out)  # type: ignore[arg-type]
+        for message in inbox:
+            self._ingest(message, now, out)
         timeout = self.params.peer_timeout
         live = [p for p in self._peers.values() if now - p.received <= timeout] if self._peers else []
         peer_working: Dict[int, List[_Peer]] = {}
@@ -355,6 +227,23 @@ class Controller:
         return out
 
     # ------------------------------------------------------------------ ingest
+
+    def _ingest(self, message: InboxMessage, now: float, out: TickResult) -> None:
+        """Hand one queued message to the step that takes its kind."""
+        if isinstance(message, PeerHeard):
+            self._ingest_peer(message.status, message.received, out)
+        elif isinstance(message, ExecResult):
+            self._ingest_result(message, out)
+        elif isinstance(message, ObjectObservation):
+            self._ingest_object(message, out)
+        elif isinstance(message, WorldView):
+            self._ingest_world(message.unavailable, message.resting)
+        elif isinstance(message, Paused):
+            self._paused = message.paused
+        elif isinstance(message, Adopt):
+            self._adopt(message.leaf, message.held, message.peer, now, out)
+        else:
+            self._ingest_resolution(message, now, out)
 
     def _ingest_peer(self, status: TreeStatus, received: float, out: TickResult) -> None:
         if status.agent == self.agent:
@@ -413,7 +302,7 @@ class Controller:
             return
         self._observations[observation.object] = observation
 
-    def _ingest_world(self, unavailable: Set[str], resting: Set[str]) -> None:
+    def _ingest_world(self, unavailable: FrozenSet[str], resting: FrozenSet[str]) -> None:
         of = self._leaves_of_object
         self._unavailable = {i for obj in unavailable for i in of.get(obj, ())}
         self._world_done.update(i for obj in resting for i in of.get(obj, ()))
@@ -721,9 +610,9 @@ class Controller:
             out.changes = [StateChange(self._names[i], old[i], states[i])
                            for i in range(len(states)) if old[i] != states[i]]
         self._states = states
-        out.status = TreeStatus(self.agent, self.kind, self.index, self.tick_count, now, self._names,
-                                states, self._level, self._potential, self._best,
-                                self._kinds, self._objects)
+        out.status = self._status = TreeStatus(self.agent, self.kind, self.index, self.tick_count, now,
+                                               self._names, states, self._level, self._potential,
+                                               self._best, self._kinds, self._objects)
 
     # ------------------------------------------------------------------ introspection
 
