@@ -9,7 +9,6 @@ Agent kinds: ``robot`` (selects and executes leaves through an injected executor
 robot's model of a person: driven by the intention tracker's object statuses, never selects).
 """
 
-import math
 from dataclasses import dataclass
 from typing import Callable, Dict, FrozenSet, Iterable, List, Optional, Set, Tuple
 
@@ -17,6 +16,7 @@ from hrc_tree.common import Action, AgentKind, Kind, State
 from hrc_tree.engine_io import (Adopt, Command, Conflict, ExecResult, InboxMessage, Issue, NodeStatus,
                                 ObjectObservation, Paused, PeerHeard, Resolution, StateChange, TickResult,
                                 TreeStatus, WorldView)
+from hrc_tree.peers import Peer, Peers, working_on
 from hrc_tree.tree import Node, Tree
 
 __all__ = ["Command", "Conflict", "Controller", "EngineParams", "ExecResult", "Executor", "Issue", "NodeStatus",
@@ -35,7 +35,6 @@ class EngineParams:
     issue_timeout: float = 60.0  # s without a Resolution after which the robot yields to the human
 
 
-
 class Executor:
     """Interface of an injected executor: receives commands; must not block."""
 
@@ -47,18 +46,6 @@ class Executor:
 Efficiency = Callable[[Node], float]
 Claim = Optional[Tuple[float, int]]
 _DONE_CLAIM = (float("inf"), 0)
-
-
-@dataclass
-class _Peer:
-    agent: str
-    kind: str
-    index: int
-    tick: int
-    received: float
-    states: List[str]
-    potentials: List[float]
-    working: List[int]
 
 
 @dataclass
@@ -114,7 +101,6 @@ class Controller:
         self._spread_key: Optional[Tuple[object, ...]] = None
         self._spread_cache: Tuple[List[float], List[bool]] = ([], [])
         self._own_done: Set[int] = set()
-        self._peer_done: Set[int] = set()
         self._world_done: Set[int] = set()    # leaves whose object the world shows resting at its goal
         self._unavailable: Set[int] = set()   # leaves whose object is at its goal or in a hand: not started
         self._paused = False                  # robot: start no new leaf (perception silent, arm busy)
@@ -124,7 +110,7 @@ class Controller:
         self._states = [State.INACTIVE] * n
         self._status = TreeStatus(self.agent, self.kind, self.index, 0, 0.0, self._names, self._states,
                                   self._level, self._potential, self._best, self._kinds, self._objects)
-        self._peers: Dict[str, _Peer] = {}
+        self._peers = Peers(self.agent, self._names, self._leaves)
         self._inbox: List[InboxMessage] = []
         self._executing = -1          # robot: the leaf its executor runs
         self._claim_potential = 0.0   # robot: potential frozen when it claimed that leaf
@@ -187,16 +173,12 @@ class Controller:
         inbox, self._inbox = self._inbox, []
         for message in inbox:
             self._ingest(message, now, out)
-        timeout = self.params.peer_timeout
-        live = [p for p in self._peers.values() if now - p.received <= timeout] if self._peers else []
-        peer_working: Dict[int, List[_Peer]] = {}
-        for peer in live:
-            for i in peer.working:
-                peer_working.setdefault(i, []).append(peer)
+        live = self._peers.live(now, self.params.peer_timeout)
+        peer_working = working_on(live)
 
         if self.kind == AgentKind.HUMAN:
             self._update_human_done()
-        done_count = len(self._own_done) + len(self._peer_done) + len(self._world_done)
+        done_count = len(self._own_done) + len(self._peers.done) + len(self._world_done)
         if done_count != self._done_count:      # DONE only grows: the count tells when to redo it
             self._done_count = done_count
             self._compute_done()
@@ -231,7 +213,9 @@ class Controller:
     def _ingest(self, message: InboxMessage, now: float, out: TickResult) -> None:
         """Hand one queued message to the step that takes its kind."""
         if isinstance(message, PeerHeard):
-            self._ingest_peer(message.status, message.received, out)
+            warning = self._peers.heard(message.status, message.received)
+            if warning:
+                out.warnings.append(warning)
         elif isinstance(message, ExecResult):
             self._ingest_result(message, out)
         elif isinstance(message, ObjectObservation):
@@ -244,38 +228,6 @@ class Controller:
             self._adopt(message.leaf, message.held, message.peer, now, out)
         else:
             self._ingest_resolution(message, now, out)
-
-    def _ingest_peer(self, status: TreeStatus, received: float, out: TickResult) -> None:
-        if status.agent == self.agent:
-            return
-        if tuple(status.names) != self._names:
-            if set(status.names) != set(self._names):
-                missing = sorted(set(self._names) - set(status.names))[:3]
-                extra = sorted(set(status.names) - set(self._names))[:3]
-                out.warnings.append(
-                    "peer %r runs a different tree (missing %s, unknown %s): its status is ignored"
-                    % (status.agent, missing or "-", extra or "-"))
-                return
-            order = [list(status.names).index(name) for name in self._names]
-            states = [status.states[j] for j in order]
-            potentials = [float(status.potentials[j]) for j in order]
-        else:
-            states = list(status.states)
-            potentials = list(map(float, status.potentials))
-        if len(states) != len(self._names) or len(potentials) != len(self._names):
-            out.warnings.append("peer %r sent a status whose fields have different lengths: ignored"
-                                % status.agent)
-            return
-        bad = [s for s in set(states) if s not in tuple(State)]
-        if bad or any(map(math.isnan, potentials)):
-            out.warnings.append("peer %r sent invalid values (%s): ignored"
-                                % (status.agent, "state %r" % bad[0] if bad else "NaN potential"))
-            return
-        leaves = self._leaves
-        self._peer_done.update(i for i in leaves if states[i] == State.DONE)
-        working = [i for i in leaves if states[i] == State.WORKING]
-        self._peers[status.agent] = _Peer(status.agent, status.kind, status.index, status.tick,
-                                          received, states, potentials, working)
 
     def _ingest_result(self, result: ExecResult, out: TickResult) -> None:
         i = self._index_of.get(result.leaf, -1)
@@ -310,7 +262,7 @@ class Controller:
     def _adopt(self, leaf: str, held: bool, peer: str, now: float, out: TickResult) -> None:
         i = self._index_of.get(leaf, -1)
         if (self.kind != AgentKind.ROBOT or i < 0 or self._kinds[i] != Kind.LEAF or self._executing >= 0 or self._done[i]
-                or i in self._world_done or i in self._peer_done or i in self._own_done):
+                or i in self._world_done or i in self._peers.done or i in self._own_done):
             return
         self._executing = i
         self._claim_potential = max(float(self.efficiency(self.tree.nodes[i])), 1e-6)
@@ -383,7 +335,7 @@ class Controller:
     def _compute_done(self) -> None:
         done = self._done
         for i in self._leaves:
-            if not done[i] and (i in self._own_done or i in self._peer_done or i in self._world_done):
+            if not done[i] and (i in self._own_done or i in self._peers.done or i in self._world_done):
                 done[i] = True
         kinds, children = self._kinds, self._children
         for i in self._inner_bottom_up:
@@ -394,7 +346,7 @@ class Controller:
             else:
                 done[i] = all(map(done.__getitem__, children[i]))
 
-    def _compute_claims(self, working: Set[int], peer_working: Dict[int, List[_Peer]]) -> List[Claim]:
+    def _compute_claims(self, working: Set[int], peer_working: Dict[int, List[Peer]]) -> List[Claim]:
         """Per node, the strongest claim on a leaf below it, for OR commitment: a done leaf beats
         any claim; claims rank by claim potential, then the lower agent index (as conflicts do)."""
         claims: List[Claim] = [None] * len(self._names)
@@ -458,7 +410,7 @@ class Controller:
         self._level = [value if value > old * falloff else old * falloff
                        for value, old in zip(spread, self._level)]
 
-    def _compute_potentials(self, eligible: List[bool], peer_working: Dict[int, List[_Peer]],
+    def _compute_potentials(self, eligible: List[bool], peer_working: Dict[int, List[Peer]],
                             now: float) -> None:
         n = len(self._names)
         potential, best, names = [0.0] * n, [""] * n, self._names
@@ -507,7 +459,7 @@ class Controller:
             elif until < now:
                 del self._yielded[i]
 
-    def _settle_conflicts(self, live: List[_Peer], now: float, out: TickResult) -> None:
+    def _settle_conflicts(self, live: List[Peer], now: float, out: TickResult) -> None:
         leaf = self._executing
         if leaf < 0:
             self._agreed.clear()
@@ -542,7 +494,7 @@ class Controller:
             self._yielded[self._open.leaf] = now + self.params.yield_hold
             self._close_issue(out, resume=False)
 
-    def _raise_issue(self, leaf: int, theirs: int, peer: _Peer, now: float, out: TickResult) -> None:
+    def _raise_issue(self, leaf: int, theirs: int, peer: Peer, now: float, out: TickResult) -> None:
         self._issue_count += 1
         issue = Issue(id="%s-%d" % (self.issue_prefix, self._issue_count), node=self._names[leaf],
                       object=self._objects[leaf], other_node=self._names[theirs],
