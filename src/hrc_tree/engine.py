@@ -17,7 +17,9 @@ from hrc_tree.engine_io import (Adopt, Command, Conflict, ExecResult, InboxMessa
                                 ObjectObservation, Paused, PeerHeard, Resolution, StateChange, TickResult,
                                 TreeStatus, WorldView)
 from hrc_tree.peers import Peer, Peers, working_on
+from hrc_tree.spreading import Claim, decay_levels, mark_done, roll_up, spread, strongest_claims
 from hrc_tree.tree import Node, Tree
+from hrc_tree.tree_arrays import TreeArrays
 
 __all__ = ["Command", "Conflict", "Controller", "EngineParams", "ExecResult", "Executor", "Issue", "NodeStatus",
            "ObjectObservation", "Resolution", "StateChange", "TickResult", "TreeStatus"]
@@ -44,8 +46,6 @@ class Executor:
 
 
 Efficiency = Callable[[Node], float]
-Claim = Optional[Tuple[float, int]]
-_DONE_CLAIM = (float("inf"), 0)
 
 
 @dataclass
@@ -72,28 +72,14 @@ class Controller:
         self.executor = executor
         self.params = params or EngineParams()
         self.issue_prefix = issue_prefix or agent   # issue ids: "<prefix>-<n>" (unique per incarnation)
-        nodes = tree.nodes
-        self._names = tuple(n.name for n in nodes)
-        self._kinds = tuple(n.kind for n in nodes)
-        self._objects = tuple(n.object or "" for n in nodes)
-        self._index_of = {n.name: n.index for n in nodes}
-        self._children = [[c.index for c in n.children] for n in nodes]
-        self._parent = [n.parent.index if n.parent is not None else -1 for n in nodes]
-        self._leaves = [n.index for n in nodes if n.is_leaf]
-        self._inner_bottom_up = [n.index for n in reversed(nodes) if not n.is_leaf]
-        self._has_or = any(k == Kind.OR for k in self._kinds)
-        self._rivals = {tree.by_name[name].index: [tree.by_name[r].index for r in rivals]
-                        for name, rivals in tree.conflicts.items()}
-        self._leaves_of_object: Dict[str, List[int]] = {}
-        for i in self._leaves:
-            self._leaves_of_object.setdefault(self._objects[i], []).append(i)
+        self._arrays = TreeArrays.of(tree)
         self.reset()
 
     # ------------------------------------------------------------------ control
 
     def reset(self) -> None:
         """Forget all progress; the task is stopped until start()."""
-        n = len(self._names)
+        n = len(self._arrays.names)
         self.running = False
         self.tick_count = 0
         self._done = [False] * n
@@ -108,9 +94,9 @@ class Controller:
         self._potential = [0.0] * n
         self._best = [""] * n
         self._states = [State.INACTIVE] * n
-        self._status = TreeStatus(self.agent, self.kind, self.index, 0, 0.0, self._names, self._states,
-                                  self._level, self._potential, self._best, self._kinds, self._objects)
-        self._peers = Peers(self.agent, self._names, self._leaves)
+        self._status = TreeStatus(self.agent, self.kind, self.index, 0, 0.0, self._arrays.names, self._states,
+                                  self._level, self._potential, self._best, self._arrays.kinds, self._arrays.objects)
+        self._peers = Peers(self.agent, self._arrays.names, self._arrays.leaves)
         self._inbox: List[InboxMessage] = []
         self._executing = -1          # robot: the leaf its executor runs
         self._claim_potential = 0.0   # robot: potential frozen when it claimed that leaf
@@ -181,26 +167,27 @@ class Controller:
         done_count = len(self._own_done) + len(self._peers.done) + len(self._world_done)
         if done_count != self._done_count:      # DONE only grows: the count tells when to redo it
             self._done_count = done_count
-            self._compute_done()
+            mark_done(self._arrays, self._done, (self._own_done, self._peers.done, self._world_done))
         if self._executing >= 0 and self._done[self._executing]:
             self._stop_executing(out, Action.CANCEL)           # a peer (or the world) says it is done
-        if self.kind == AgentKind.HUMAN and self._has_or:
+        if self.kind == AgentKind.HUMAN and self._arrays.has_or:
             # what the task's order allows, whatever the agents' claims: a person going for an OR
             # alternative that another agent has claimed is a collision, not something to ignore
-            self._update_human_working(self._spread(self._compute_claims(set(), {}))[1])
+            self._update_human_working(self._spread(strongest_claims(self._arrays, self._done, {}, self.index, {}))[1])
         # spreading depends only on DONE, who works where (through the ORs) and whether the task runs
         key: Tuple[object, ...] = (done_count, self.running)
-        if self._has_or:
+        if self._arrays.has_or:
             key += (frozenset(self._own_working()),
                     frozenset((i, p.agent) for i, peers in peer_working.items() for p in peers))
         if key != self._spread_key:
-            claims = self._compute_claims(self._own_working(), peer_working) if self._has_or else None
+            claims = (strongest_claims(self._arrays, self._done, self._own_claims(), self.index, peer_working)
+                      if self._arrays.has_or else None)
             self._spread_key = key
             self._spread_cache = self._spread(claims)
-        spread, eligible = self._spread_cache
-        if self.kind == AgentKind.HUMAN and not self._has_or:
+        fed, eligible = self._spread_cache
+        if self.kind == AgentKind.HUMAN and not self._arrays.has_or:
             self._update_human_working(eligible)
-        self._update_levels(spread)
+        self._level = decay_levels(self._level, fed, self.params.falloff)
         self._compute_potentials(eligible, peer_working, now)
         if self.kind == AgentKind.ROBOT:
             self._settle_conflicts(live, now, out)
@@ -230,8 +217,8 @@ class Controller:
             self._ingest_resolution(message, now, out)
 
     def _ingest_result(self, result: ExecResult, out: TickResult) -> None:
-        i = self._index_of.get(result.leaf, -1)
-        if i < 0 or self._kinds[i] != Kind.LEAF:
+        i = self._arrays.index_of.get(result.leaf, -1)
+        if i < 0 or self._arrays.kinds[i] != Kind.LEAF:
             out.warnings.append("executor result for unknown leaf %r ignored" % result.leaf)
             return
         if result.success:
@@ -246,7 +233,7 @@ class Controller:
                 self._open = None
 
     def _ingest_object(self, observation: ObjectObservation, out: TickResult) -> None:
-        if observation.object not in self._leaves_of_object:
+        if observation.object not in self._arrays.leaves_of_object:
             out.warnings.append("status for unknown object %r ignored" % observation.object)
             return
         if observation.chance != observation.chance or observation.sim_score != observation.sim_score:
@@ -255,13 +242,13 @@ class Controller:
         self._observations[observation.object] = observation
 
     def _ingest_world(self, unavailable: FrozenSet[str], resting: FrozenSet[str]) -> None:
-        of = self._leaves_of_object
+        of = self._arrays.leaves_of_object
         self._unavailable = {i for obj in unavailable for i in of.get(obj, ())}
         self._world_done.update(i for obj in resting for i in of.get(obj, ()))
 
     def _adopt(self, leaf: str, held: bool, peer: str, now: float, out: TickResult) -> None:
-        i = self._index_of.get(leaf, -1)
-        if (self.kind != AgentKind.ROBOT or i < 0 or self._kinds[i] != Kind.LEAF or self._executing >= 0 or self._done[i]
+        i = self._arrays.index_of.get(leaf, -1)
+        if (self.kind != AgentKind.ROBOT or i < 0 or self._arrays.kinds[i] != Kind.LEAF or self._executing >= 0 or self._done[i]
                 or i in self._world_done or i in self._peers.done or i in self._own_done):
             return
         self._executing = i
@@ -270,17 +257,17 @@ class Controller:
         self._command(out, Action.START, i)
         if held:                # a question of a previous incarnation: its id is not known here
             self._command(out, Action.HOLD, i)
-            obj = self._objects[i]
+            obj = self._arrays.objects[i]
             self._open = _OpenIssue(Issue("", leaf, obj, leaf, obj, (self.agent, peer)), i, peer, now)
 
     def _ingest_resolution(self, resolution: Resolution, now: float, out: TickResult) -> None:
-        i = self._index_of.get(resolution.node, -1)
+        i = self._arrays.index_of.get(resolution.node, -1)
         if i < 0:
             out.warnings.append("resolution for unknown node %r ignored" % resolution.node)
             return
         if self.kind == AgentKind.HUMAN:
             if resolution.winner != self.agent:
-                for leaf in [i] + self._rivals.get(i, []):
+                for leaf in [i] + self._arrays.rivals.get(i, []):
                     if leaf in self._human_working:
                         self._conceded.add(leaf)
             return
@@ -314,106 +301,38 @@ class Controller:
         """Human model: DONE follows the tracker's Done."""
         for obj, obs in self._observations.items():
             if obs.done:
-                self._own_done.update(self._leaves_of_object[obj])
+                self._own_done.update(self._arrays.leaves_of_object[obj])
 
     def _update_human_working(self, allowed: List[bool]) -> None:
         """Human model: WORKING follows the tracker's Started, once the task's order allows the leaf."""
         working: Set[int] = set()
         for obj, obs in self._observations.items():
-            for i in self._leaves_of_object[obj]:
+            for i in self._arrays.leaves_of_object[obj]:
                 if not obs.started:
                     self._conceded.discard(i)              # a new episode: the concession is spent
                 elif allowed[i] and i not in self._conceded:
                     working.add(i)
         self._human_working = working
 
+    def _spread(self, claims: Optional[List[Claim]]) -> Tuple[List[float], List[bool]]:
+        """The levels this tick feeds, and the eligible nodes (spreading.spread)."""
+        return spread(self._arrays, self._done, self.running, self.params.threshold, claims)
+
+    def _own_claims(self) -> Dict[int, float]:
+        """The leaves this agent works on, with its claim potential on each."""
+        if self.kind == AgentKind.ROBOT:
+            return {self._executing: self._claim_potential} if self._executing >= 0 else {}
+        return {i: self._potential[i] for i in self._human_working}
+
     def _own_working(self) -> Set[int]:
         if self.kind == AgentKind.ROBOT:
             return {self._executing} if self._executing >= 0 else set()
         return self._human_working
 
-    def _compute_done(self) -> None:
-        done = self._done
-        for i in self._leaves:
-            if not done[i] and (i in self._own_done or i in self._peers.done or i in self._world_done):
-                done[i] = True
-        kinds, children = self._kinds, self._children
-        for i in self._inner_bottom_up:
-            if done[i]:
-                continue
-            if kinds[i] == Kind.OR:
-                done[i] = any(map(done.__getitem__, children[i]))
-            else:
-                done[i] = all(map(done.__getitem__, children[i]))
-
-    def _compute_claims(self, working: Set[int], peer_working: Dict[int, List[Peer]]) -> List[Claim]:
-        """Per node, the strongest claim on a leaf below it, for OR commitment: a done leaf beats
-        any claim; claims rank by claim potential, then the lower agent index (as conflicts do)."""
-        claims: List[Claim] = [None] * len(self._names)
-        done = self._done
-        for i in self._leaves:
-            if done[i]:
-                claims[i] = _DONE_CLAIM
-                continue
-            ranks = [(p.potentials[i], -p.index) for p in peer_working.get(i, ())]
-            if i in working:
-                ranks.append((self._claim_potential if self.kind == AgentKind.ROBOT else self._potential[i], -self.index))
-            if ranks:
-                claims[i] = max(ranks)
-        children = self._children
-        for i in self._inner_bottom_up:
-            ranks = [claims[c] for c in children[i] if claims[c] is not None]
-            claims[i] = max(ranks) if ranks else None  # type: ignore[type-var]
-        return claims
-
-    def _spread(self, claims: Optional[List[Claim]]) -> Tuple[List[float], List[bool]]:
-        """Top-down activation spreading: the level each node receives, and which are eligible.
-        `claims` (per node: the strongest claim below it) lets an OR commit to one child."""
-        n = len(self._names)
-        spread = [0.0] * n
-        eligible = [False] * n
-        done, kinds, children = self._done, self._kinds, self._children
-        threshold = self.params.threshold
-        spread[0] = 1.0 if self.running else 0.0
-        for i in range(n):                 # pre-order: parents before children
-            value = spread[i]
-            if value <= threshold or done[i]:
-                continue
-            eligible[i] = True
-            kind = kinds[i]
-            if kind == Kind.LEAF:
-                continue
-            kids = children[i]
-            if kind == Kind.THEN:
-                for c in kids:
-                    if not done[c]:
-                        spread[c] = value
-                        break
-            elif kind == Kind.AND or claims is None:
-                for c in kids:
-                    if not done[c]:
-                        spread[c] = value
-            else:                          # OR: every child until one is claimed, then the strongest
-                claimed = [c for c in kids if claims[c] is not None]
-                if claimed:
-                    spread[max(claimed, key=claims.__getitem__)] = value
-                else:
-                    for c in kids:
-                        spread[c] = value
-        return spread, eligible
-
-    def _update_levels(self, spread: List[float]) -> None:
-        """A level follows what the parent spreads, and decays by the falloff when not refreshed."""
-        if self._level == spread:
-            return                         # settled: every level is what its parent spreads
-        falloff = self.params.falloff
-        self._level = [value if value > old * falloff else old * falloff
-                       for value, old in zip(spread, self._level)]
-
     def _compute_potentials(self, eligible: List[bool], peer_working: Dict[int, List[Peer]],
                             now: float) -> None:
-        n = len(self._names)
-        potential, best, names = [0.0] * n, [""] * n, self._names
+        n = len(self._arrays.names)
+        potential, best, names = [0.0] * n, [""] * n, self._arrays.names
         self._potential, self._best = potential, best   # fresh lists: published statuses keep theirs
         nodes = self.tree.nodes
         total = 0.0
@@ -423,7 +342,7 @@ class Controller:
         executing = self._executing if robot else -2
         attempts, yielded, max_attempts = self._attempts, self._yielded, self.params.max_attempts
         eff = self.efficiency
-        for i in self._leaves:
+        for i in self._arrays.leaves:
             value = 0.0
             if i == executing:
                 value = self._claim_potential
@@ -437,22 +356,12 @@ class Controller:
                         if value < 0.0:
                             value = 0.0
                 else:
-                    obs = self._observations.get(self._objects[i])
+                    obs = self._observations.get(self._arrays.objects[i])
                     if obs is not None and total > 0:
                         value = obs.chance / total
             potential[i] = value
             best[i] = names[i] if value > 0 else ""
-        kinds, children, done = self._kinds, self._children, self._done
-        for i in self._inner_bottom_up:
-            kids = children[i]
-            if done[i]:
-                potential[i], best[i] = 0.0, ""
-                continue
-            if kinds[i] == Kind.THEN:
-                pick = next((c for c in kids if not done[c]), kids[-1])
-            else:
-                pick = max(kids, key=potential.__getitem__)
-            potential[i], best[i] = potential[pick], best[pick]
+        roll_up(self._arrays, self._done, potential, best)
         for i, until in list(self._yielded.items()) if self._yielded else ():
             if i in peer_working:           # stay off while the peer works on it, and a while after
                 self._yielded[i] = max(until, now + self.params.yield_hold)
@@ -464,7 +373,7 @@ class Controller:
         if leaf < 0:
             self._agreed.clear()
             return
-        rivals = [leaf] + self._rivals.get(leaf, [])
+        rivals = [leaf] + self._arrays.rivals.get(leaf, [])
         for peer in live:
             theirs = next((r for r in rivals if peer.states[r] == State.WORKING), -1)
             if theirs < 0:
@@ -479,7 +388,7 @@ class Controller:
                 mine = (self._claim_potential, -self.index)
                 other = (peer.potentials[theirs], -peer.index)
                 won = mine > other
-                out.conflicts.append(Conflict(self._names[leaf], self._names[theirs],
+                out.conflicts.append(Conflict(self._arrays.names[leaf], self._arrays.names[theirs],
                                               (self.agent, peer.agent),
                                               self.agent if won else peer.agent))
                 if not won:
@@ -488,7 +397,7 @@ class Controller:
         if self._open is not None and now - self._open.raised > self.params.issue_timeout:
             out.warnings.append("no answer to issue %s in %.0f s: yielding %s to %s"
                                 % (self._open.issue.id, self.params.issue_timeout,
-                                   self._names[self._open.leaf], self._open.peer))
+                                   self._arrays.names[self._open.leaf], self._open.peer))
             self._agreed.add((self._open.leaf, self._open.peer))
             self._settled[self._open.issue.id] = (self._open.leaf, self._open.peer)
             self._yielded[self._open.leaf] = now + self.params.yield_hold
@@ -496,9 +405,9 @@ class Controller:
 
     def _raise_issue(self, leaf: int, theirs: int, peer: Peer, now: float, out: TickResult) -> None:
         self._issue_count += 1
-        issue = Issue(id="%s-%d" % (self.issue_prefix, self._issue_count), node=self._names[leaf],
-                      object=self._objects[leaf], other_node=self._names[theirs],
-                      other_object=self._objects[theirs], agents=(self.agent, peer.agent))
+        issue = Issue(id="%s-%d" % (self.issue_prefix, self._issue_count), node=self._arrays.names[leaf],
+                      object=self._arrays.objects[leaf], other_node=self._arrays.names[theirs],
+                      other_object=self._arrays.objects[theirs], agents=(self.agent, peer.agent))
         self._open = _OpenIssue(issue, leaf, peer.agent, now)
         out.issues.append(issue)
         if not self._held:
@@ -530,7 +439,7 @@ class Controller:
         best = self._best[0]
         if not best:
             return
-        i = self._index_of[best]
+        i = self._arrays.index_of[best]
         if self._states[i] != State.ACTIVE:
             return      # newly eligible: show it ACTIVE for one tick before claiming it
         self._executing = i
@@ -539,7 +448,7 @@ class Controller:
         self._command(out, Action.START, i)
 
     def _command(self, out: TickResult, action: str, leaf: int) -> None:
-        command = Command(action, self._names[leaf], self._objects[leaf])
+        command = Command(action, self._arrays.names[leaf], self._arrays.objects[leaf])
         out.commands.append(command)
         if self.executor is not None:
             self.executor.send(command)
@@ -550,8 +459,8 @@ class Controller:
         working = self._own_working()
         done = self._done
         states = [State.DONE if done[i] else State.WORKING if i in working else State.ACTIVE if eligible[i] else State.INACTIVE
-                  for i in range(len(self._names))]
-        parent = self._parent
+                  for i in range(len(self._arrays.names))]
+        parent = self._arrays.parent
         for leaf in working:              # an inner node is WORKING while this agent works below it
             i = parent[leaf]
             while i >= 0 and states[i] == State.ACTIVE:
@@ -559,19 +468,19 @@ class Controller:
                 i = parent[i]
         old = self._states
         if old != states:
-            out.changes = [StateChange(self._names[i], old[i], states[i])
+            out.changes = [StateChange(self._arrays.names[i], old[i], states[i])
                            for i in range(len(states)) if old[i] != states[i]]
         self._states = states
         out.status = self._status = TreeStatus(self.agent, self.kind, self.index, self.tick_count, now,
-                                               self._names, states, self._level, self._potential,
-                                               self._best, self._kinds, self._objects)
+                                               self._arrays.names, states, self._level, self._potential,
+                                               self._best, self._arrays.kinds, self._arrays.objects)
 
     # ------------------------------------------------------------------ introspection
 
     @property
     def executing(self) -> Optional[str]:
         """The leaf this robot's executor is running, if any."""
-        return self._names[self._executing] if self._executing >= 0 else None
+        return self._arrays.names[self._executing] if self._executing >= 0 else None
 
     @property
     def open_issue(self) -> Optional[Issue]:
@@ -580,4 +489,4 @@ class Controller:
 
     def state(self, name: str) -> str:
         """The display state of node `name` after the last tick."""
-        return self._states[self._index_of[name]]
+        return self._states[self._arrays.index_of[name]]
