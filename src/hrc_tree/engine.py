@@ -16,6 +16,7 @@ from hrc_tree.common import Action, AgentKind, Kind, State
 from hrc_tree.engine_io import (Adopt, Command, Conflict, ExecResult, InboxMessage, Issue, NodeStatus,
                                 ObjectObservation, Paused, PeerHeard, Resolution, StateChange, TickResult,
                                 TreeStatus, WorldView)
+from hrc_tree.human_model import HumanModel, observation_problem
 from hrc_tree.peers import Peer, Peers, working_on
 from hrc_tree.spreading import Claim, decay_levels, mark_done, roll_up, spread, strongest_claims
 from hrc_tree.tree import Node, Tree
@@ -107,9 +108,7 @@ class Controller:
         self._settled: Dict[str, Tuple[int, str]] = {}   # issue id -> (leaf, winner), robot
         self._agreed: Set[Tuple[int, str]] = set()   # (leaf, peer) collisions settled for the robot
         self._issue_count = 0
-        self._observations: Dict[str, ObjectObservation] = {}
-        self._conceded: Set[int] = set()    # human model: leaves the human left to a robot
-        self._human_working: Set[int] = set()
+        self._human = HumanModel(self._arrays) if self.kind == AgentKind.HUMAN else None
 
     def start(self) -> None:
         """Start the task: the root gets activation level 1.0 from the next tick on."""
@@ -162,18 +161,19 @@ class Controller:
         live = self._peers.live(now, self.params.peer_timeout)
         peer_working = working_on(live)
 
-        if self.kind == AgentKind.HUMAN:
-            self._update_human_done()
+        human = self._human
+        if human is not None:
+            human.add_done(self._own_done)
         done_count = len(self._own_done) + len(self._peers.done) + len(self._world_done)
         if done_count != self._done_count:      # DONE only grows: the count tells when to redo it
             self._done_count = done_count
             mark_done(self._arrays, self._done, (self._own_done, self._peers.done, self._world_done))
         if self._executing >= 0 and self._done[self._executing]:
             self._stop_executing(out, Action.CANCEL)           # a peer (or the world) says it is done
-        if self.kind == AgentKind.HUMAN and self._arrays.has_or:
+        if human is not None and self._arrays.has_or:
             # what the task's order allows, whatever the agents' claims: a person going for an OR
             # alternative that another agent has claimed is a collision, not something to ignore
-            self._update_human_working(self._spread(strongest_claims(self._arrays, self._done, {}, self.index, {}))[1])
+            human.follow(self._spread(strongest_claims(self._arrays, self._done, {}, self.index, {}))[1])
         # spreading depends only on DONE, who works where (through the ORs) and whether the task runs
         key: Tuple[object, ...] = (done_count, self.running)
         if self._arrays.has_or:
@@ -185,11 +185,11 @@ class Controller:
             self._spread_key = key
             self._spread_cache = self._spread(claims)
         fed, eligible = self._spread_cache
-        if self.kind == AgentKind.HUMAN and not self._arrays.has_or:
-            self._update_human_working(eligible)
+        if human is not None and not self._arrays.has_or:
+            human.follow(eligible)
         self._level = decay_levels(self._level, fed, self.params.falloff)
         self._compute_potentials(eligible, peer_working, now)
-        if self.kind == AgentKind.ROBOT:
+        if human is None:
             self._settle_conflicts(live, now, out)
             self._select(eligible, out)
         self._publish(eligible, now, out)
@@ -206,7 +206,11 @@ class Controller:
         elif isinstance(message, ExecResult):
             self._ingest_result(message, out)
         elif isinstance(message, ObjectObservation):
-            self._ingest_object(message, out)
+            warning = observation_problem(self._arrays, message)
+            if warning:
+                out.warnings.append(warning)
+            elif self._human is not None:
+                self._human.observe(message)
         elif isinstance(message, WorldView):
             self._ingest_world(message.unavailable, message.resting)
         elif isinstance(message, Paused):
@@ -232,15 +236,6 @@ class Controller:
             if self._open is not None and self._open.leaf == i:
                 self._open = None
 
-    def _ingest_object(self, observation: ObjectObservation, out: TickResult) -> None:
-        if observation.object not in self._arrays.leaves_of_object:
-            out.warnings.append("status for unknown object %r ignored" % observation.object)
-            return
-        if observation.chance != observation.chance or observation.sim_score != observation.sim_score:
-            out.warnings.append("status for object %r has NaN values: ignored" % observation.object)
-            return
-        self._observations[observation.object] = observation
-
     def _ingest_world(self, unavailable: FrozenSet[str], resting: FrozenSet[str]) -> None:
         of = self._arrays.leaves_of_object
         self._unavailable = {i for obj in unavailable for i in of.get(obj, ())}
@@ -265,11 +260,9 @@ class Controller:
         if i < 0:
             out.warnings.append("resolution for unknown node %r ignored" % resolution.node)
             return
-        if self.kind == AgentKind.HUMAN:
+        if self._human is not None:
             if resolution.winner != self.agent:
-                for leaf in [i] + self._arrays.rivals.get(i, []):
-                    if leaf in self._human_working:
-                        self._conceded.add(leaf)
+                self._human.concede(i)
             return
         issue = self._open
         inherited = (issue is not None and issue.issue.id == "" and issue.leaf == i
@@ -297,49 +290,45 @@ class Controller:
 
     # ------------------------------------------------------------------ the passes
 
-    def _update_human_done(self) -> None:
-        """Human model: DONE follows the tracker's Done."""
-        for obj, obs in self._observations.items():
-            if obs.done:
-                self._own_done.update(self._arrays.leaves_of_object[obj])
-
-    def _update_human_working(self, allowed: List[bool]) -> None:
-        """Human model: WORKING follows the tracker's Started, once the task's order allows the leaf."""
-        working: Set[int] = set()
-        for obj, obs in self._observations.items():
-            for i in self._arrays.leaves_of_object[obj]:
-                if not obs.started:
-                    self._conceded.discard(i)              # a new episode: the concession is spent
-                elif allowed[i] and i not in self._conceded:
-                    working.add(i)
-        self._human_working = working
-
     def _spread(self, claims: Optional[List[Claim]]) -> Tuple[List[float], List[bool]]:
         """The levels this tick feeds, and the eligible nodes (spreading.spread)."""
         return spread(self._arrays, self._done, self.running, self.params.threshold, claims)
 
     def _own_claims(self) -> Dict[int, float]:
         """The leaves this agent works on, with its claim potential on each."""
-        if self.kind == AgentKind.ROBOT:
+        if self._human is None:
             return {self._executing: self._claim_potential} if self._executing >= 0 else {}
-        return {i: self._potential[i] for i in self._human_working}
+        return {i: self._potential[i] for i in self._human.working}
 
     def _own_working(self) -> Set[int]:
-        if self.kind == AgentKind.ROBOT:
+        """The leaves this agent works on."""
+        if self._human is None:
             return {self._executing} if self._executing >= 0 else set()
-        return self._human_working
+        return self._human.working
 
     def _compute_potentials(self, eligible: List[bool], peer_working: Dict[int, List[Peer]],
                             now: float) -> None:
         n = len(self._arrays.names)
-        potential, best, names = [0.0] * n, [""] * n, self._arrays.names
+        potential, best = [0.0] * n, [""] * n
         self._potential, self._best = potential, best   # fresh lists: published statuses keep theirs
-        nodes = self.tree.nodes
-        total = 0.0
-        if self.kind == AgentKind.HUMAN:
-            total = sum(obs.chance for obs in self._observations.values() if not obs.done)
-        robot = self.kind == AgentKind.ROBOT
-        executing = self._executing if robot else -2
+        if self._human is None:
+            self._robot_leaf_potentials(eligible, peer_working, now, potential, best)
+        else:
+            self._human.leaf_potentials(eligible, peer_working, potential, best)
+        roll_up(self._arrays, self._done, potential, best)
+        for i, until in list(self._yielded.items()) if self._yielded else ():
+            if i in peer_working:           # stay off while the peer works on it, and a while after
+                self._yielded[i] = max(until, now + self.params.yield_hold)
+            elif until < now:
+                del self._yielded[i]
+
+    def _robot_leaf_potentials(self, eligible: List[bool], peer_working: Dict[int, List[Peer]], now: float,
+                               potential: List[float], best: List[str]) -> None:
+        """Each leaf's potential for this robot: its efficiency, or 0 when the leaf is not eligible, a
+        live peer works on it, its object is at its goal or in a hand, it failed max_attempts times or
+        the robot stays off it; the leaf it executes keeps its claim potential."""
+        names, nodes = self._arrays.names, self.tree.nodes
+        executing = self._executing
         attempts, yielded, max_attempts = self._attempts, self._yielded, self.params.max_attempts
         eff = self.efficiency
         for i in self._arrays.leaves:
@@ -347,26 +336,15 @@ class Controller:
             if i == executing:
                 value = self._claim_potential
             elif eligible[i] and i not in peer_working:
-                if robot:
-                    if i in self._unavailable:
-                        pass                        # at its goal or in a hand: never started
-                    elif ((not attempts or attempts.get(i, 0) < max_attempts)
-                            and (not yielded or yielded.get(i, -1.0) < now)):
-                        value = float(eff(nodes[i]))
-                        if value < 0.0:
-                            value = 0.0
-                else:
-                    obs = self._observations.get(self._arrays.objects[i])
-                    if obs is not None and total > 0:
-                        value = obs.chance / total
+                if i in self._unavailable:
+                    pass                        # at its goal or in a hand: never started
+                elif ((not attempts or attempts.get(i, 0) < max_attempts)
+                        and (not yielded or yielded.get(i, -1.0) < now)):
+                    value = float(eff(nodes[i]))
+                    if value < 0.0:
+                        value = 0.0
             potential[i] = value
             best[i] = names[i] if value > 0 else ""
-        roll_up(self._arrays, self._done, potential, best)
-        for i, until in list(self._yielded.items()) if self._yielded else ():
-            if i in peer_working:           # stay off while the peer works on it, and a while after
-                self._yielded[i] = max(until, now + self.params.yield_hold)
-            elif until < now:
-                del self._yielded[i]
 
     def _settle_conflicts(self, live: List[Peer], now: float, out: TickResult) -> None:
         leaf = self._executing
