@@ -16,6 +16,7 @@ from hrc_tree.common import Action, AgentKind, Kind, State
 from hrc_tree.engine_io import (Adopt, Command, Conflict, ExecResult, InboxMessage, Issue, NodeStatus,
                                 ObjectObservation, Paused, PeerHeard, Resolution, StateChange, TickResult,
                                 TreeStatus, WorldView)
+from hrc_tree.collisions import CollisionBook
 from hrc_tree.human_model import HumanModel, observation_problem
 from hrc_tree.peers import Peer, Peers, working_on
 from hrc_tree.spreading import Claim, decay_levels, mark_done, roll_up, spread, strongest_claims
@@ -47,14 +48,6 @@ class Executor:
 
 
 Efficiency = Callable[[Node], float]
-
-
-@dataclass
-class _OpenIssue:
-    issue: Issue
-    leaf: int
-    peer: str
-    raised: float
 
 
 class Controller:
@@ -103,11 +96,7 @@ class Controller:
         self._claim_potential = 0.0   # robot: potential frozen when it claimed that leaf
         self._held = False
         self._attempts: Dict[int, int] = {}
-        self._yielded: Dict[int, float] = {}   # leaf -> time until which the robot stays off it
-        self._open: Optional[_OpenIssue] = None
-        self._settled: Dict[str, Tuple[int, str]] = {}   # issue id -> (leaf, winner), robot
-        self._agreed: Set[Tuple[int, str]] = set()   # (leaf, peer) collisions settled for the robot
-        self._issue_count = 0
+        self._book = CollisionBook(self._arrays, self.agent, self.issue_prefix)
         self._human = HumanModel(self._arrays) if self.kind == AgentKind.HUMAN else None
 
     def start(self) -> None:
@@ -190,7 +179,7 @@ class Controller:
         self._level = decay_levels(self._level, fed, self.params.falloff)
         self._compute_potentials(eligible, peer_working, now)
         if human is None:
-            self._settle_conflicts(live, now, out)
+            self._check_collisions(live, now, out)
             self._select(eligible, out)
         self._publish(eligible, now, out)
         return out
@@ -233,8 +222,7 @@ class Controller:
         if i == self._executing:
             self._executing = -1
             self._held = False
-            if self._open is not None and self._open.leaf == i:
-                self._open = None
+            self._book.stopped(i)
 
     def _ingest_world(self, unavailable: FrozenSet[str], resting: FrozenSet[str]) -> None:
         of = self._arrays.leaves_of_object
@@ -243,8 +231,8 @@ class Controller:
 
     def _adopt(self, leaf: str, held: bool, peer: str, now: float, out: TickResult) -> None:
         i = self._arrays.index_of.get(leaf, -1)
-        if (self.kind != AgentKind.ROBOT or i < 0 or self._arrays.kinds[i] != Kind.LEAF or self._executing >= 0 or self._done[i]
-                or i in self._world_done or i in self._peers.done or i in self._own_done):
+        if (self.kind != AgentKind.ROBOT or i < 0 or self._arrays.kinds[i] != Kind.LEAF or self._executing >= 0
+                or self._done[i] or i in self._world_done or i in self._peers.done or i in self._own_done):
             return
         self._executing = i
         self._claim_potential = max(float(self.efficiency(self.tree.nodes[i])), 1e-6)
@@ -252,8 +240,7 @@ class Controller:
         self._command(out, Action.START, i)
         if held:                # a question of a previous incarnation: its id is not known here
             self._command(out, Action.HOLD, i)
-            obj = self._arrays.objects[i]
-            self._open = _OpenIssue(Issue("", leaf, obj, leaf, obj, (self.agent, peer)), i, peer, now)
+            self._book.inherit(i, peer, now)
 
     def _ingest_resolution(self, resolution: Resolution, now: float, out: TickResult) -> None:
         i = self._arrays.index_of.get(resolution.node, -1)
@@ -264,29 +251,12 @@ class Controller:
             if resolution.winner != self.agent:
                 self._human.concede(i)
             return
-        issue = self._open
-        inherited = (issue is not None and issue.issue.id == "" and issue.leaf == i
-                     and resolution.issue_id.startswith(self.agent + "-"))
-        if issue is None or (issue.issue.id != resolution.issue_id and not inherited):
-            settled = self._settled.get(resolution.issue_id)
-            # the follow-up of a "no" ("Should I place the X?" - "yes"): the yielded leaf is ours again
-            if (resolution.winner == self.agent and resolution.issue_id.startswith(self.agent + "-")
-                    and i in self._yielded):
-                del self._yielded[i]
-            # a question asked again (a restarted dialogue) and answered otherwise: the person's word
-            elif (settled is not None and settled == (i, self.agent) and resolution.winner != self.agent
-                  and self._executing == i):
-                self._settled[resolution.issue_id] = (i, resolution.winner)
-                self._yielded[i] = now + self.params.yield_hold
-                self._stop_executing(out, Action.CANCEL)
-            return                                         # another robot's, or one already settled
-        self._settled[resolution.issue_id] = (issue.leaf, resolution.winner)
-        self._agreed.add((issue.leaf, issue.peer))
-        if resolution.winner == self.agent:
-            self._close_issue(out, resume=True)
-        else:
-            self._yielded[issue.leaf] = now + self.params.yield_hold
-            self._close_issue(out, resume=False)
+        action = self._book.resolve(resolution, i, self._executing, now, self.params.yield_hold)
+        if action == Action.RESUME and self._held:
+            self._held = False
+            self._command(out, Action.RESUME, self._executing)
+        elif action == Action.CANCEL:
+            self._stop_executing(out, Action.CANCEL)
 
     # ------------------------------------------------------------------ the passes
 
@@ -316,11 +286,7 @@ class Controller:
         else:
             self._human.leaf_potentials(eligible, peer_working, potential, best)
         roll_up(self._arrays, self._done, potential, best)
-        for i, until in list(self._yielded.items()) if self._yielded else ():
-            if i in peer_working:           # stay off while the peer works on it, and a while after
-                self._yielded[i] = max(until, now + self.params.yield_hold)
-            elif until < now:
-                del self._yielded[i]
+        self._book.refresh_yields(peer_working, now, self.params.yield_hold)
 
     def _robot_leaf_potentials(self, eligible: List[bool], peer_working: Dict[int, List[Peer]], now: float,
                                potential: List[float], best: List[str]) -> None:
@@ -329,7 +295,7 @@ class Controller:
         the robot stays off it; the leaf it executes keeps its claim potential."""
         names, nodes = self._arrays.names, self.tree.nodes
         executing = self._executing
-        attempts, yielded, max_attempts = self._attempts, self._yielded, self.params.max_attempts
+        attempts, yielded, max_attempts = self._attempts, self._book.yielded, self.params.max_attempts
         eff = self.efficiency
         for i in self._arrays.leaves:
             value = 0.0
@@ -346,69 +312,21 @@ class Controller:
             potential[i] = value
             best[i] = names[i] if value > 0 else ""
 
-    def _settle_conflicts(self, live: List[Peer], now: float, out: TickResult) -> None:
-        leaf = self._executing
-        if leaf < 0:
-            self._agreed.clear()
-            return
-        rivals = [leaf] + self._arrays.rivals.get(leaf, [])
-        for peer in live:
-            theirs = next((r for r in rivals if peer.states[r] == State.WORKING), -1)
-            if theirs < 0:
-                self._agreed.discard((leaf, peer.agent))  # they left it: a new collision would be new
-                continue
-            if (leaf, peer.agent) in self._agreed:
-                continue
-            if peer.kind == AgentKind.HUMAN:
-                if self._open is None:
-                    self._raise_issue(leaf, theirs, peer, now, out)
-            else:
-                mine = (self._claim_potential, -self.index)
-                other = (peer.potentials[theirs], -peer.index)
-                won = mine > other
-                out.conflicts.append(Conflict(self._arrays.names[leaf], self._arrays.names[theirs],
-                                              (self.agent, peer.agent),
-                                              self.agent if won else peer.agent))
-                if not won:
-                    self._stop_executing(out, Action.CANCEL)
-                    return
-        if self._open is not None and now - self._open.raised > self.params.issue_timeout:
-            out.warnings.append("no answer to issue %s in %.0f s: yielding %s to %s"
-                                % (self._open.issue.id, self.params.issue_timeout,
-                                   self._arrays.names[self._open.leaf], self._open.peer))
-            self._agreed.add((self._open.leaf, self._open.peer))
-            self._settled[self._open.issue.id] = (self._open.leaf, self._open.peer)
-            self._yielded[self._open.leaf] = now + self.params.yield_hold
-            self._close_issue(out, resume=False)
-
-    def _raise_issue(self, leaf: int, theirs: int, peer: Peer, now: float, out: TickResult) -> None:
-        self._issue_count += 1
-        issue = Issue(id="%s-%d" % (self.issue_prefix, self._issue_count), node=self._arrays.names[leaf],
-                      object=self._arrays.objects[leaf], other_node=self._arrays.names[theirs],
-                      other_object=self._arrays.objects[theirs], agents=(self.agent, peer.agent))
-        self._open = _OpenIssue(issue, leaf, peer.agent, now)
-        out.issues.append(issue)
-        if not self._held:
+    def _check_collisions(self, live: List[Peer], now: float, out: TickResult) -> None:
+        """The collision book's verdict on the leaf this robot executes, carried out."""
+        verdict = self._book.check(self._executing, live, (self._claim_potential, -self.index), now,
+                                   self.params.issue_timeout, self.params.yield_hold, out)
+        if verdict.hold and not self._held:
             self._held = True
-            self._command(out, Action.HOLD, leaf)
-
-    def _close_issue(self, out: TickResult, resume: bool) -> None:
-        issue, self._open = self._open, None
-        if issue is None or issue.leaf != self._executing:
-            return
-        if resume:
-            if self._held:
-                self._held = False
-                self._command(out, Action.RESUME, issue.leaf)
-        else:
+            self._command(out, Action.HOLD, self._executing)
+        if verdict.give_up:
             self._stop_executing(out, Action.CANCEL)
 
     def _stop_executing(self, out: TickResult, action: str) -> None:
         leaf = self._executing
         self._executing = -1
         self._held = False
-        if self._open is not None and self._open.leaf == leaf:
-            self._open = None
+        self._book.stopped(leaf)
         self._command(out, action, leaf)
 
     def _select(self, eligible: List[bool], out: TickResult) -> None:
@@ -436,8 +354,8 @@ class Controller:
     def _publish(self, eligible: List[bool], now: float, out: TickResult) -> None:
         working = self._own_working()
         done = self._done
-        states = [State.DONE if done[i] else State.WORKING if i in working else State.ACTIVE if eligible[i] else State.INACTIVE
-                  for i in range(len(self._arrays.names))]
+        states = [State.DONE if done[i] else State.WORKING if i in working
+                  else State.ACTIVE if eligible[i] else State.INACTIVE for i in range(len(self._arrays.names))]
         parent = self._arrays.parent
         for leaf in working:              # an inner node is WORKING while this agent works below it
             i = parent[leaf]
@@ -463,7 +381,7 @@ class Controller:
     @property
     def open_issue(self) -> Optional[Issue]:
         """The Issue this robot is waiting on, if any."""
-        return self._open.issue if self._open is not None else None
+        return self._book.open.issue if self._book.open is not None else None
 
     def state(self, name: str) -> str:
         """The display state of node `name` after the last tick."""

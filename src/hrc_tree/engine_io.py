@@ -46,7 +46,7 @@ class TreeStatus(NamedTuple):
         kinds = self.kinds or [""] * len(self.names)
         objects = self.objects or [""] * len(self.names)
         return [NodeStatus(*row) for row in zip(self.names, kinds, self.states, self.levels,
-                                                 self.potentials, objects, self.best_leaves)]
+                                                self.potentials, objects, self.best_leaves)]
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,140 @@
+"""A robot's collision book: its issues with people, its conflicts with robots, the leaves it yielded
+and the questions that went unanswered (docs/DESIGN.md §4, step 7, and "Answers").
+
+The book decides; the controller acts: `check` and `resolve` say whether the robot's arm must hold,
+resume or give its leaf up, and the controller sends the command.
+"""
+
+from dataclasses import dataclass
+from typing import Dict, List, NamedTuple, Optional, Sequence, Set, Tuple
+
+from hrc_tree.common import Action, AgentKind, State
+from hrc_tree.engine_io import Conflict, Issue, Resolution, TickResult
+from hrc_tree.peers import Peer
+from hrc_tree.tree_arrays import TreeArrays
+
+
+@dataclass
+class OpenIssue:
+    """The question the robot waits on: for which of its leaves, with whom, since when."""
+
+    issue: Issue
+    leaf: int
+    peer: str
+    raised: float
+
+
+class Verdict(NamedTuple):
+    """What a check of the robot's leaf asks of its arm."""
+
+    hold: bool      # a question was raised: hold the arm
+    give_up: bool   # lost to a robot, or the question timed out: cancel the leaf
+
+
+class CollisionBook:
+    """Issues (one open at a time), the settled ones, the collisions agreed for now, and yields."""
+
+    def __init__(self, tree: TreeArrays, agent: str, issue_prefix: str) -> None:
+        self.tree = tree
+        self.agent = agent
+        self.issue_prefix = issue_prefix       # issue ids: "<prefix>-<n>"
+        self.open: Optional[OpenIssue] = None
+        self.yielded: Dict[int, float] = {}    # leaf -> time until which the robot stays off it
+        self._settled: Dict[str, Tuple[int, str]] = {}   # issue id -> (leaf, winner)
+        self._agreed: Set[Tuple[int, str]] = set()       # (leaf, peer) collisions settled
+        self._count = 0
+
+    def check(self, leaf: int, live: Sequence[Peer], claim: Tuple[float, int], now: float,
+              issue_timeout: float, yield_hold: float, out: TickResult) -> Verdict:
+        """The robot's executing `leaf` (-1: none) against the live peers WORKING on it or an OR rival
+        of it. A person: one Issue (in `out.issues`). A robot: the higher `claim` (claim potential,
+        -agent index) keeps the leaf (a Conflict in `out.conflicts`). An issue unanswered for
+        `issue_timeout` s: the leaf goes to the person."""
+        if leaf < 0:
+            self._agreed.clear()
+            return Verdict(False, False)
+        hold = False
+        rivals = [leaf] + self.tree.rivals.get(leaf, [])
+        for peer in live:
+            theirs = next((r for r in rivals if peer.states[r] == State.WORKING), -1)
+            if theirs < 0:
+                self._agreed.discard((leaf, peer.agent))  # they left it: a new collision would be new
+                continue
+            if (leaf, peer.agent) in self._agreed:
+                continue
+            if peer.kind == AgentKind.HUMAN:
+                if self.open is None:
+                    out.issues.append(self._raise(leaf, theirs, peer.agent, now))
+                    hold = True
+            else:
+                won = claim > (peer.potentials[theirs], -peer.index)
+                names = self.tree.names
+                out.conflicts.append(Conflict(names[leaf], names[theirs], (self.agent, peer.agent),
+                                              self.agent if won else peer.agent))
+                if not won:
+                    return Verdict(hold, True)
+        issue = self.open
+        if issue is not None and now - issue.raised > issue_timeout:
+            out.warnings.append("no answer to issue %s in %.0f s: yielding %s to %s"
+                                % (issue.issue.id, issue_timeout, self.tree.names[issue.leaf], issue.peer))
+            self._agreed.add((issue.leaf, issue.peer))
+            self._settled[issue.issue.id] = (issue.leaf, issue.peer)
+            self.yielded[issue.leaf] = now + yield_hold
+            self.open = None
+            return Verdict(hold, issue.leaf == leaf)
+        return Verdict(hold, False)
+
+    def _raise(self, leaf: int, theirs: int, peer: str, now: float) -> Issue:
+        self._count += 1
+        names, objects = self.tree.names, self.tree.objects
+        issue = Issue(id="%s-%d" % (self.issue_prefix, self._count), node=names[leaf], object=objects[leaf],
+                      other_node=names[theirs], other_object=objects[theirs], agents=(self.agent, peer))
+        self.open = OpenIssue(issue, leaf, peer, now)
+        return issue
+
+    def inherit(self, leaf: int, peer: str, now: float) -> None:
+        """A previous incarnation asked about `leaf` with `peer` (its id is not known here): wait for
+        a Resolution on that leaf."""
+        name, obj = self.tree.names[leaf], self.tree.objects[leaf]
+        self.open = OpenIssue(Issue("", name, obj, name, obj, (self.agent, peer)), leaf, peer, now)
+
+    def stopped(self, leaf: int) -> None:
+        """The robot no longer executes `leaf`: a question about it is moot."""
+        if self.open is not None and self.open.leaf == leaf:
+            self.open = None
+
+    def resolve(self, resolution: Resolution, node: int, executing: int, now: float,
+                yield_hold: float) -> Optional[str]:
+        """Take the answer about `node`; RESUME or CANCEL for the robot's `executing` leaf, or None.
+        Won: resume. Lost: cancel and stay off it for `yield_hold` s. A "yes" to the follow-up lifts
+        the yield; a question asked again and answered otherwise follows the person's last word."""
+        issue = self.open
+        mine = resolution.issue_id.startswith(self.agent + "-")
+        inherited = issue is not None and issue.issue.id == "" and issue.leaf == node and mine
+        if issue is None or (issue.issue.id != resolution.issue_id and not inherited):
+            settled = self._settled.get(resolution.issue_id)
+            if resolution.winner == self.agent and mine and node in self.yielded:
+                del self.yielded[node]
+            elif (settled is not None and settled == (node, self.agent) and resolution.winner != self.agent
+                  and executing == node):
+                self._settled[resolution.issue_id] = (node, resolution.winner)
+                self.yielded[node] = now + yield_hold
+                return Action.CANCEL
+            return None                                    # another robot's, or one already settled
+        self._settled[resolution.issue_id] = (issue.leaf, resolution.winner)
+        self._agreed.add((issue.leaf, issue.peer))
+        self.open = None
+        if resolution.winner == self.agent:
+            return Action.RESUME if issue.leaf == executing else None
+        self.yielded[issue.leaf] = now + yield_hold
+        return Action.CANCEL if issue.leaf == executing else None
+
+    def refresh_yields(self, peer_working: Dict[int, List[Peer]], now: float, yield_hold: float) -> None:
+        """Stay off a yielded leaf while a peer works on it, and `yield_hold` s after; forget the rest
+        once they expire."""
+        yielded = self.yielded
+        for i, until in list(yielded.items()) if yielded else ():
+            if i in peer_working:
+                yielded[i] = max(until, now + yield_hold)
+            elif until < now:
+                del yielded[i]
