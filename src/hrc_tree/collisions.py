@@ -31,6 +31,9 @@ class Verdict(NamedTuple):
     give_up: bool   # lost to a robot, or the question timed out: cancel the leaf
 
 
+_CARRY_ON = Verdict(False, False)
+
+
 class CollisionBook:
     """Issues (one open at a time), the settled ones, the collisions agreed for now, and yields."""
 
@@ -52,7 +55,7 @@ class CollisionBook:
         `issue_timeout` s: the leaf goes to the person."""
         if leaf < 0:
             self._agreed.clear()
-            return Verdict(False, False)
+            return _CARRY_ON
         hold = False
         rivals = [leaf] + self.tree.rivals.get(leaf, [])
         for peer in live:
@@ -82,7 +85,7 @@ class CollisionBook:
             self.yielded[issue.leaf] = now + yield_hold
             self.open = None
             return Verdict(hold, issue.leaf == leaf)
-        return Verdict(hold, False)
+        return Verdict(True, False) if hold else _CARRY_ON
 
     def _raise(self, leaf: int, theirs: int, peer: str, now: float) -> Issue:
         self._count += 1
@@ -133,7 +136,7 @@ class CollisionBook:
         """Stay off a yielded leaf while a peer works on it, and `yield_hold` s after; forget the rest
         once they expire."""
         yielded = self.yielded
-        for i, until in list(yielded.items()) if yielded else ():
+        for i, until in list(yielded.items()):
             if i in peer_working:
                 yielded[i] = max(until, now + yield_hold)
             elif until < now:

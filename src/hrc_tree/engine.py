@@ -12,11 +12,11 @@ robot's model of a person: driven by the intention tracker's object statuses, ne
 from dataclasses import dataclass
 from typing import Callable, Dict, FrozenSet, Iterable, List, Optional, Set, Tuple
 
+from hrc_tree.collisions import CollisionBook
 from hrc_tree.common import Action, AgentKind, Kind, State
 from hrc_tree.engine_io import (Adopt, Command, Conflict, ExecResult, InboxMessage, Issue, NodeStatus,
                                 ObjectObservation, Paused, PeerHeard, Resolution, StateChange, TickResult,
                                 TreeStatus, WorldView)
-from hrc_tree.collisions import CollisionBook
 from hrc_tree.human_model import HumanModel, observation_problem
 from hrc_tree.peers import Peer, Peers, working_on
 from hrc_tree.spreading import Claim, decay_levels, mark_done, roll_up, spread, strongest_claims
@@ -148,7 +148,7 @@ class Controller:
         for message in inbox:
             self._ingest(message, now, out)
         live = self._peers.live(now, self.params.peer_timeout)
-        peer_working = working_on(live)
+        peer_working = working_on(live) if live else {}
 
         human = self._human
         if human is not None:
@@ -286,7 +286,8 @@ class Controller:
         else:
             self._human.leaf_potentials(eligible, peer_working, potential, best)
         roll_up(self._arrays, self._done, potential, best)
-        self._book.refresh_yields(peer_working, now, self.params.yield_hold)
+        if self._book.yielded:
+            self._book.refresh_yields(peer_working, now, self.params.yield_hold)
 
     def _robot_leaf_potentials(self, eligible: List[bool], peer_working: Dict[int, List[Peer]], now: float,
                                potential: List[float], best: List[str]) -> None:
@@ -294,7 +295,7 @@ class Controller:
         live peer works on it, its object is at its goal or in a hand, it failed max_attempts times or
         the robot stays off it; the leaf it executes keeps its claim potential."""
         names, nodes = self._arrays.names, self.tree.nodes
-        executing = self._executing
+        executing, unavailable = self._executing, self._unavailable
         attempts, yielded, max_attempts = self._attempts, self._book.yielded, self.params.max_attempts
         eff = self.efficiency
         for i in self._arrays.leaves:
@@ -302,7 +303,7 @@ class Controller:
             if i == executing:
                 value = self._claim_potential
             elif eligible[i] and i not in peer_working:
-                if i in self._unavailable:
+                if i in unavailable:
                     pass                        # at its goal or in a hand: never started
                 elif ((not attempts or attempts.get(i, 0) < max_attempts)
                         and (not yielded or yielded.get(i, -1.0) < now)):
@@ -354,10 +355,12 @@ class Controller:
     def _publish(self, eligible: List[bool], now: float, out: TickResult) -> None:
         working = self._own_working()
         done = self._done
-        states = [State.DONE if done[i] else State.WORKING if i in working
-                  else State.ACTIVE if eligible[i] else State.INACTIVE for i in range(len(self._arrays.names))]
+        is_done, active, inactive = State.DONE, State.ACTIVE, State.INACTIVE
+        states = [is_done if d else active if e else inactive for d, e in zip(done, eligible)]
         parent = self._arrays.parent
         for leaf in working:              # an inner node is WORKING while this agent works below it
+            if not done[leaf]:
+                states[leaf] = State.WORKING
             i = parent[leaf]
             while i >= 0 and states[i] == State.ACTIVE:
                 states[i] = State.WORKING

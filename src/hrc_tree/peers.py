@@ -59,9 +59,13 @@ class Peers:
         if bad or any(map(math.isnan, potentials)):
             return ("peer %r sent invalid values (%s): ignored"
                     % (status.agent, "state %r" % bad[0] if bad else "NaN potential"))
-        leaves = self.leaves
-        self.done.update(i for i in leaves if states[i] == State.DONE)
-        working = [i for i in leaves if states[i] == State.WORKING]
+        previous = self._latest.get(status.agent)
+        if previous is not None and previous.states == states:
+            working = previous.working       # the same states: DONE taken already, the same WORKING
+        else:
+            leaves, is_done, is_working = self.leaves, State.DONE, State.WORKING
+            self.done.update(i for i in leaves if states[i] == is_done)
+            working = [i for i in leaves if states[i] == is_working]
         self._latest[status.agent] = Peer(status.agent, status.kind, status.index, status.tick,
                                           received, states, potentials, working)
         return None
