@@ -7,6 +7,11 @@ new issues and the state changes.
 
 Agent kinds: ``robot`` (selects and executes leaves through an injected executor) and ``human`` (the
 robot's model of a person: driven by the intention tracker's object statuses, never selects).
+
+The controller runs the robot's own leaf and composes the other jobs, each in its own module: the
+typed inbox and the tick's products (`engine_io`), peer statuses (`peers`), the spreading passes
+(`spreading`, over `tree_arrays`), the human model (`human_model`) and the collision book
+(`collisions`).
 """
 
 from dataclasses import dataclass
