@@ -13,9 +13,12 @@ setup:
 build: setup
 	cd $(ROOT) && tools/build.sh
 
-# Linted through build/ws/src/hrc_tree so the directory has the package's name.
+# catkin_lint through build/ws/src/hrc_tree so the directory has the package's name; then flake8 on every
+# python file (scripts/ has no .py names, so listed by glob) and mypy on src/ (settings: setup.cfg).
 lint: build
 	cd $(ROOT) && $(ENV) catkin_lint -W2 --strict build/ws/src/hrc_tree
+	cd $(ROOT) && $(ENV) flake8 setup.py src test bench scripts/*
+	cd $(ROOT) && $(ENV) mypy src
 
 test: lint
 	cd $(ROOT) && HYPOTHESIS_PROFILE=ci $(ENV) python -m pytest test/unit -q
