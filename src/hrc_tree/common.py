@@ -1,6 +1,6 @@
 """The package's shared enumerations: a node's state, a node's kind, an agent's kind, what an
-engine asks of its executor, and what a line of the dialogue is. Each is a `str` enum, so that its members are the very strings that
-travel in messages and files ("DONE", "LEAF", "robot", "start") and compare equal to them."""
+engine asks of its executor, and what a line of the dialogue is. Each is a `str` enum, so that its members
+are the very strings that travel in messages and files ("DONE", "LEAF", "robot", "start") and compare equal to them."""
 
 import enum
 

@@ -157,7 +157,8 @@ def check_depth_encoding(encoding: str, depth: np.ndarray) -> None:
     if expected is None:
         raise FrameError("depth encoding %r is not supported (use %s)" % (encoding, " or ".join(DEPTH_ENCODINGS)))
     if getattr(depth, "dtype", None) != expected:
-        raise FrameError("a %s depth image must be %s, got %s" % (encoding, expected, getattr(depth, "dtype", type(depth))))
+        raise FrameError("a %s depth image must be %s, got %s"
+                         % (encoding, expected, getattr(depth, "dtype", type(depth))))
 
 
 def depth_metres(depth: np.ndarray, config: HandDetectorConfig) -> np.ndarray:

@@ -27,7 +27,8 @@ def describe(t: float, r: speech.Recognition, config: dialogue.ASRConfig) -> str
     if r.answer is not None or r.words == speech.UNCLEAR:
         yes = r.answer == dialogue.YES or (r.answer is None and r.margin > 0 and "yes" in r.hypothesis)
         figures = "margin %.1f (needs %.1f), phone loop %+.1f (needs <= %.1f)" % (
-            r.margin, config.yes_margin if yes else config.no_margin, r.free, config.yes_free if yes else config.no_free)
+            r.margin, config.yes_margin if yes else config.no_margin,
+            r.free, config.yes_free if yes else config.no_free)
     else:
         figures = ""
     heard = " ".join(w for w in r.hypothesis.split() if not w.startswith(speech.ECHO)) or "(nothing)"

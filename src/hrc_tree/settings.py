@@ -10,8 +10,8 @@ from hrc_tree.tree import TreeError
 
 def fill(default: Any, data: Any, source: str, path: str = "", positive: bool = False) -> Any:
     """`default` (a dataclass) with the values of mapping `data`, checked against the defaults' types:
-    nested dataclasses, booleans, whole numbers >= 0, strings (non-empty unless the default is ''), [x, y, z] positions, and
-    numbers (>= 0, or > 0 with `positive`; any sign where the default is negative)."""
+    nested dataclasses, booleans, whole numbers >= 0, strings (non-empty unless the default is ''),
+    [x, y, z] positions, and numbers (>= 0, or > 0 with `positive`; any sign where the default is negative)."""
     if not isinstance(data, dict):
         raise TreeError(source, path, "expected a mapping, got %s" % type(data).__name__)
     names = list(default.__dataclass_fields__)

@@ -443,8 +443,8 @@ class SimPerson:
                 share = 1.0 if self.phase != "reach" else self.elapsed / max(1e-9, self.phase_time)
                 started = share >= self.config.started_after
                 chance = round(10.0 * share, 3)
-            placed = [l for l in self.world.tree.leaves if l.object == name
-                      and self.world.placed_by.get(l.name) == self.agent]
+            placed = [leaf for leaf in self.world.tree.leaves if leaf.object == name
+                      and self.world.placed_by.get(leaf.name) == self.agent]
             if placed:
                 done, started, chance = True, False, 0.0
             obs = ObjectObservation(name, chance, started, done)

@@ -397,6 +397,7 @@ class YesNoRecognizer:
                 from None
         self.config = config or ASRConfig()
         self.vocabulary = vocabulary
+
         # bestpath off: its lattice search returned paths that end inside the grammar ("no need thank")
         # and took ten times as long (bench/README.md).
         def decoder() -> "pocketsphinx.Decoder":

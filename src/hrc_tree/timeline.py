@@ -239,7 +239,8 @@ def draw(rec: Recording, rows: Sequence[Interval], leaves_only: bool = False, ti
                  color=ISSUE_COLOUR if m.kind == "issue" else ANSWER_COLOUR, clip_on=False)
     axes[-1, 0].set_xlim(0, t_max * 1.01 if t_max > 0 else 1.0)
     axes[-1, 0].set_xlabel("time [s] (0 = first message of the bag)")
-    handles = [Patch(color=COLOURS[s], label=s.lower()) for s in (State.INACTIVE, State.ACTIVE, State.WORKING, State.DONE)]
+    handles = [Patch(color=COLOURS[s], label=s.lower())
+               for s in (State.INACTIVE, State.ACTIVE, State.WORKING, State.DONE)]
     handles += [Line2D([], [], color=ISSUE_COLOUR, linestyle="--", label="collision (Issue)"),
                 Line2D([], [], color=ANSWER_COLOUR, linestyle=":", label="answer (Resolution)")]
     fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8, frameon=False)

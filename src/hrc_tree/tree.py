@@ -317,7 +317,6 @@ def build_tree(spec: Any, objects: Optional[Dict[str, ObjectSpec]] = None) -> Tr
     return Tree(root, objects, "<built>")
 
 
-
 def available_leaves(tree: Tree, done: Set[str]) -> List[Node]:
     """The leaves the task's order allows next, given the names of the leaves done: the current
     child of each THEN, every open child of an AND, and every child of an OR until one of them

@@ -170,7 +170,7 @@ def issue_text(issue_id: str, node: str, agents: Sequence[str], t: float) -> str
 def resolution_text(issue_id: str, winner: str, heard: str, t: float) -> str:
     """One line for a Resolution stamped `t`."""
     return "%s: %s keeps it (heard %s) at %s" % (issue_id, winner, '"%s"' % heard if heard else "nothing",
-                                                clock(t))
+                                                 clock(t))
 
 
 def dialogue_text(t: float, speaker: str, kind: str, text: str) -> str:

@@ -7,9 +7,9 @@ Publishes /clock (sim time), /robot/joint_states (Baxter's names; position, velo
 (hrc_tree.ros.baxter_api: /robot/*, the IK service, tf of the robot's links; the robot starts
 disabled). The calibration (table -> base, table -> camera) is launch/calibration.launch's.
 The simulator keeps the robot and the world, nothing else: pick-and-place is the pick_place
-node's, over that API, as on the real robot. The simulated person (sim_human) moves the hand with /sim/human/hand_command
-(geometry_msgs/PointStamped) and grasps with /sim/human/grasp (std_msgs/String: an object, '' to
-let go); nothing of the robot reads /sim/human/*.
+node's, over that API, as on the real robot. The simulated person (sim_human) moves the hand with
+/sim/human/hand_command (geometry_msgs/PointStamped) and grasps with /sim/human/grasp
+(std_msgs/String: an object, '' to let go); nothing of the robot reads /sim/human/*.
 
 The main loop steps the physics and paces it against the wall clock (the only sleep: pacing
 the simulator, not control). Callbacks only enqueue.
@@ -82,7 +82,8 @@ class BaxterSim:
         rospy.Subscriber("/sim/human/hand_command", PointStamped, lambda m: self.inbox.put(("hand", m)),
                          queue_size=10)
         rospy.Subscriber("/sim/human/grasp", String, lambda m: self.inbox.put(("grasp", m)), queue_size=10)
-        rospy.loginfo("baxter_sim: %s (%s), camera %s, real-time factor %s, serving Baxter's API (the robot is disabled)",
+        rospy.loginfo("baxter_sim: %s (%s), camera %s, real-time factor %s, "
+                      "serving Baxter's API (the robot is disabled)",
                       self.world.urdf, self.world.urdf_origin,
                       "%d×%d at %g Hz" % (camera.width, camera.height, camera.rate) if self.camera_on else "off",
                       "max" if math.isinf(self.rtf) else "%g" % self.rtf)

@@ -179,7 +179,8 @@ class DialogueNode:
             self.hold.request(action.on, action.node)
         elif isinstance(action, dialogue.Resolve):
             r = action.resolution
-            self.resolution_pub.publish(convert.resolution_msg(r, self.objects.get(r.node, ""), rospy.Time.from_sec(now)))
+            self.resolution_pub.publish(convert.resolution_msg(r, self.objects.get(r.node, ""),
+                                                               rospy.Time.from_sec(now)))
             rospy.loginfo("dialogue: %s keeps %s (heard %r)", r.winner, r.node, r.heard)
         elif isinstance(action, dialogue.Line):
             self.dialogue_pub.publish(convert.dialogue_event_msg(action))

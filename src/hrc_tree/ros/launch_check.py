@@ -51,7 +51,7 @@ def check(name: str, value: str, rule: str, args: Dict[str, str]) -> str:
         finite = number == number and abs(number) != float("inf")
         ok = finite and (not floor or (number > 0 if floor == [">", "0"] else number >= 0))
         return "" if ok else "a number%s%s, not %r" % ("".join(" " + part for part in floor),
-                                                        " or max" if rule.endswith(" or max") else "", value)
+                                                       " or max" if rule.endswith(" or max") else "", value)
     if rule == "bool":
         return "" if value.lower() in ("true", "false", "1", "0") else "true or false, not %r" % value
     if rule in ("file", "tree", "scenario"):

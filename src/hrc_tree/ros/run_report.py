@@ -153,7 +153,8 @@ class RunReport:
             if name in self.poses:
                 x, y, _ = self.poses[name]
                 at_goal[name] = round(((x - spec.goal[0]) ** 2 + (y - spec.goal[1]) ** 2) ** 0.5, 3)
-        summary = {"completed": done, "interrupted": interrupted, "human": self.human, "makespan_sim_s": round(makespan, 2),
+        summary = {"completed": done, "interrupted": interrupted, "human": self.human,
+                   "makespan_sim_s": round(makespan, 2),
                    "wall_s": round(wall, 1), "real_time_factor": round(makespan / wall, 2) if wall > 0 else None,
                    "did": {leaf.name: self.did.get(leaf.name, "") for leaf in self.tree.leaves},
                    "collisions": [{"id": i.id, "node": i.node, "agents": list(i.agents)} for i in self.issues.values()],
@@ -167,8 +168,8 @@ class RunReport:
             self.say("  %-6s did %s" % (agent, ", ".join(mine) if mine else "nothing"))
         for issue in summary["collisions"]:
             answer = next((a for a in self.answers if a["issue"] == issue["id"]), None)
-            self.say("  collision on %s: %s" % (issue["node"], "heard %r, %s kept it" % (answer["heard"], answer["winner"])
-                                              if answer else "no answer"))
+            outcome = "heard %r, %s kept it" % (answer["heard"], answer["winner"]) if answer else "no answer"
+            self.say("  collision on %s: %s" % (issue["node"], outcome))
         self.say("  objects off their goals (m): %s" % ", ".join("%s %.3f" % kv for kv in sorted(at_goal.items())))
         with open(os.path.join(self.out, "summary.json"), "w", encoding="utf-8") as stream:
             json.dump(summary, stream, indent=1)

@@ -22,7 +22,8 @@ that long at its goal, an object rests there); robot only: ~action (pick_place),
 ~person (the person whose perception it watches: human when a peer, else none),
 ~perception_timeout (1 s), ~perception_grace (2 s: still careful after perception is back),
 ~taken_distance (0.05 m: an object moved this far before the grasp was taken by someone else),
-~issue_repeat (1 s: an open issue is published again, for a dialogue that restarted). Global: /hrc/senders/{resolution,issue,object_status}, /hrc/agents (checks).
+~issue_repeat (1 s: an open issue is published again, for a dialogue that restarted).
+Global: /hrc/senders/{resolution,issue,object_status}, /hrc/agents (checks).
 """
 
 import math
@@ -203,8 +204,8 @@ class TaskTreeNode:
                               self.agent, self.executor.action, timeout)
             self.arm_states = self._published(self.executor.action + "/state")
         self.silence = Silence(params.peer_timeout, self.peers, start=rospy.get_time())
-        self.perception = Silence(convert.number_param("~perception_timeout", 1.0), ["perception"] if self.person else [],
-                                  start=rospy.get_time())
+        self.perception = Silence(convert.number_param("~perception_timeout", 1.0),
+                                  ["perception"] if self.person else [], start=rospy.get_time())
         self.issue_repeat = convert.number_param("~issue_repeat", 1.0)
         self.perception_grace = convert.number_param("~perception_grace", 2.0, zero_ok=True)
         self.careful_until = 0.0
@@ -454,10 +455,12 @@ class TaskTreeNode:
         if not self.inbound.allowed(self.poses_topic, msg, self.senders["object_poses"]):
             return
         if len(msg.names) != len(msg.poses):
-            self.inbound.drop(self.poses_topic, msg, "length", "%d names and %d poses" % (len(msg.names), len(msg.poses)))
+            self.inbound.drop(self.poses_topic, msg, "length",
+                              "%d names and %d poses" % (len(msg.names), len(msg.poses)))
             return
         if msg.header.frame_id and msg.header.frame_id.lstrip("/") != self.frame:
-            self.inbound.drop(self.poses_topic, msg, "frame", "poses in frame %r, not %r" % (msg.header.frame_id, self.frame))
+            self.inbound.drop(self.poses_topic, msg, "frame",
+                              "poses in frame %r, not %r" % (msg.header.frame_id, self.frame))
             return
         positions = {name: (pose.position.x, pose.position.y, pose.position.z)
                      for name, pose in zip(msg.names, msg.poses) if name in self.tree.objects}

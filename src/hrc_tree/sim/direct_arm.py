@@ -57,7 +57,8 @@ class DirectArm:
         here = self.world.object_resting_position(name) if name in objects else np.zeros(3)
         if self.world.held_by_person is not None and self.world.held_by_person[0] == name:
             here = here + (0.0, 0.0, 1.0)                 # lifted: someone holds it
-        goal = np.asarray(place if place is not None else (objects[name].goal if name in objects else here), dtype=float)
+        goal = np.asarray(place if place is not None else (objects[name].goal if name in objects else here),
+                          dtype=float)
         why = pick_place.refusal(self.config.checks, name, list(objects), arm, here, goal)
         if why:
             return why

@@ -70,7 +70,7 @@ class HumanScript:
         self.book = checks.IssueBook()
         self.action = ""
         self.person = simulated.SimPerson(self.agent, config.person, self.world, steps, rng, list(self.robots.values()),
-                                       self._motion())
+                                          self._motion())
         self.answers = rospy.get_param("~answers", "resolution")
         if self.answers not in ("resolution", "voice", "topic"):
             raise ValueError("parameter ~answers must be resolution, voice or topic, got %r" % (self.answers,))
