@@ -91,7 +91,8 @@ def answer_set(vocabulary: dialogue.Vocabulary, voices: List[str], variants: Lis
             text = phrase if k == 0 else ("%s, %s" % (rng.choice(fillers), phrase) if k == 1
                                           else "%s, %s" % (phrase, rng.choice(tails)))
             n = len(items)
-            voice, v = voices[n % len(voices)], (7 * n + n // len(voices)) % len(variants)   # every variant, both parities per voice
+            # every variant, both parities per voice
+            voice, v = voices[n % len(voices)], (7 * n + n // len(voices)) % len(variants)
             voice_out, phrase_out = held_out(voice, v, index)
             items.append({"phrasing": phrase, "text": text, "truth": truth, "voice": voice,
                           "variant": variants[v], "speed": rng.randint(120, 220), "pitch": rng.randint(10, 90),
@@ -161,7 +162,8 @@ def answer_once(recognizer: speech.YesNoRecognizer, config: DialogueConfig, stre
             continue
         words = recognizer.end_of_utterance()
         last = recognizer.last
-        heard.append([words, last.hypothesis, round(last.margin, 2), round(last.free, 2)] if last is not None else [words])
+        heard.append([words, last.hypothesis, round(last.margin, 2), round(last.free, 2)]
+                     if last is not None else [words])
         actions = []
         if words:
             negotiator.on_heard(words, now)
@@ -264,6 +266,7 @@ def summarize(rows: List[Dict[str, Any]], oov: List[Dict[str, Any]], barge: Dict
               "held-out voices": [r for r in rows if r["held_out_voice"] and not r["held_out_phrasing"]],
               "held-out phrasings": [r for r in rows if not r["held_out_voice"] and r["held_out_phrasing"]],
               "both held out": [r for r in rows if r["held_out_voice"] and r["held_out_phrasing"]]}
+
     def by(key: str) -> Dict[str, Any]:
         return {k: _tally([r for r in rows if r[key] == k]) for k in sorted({r[key] for r in rows})}
     return {
@@ -344,7 +347,7 @@ def report(res: Dict[str, Any]) -> None:
           % (o["utterances"], o["taken"], 100 * o["taken"] / max(1, o["utterances"]), o["yes"]))
     for m in o["taken_rows"]:
         print("    taken: %-24r %s+%s %-12s heard %r -> %s" % (m["text"], m["voice"], m["variant"], m["condition"],
-                                                             m["heard"], m["answer"]))
+                                                               m["heard"], m["answer"]))
     b = res["barge_in"]
     print("barge-in: the robot's question alone in the microphone: %d of %d taken as an answer; an answer "
           "begun 0.5 s before the question ends: %d of %d right, yes-for-no %d"

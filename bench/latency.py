@@ -346,7 +346,7 @@ def fmt(s: Dict[str, Any]) -> str:
 def print_text(r: Dict[str, Any]) -> None:
     print("hrc_tree latency bench: %d trials (+%d warm-up), robot and human-model task_tree at %.0f Hz, fake_arm, "
           "own roscore on port %d; leaves claimed: %s" % (r["trials"], r["warmup"], r["rate_hz"], r["master_port"],
-                                                         ", ".join(r["leaves"]) or "none"))
+                                                          ", ".join(r["leaves"]) or "none"))
     print()
     print("(a) human Started -> robot Issue: the bench publishes ObjectStatus started=true for the object the")
     print("    robot works on (at a random phase of the 50 ms tick); until the Issue arrives at the bench:")

@@ -91,7 +91,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     print("%-9s %-18s %8s %10s %10s" % ("model", "camera", "RTF", "ms/step", "ms/frame"))
     for row in rows:
         print("%-9s %-18s %8.2f %10.3f %10s" % (row["model"], row["camera"], row["rtf"], row["ms_per_step"],
-                                               "-" if row["ms_per_frame"] is None else "%.1f" % row["ms_per_frame"]))
+                                                "-" if row["ms_per_frame"] is None else "%.1f" % row["ms_per_frame"]))
     if len(models) > 1:
         for ours, theirs in zip(rows[:len(rows) // 2], rows[len(rows) // 2:]):
             print("ratio hrc_tree / official RTF, camera %s: %.2f×" % (ours["camera"], ours["rtf"] / theirs["rtf"]))

@@ -17,8 +17,8 @@ every run must:
 "<node> <text>" some /rosout message of that node must contain.
 
 ~faults lists the faults, each `<trigger> <action>`: triggers `question:<object>` (the dialogue has
-asked about it; `any`: about anything), `carry:<object>` (the arm carries it: pick_place feedback while the robot's leaf is
-WORKING), `reach:<object>` (the person starts reaching for it); actions `kill:<node>` (SIGKILL; the
+asked about it; `any`: about anything), `carry:<object>` (the arm carries it: pick_place feedback while
+the robot's leaf is WORKING), `reach:<object>` (the person starts reaching for it); actions `kill:<node>` (SIGKILL; the
 launch respawns it), `camera_off:<seconds>` (sets /fault/camera_off for the camera gate) or
 `link_off:<interface>:<seconds>` (this host's link down, then up again: test_multi_machine).
 Each fault fires once, when its moment comes.
@@ -79,7 +79,8 @@ class World:
             p = self.rec.poses.get(name)
             if p is None:
                 continue
-            there = ((p[0] - spec.goal[0]) ** 2 + (p[1] - spec.goal[1]) ** 2) ** 0.5 < GOAL_DISTANCE and abs(p[2]) < 0.02
+            distance = ((p[0] - spec.goal[0]) ** 2 + (p[1] - spec.goal[1]) ** 2) ** 0.5
+            there = distance < GOAL_DISTANCE and abs(p[2]) < 0.02
             if there != self.at_goal.get(name, False):
                 (self.arrivals if there else self.departures)[name].append(rospy.get_time())
             self.at_goal[name] = there
@@ -143,7 +144,8 @@ class FaultCheck(unittest.TestCase):
     def test_faults_leave_the_run_correct(self) -> None:
         pending = [f.split() for f in rospy.get_param("~faults", [])]
         deadline = rospy.get_time() + self.timeout
-        while not rospy.is_shutdown() and rospy.get_time() < deadline and (pending or not self.rec.finished(self.agents)):
+        while (not rospy.is_shutdown() and rospy.get_time() < deadline
+               and (pending or not self.rec.finished(self.agents))):
             for fault in [f for f in pending if self.triggered(f[0], 0.0)]:
                 pending.remove(fault)
                 self.act(fault[1])
@@ -174,7 +176,8 @@ class FaultCheck(unittest.TestCase):
             by_person = [t for t, a in self.world.actions if a == "place " + name]
             if sim:
                 self.assertEqual((len(arrivals), len(departures)), (1, 0),
-                                 "%s arrived at its goal %d times, left it %d times" % (name, len(arrivals), len(departures)))
+                                 "%s arrived at its goal %d times, left it %d times"
+                                 % (name, len(arrivals), len(departures)))
             else:
                 self.assertEqual(len(arrivals) + len(by_person), 1, "%s placed %d times by the arm, %d by the person"
                                  % (name, len(arrivals), len(by_person)))

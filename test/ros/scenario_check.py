@@ -123,7 +123,7 @@ class ScenarioCheck(unittest.TestCase):
         self.assertEqual(sorted(rec.did("robot")), ["burger", "cup"])
         self.assertEqual(sorted(rec.did("human")), ["apple", "teapot"])
         self.assertEqual([(i.node, i.agents) for i in rec.issues], [("cup", ["robot", "human"]),
-                                                                     ("apple", ["robot", "human"])])
+                                                                    ("apple", ["robot", "human"])])
         asked = {i.id for i in rec.issues}
         answers = dialogue.load_config(dialogue.default_config_path()).answers   # heard "yes", "uh no", ...
         self.assertEqual([(r.node, dialogue.classify(r.heard, answers), r.winner) for r in rec.resolutions
@@ -264,7 +264,8 @@ class ScenarioCheck(unittest.TestCase):
                            ("/robot_tree", "/hrc/object_poses from /forger_allowed: poses in frame")):
             self.assertTrue(any(name == node and what in text for name, text in drops),
                             "%s logged no drop of %r: %r (of %d lines from %s)" % (
-                                node, what, [t for n, t in drops if n == node], len(logs), sorted({n for n, _ in logs})))
+                                node, what, [t for n, t in drops if n == node], len(logs),
+                                sorted({n for n, _ in logs})))
         self.assertLess(len(drops), 80, drops)          # the forgers' ~65 distinct causes, each once
 
     def check_peer_lost(self) -> None:

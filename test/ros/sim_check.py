@@ -127,8 +127,9 @@ class SimCheck(unittest.TestCase):
         wait_for(lambda: any(a.startswith("reach cup") for _, a in self.actions), 30.0, "the person's reach")
         reach_at = next(t for t, a in self.actions if a.startswith("reach cup"))
         cup = np.array(self.scene.objects["cup"].start)
-        near = lambda: next((t for t, p in self.truth if t >= reach_at and np.linalg.norm(p[:2] - cup[:2]) < 0.08),
-                            None)
+
+        def near() -> Optional[float]:
+            return next((t for t, p in self.truth if t >= reach_at and np.linalg.norm(p[:2] - cup[:2]) < 0.08), None)
         wait_for(lambda: near() is not None, 5.0, "the hand at the cup")
         self.assertLessEqual(near() - reach_at, 1.6)                     # a reach of 1-1.5 s
         wait_for(lambda: any(a.startswith("grasp cup") for _, a in self.actions), 5.0, "the grasp")

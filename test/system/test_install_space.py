@@ -54,7 +54,8 @@ def install(tmp_path_factory) -> Path:
     for args in ([], ["install"]):
         made = subprocess.run(["catkin_make", "-C", str(ws), "-DPYTHON_EXECUTABLE=" + PYTHON] + args, env=env,
                               capture_output=True, text=True)
-        assert made.returncode == 0, "catkin_make %s failed:\n%s" % (" ".join(args), (made.stdout + made.stderr)[-3000:])
+        assert made.returncode == 0, \
+            "catkin_make %s failed:\n%s" % (" ".join(args), (made.stdout + made.stderr)[-3000:])
     return ws / "install"
 
 
@@ -90,7 +91,8 @@ def test_every_script_is_installed_and_its_entry_point_imports(install):
 def test_the_data_files_and_launch_files_are_found_in_the_install_space(install):
     run = in_install(install, "rospack find hrc_tree && %s -c %s && roslaunch --files hrc_tree tea_table_sim.launch"
                      % (PYTHON, _quote("from hrc_tree.tree import config_file, share_file; "
-                                       "print(config_file('tea_table.yaml')); print(share_file('urdf', 'baxter.urdf'))")))
+                                       "print(config_file('tea_table.yaml')); "
+                                       "print(share_file('urdf', 'baxter.urdf'))")))
     assert run.returncode == 0, run.stderr[-3000:]
     lines = run.stdout.split()
     share = str(install / "share" / "hrc_tree")

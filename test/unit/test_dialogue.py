@@ -66,7 +66,8 @@ def test_classify_reads_the_documented_vocabulary_only(words, answer):
 def test_yes_gives_the_object_to_the_robot_and_releases_its_hold():
     n = Negotiator(CONFIG)
     n.on_issue(CUP, 0.0)
-    assert n.tick(0.0) == [Hold("cup", True, "robot"), Say(QUESTION), Line(0.0, "robot", LineKind.QUESTION, QUESTION, "robot-1"),
+    assert n.tick(0.0) == [Hold("cup", True, "robot"), Say(QUESTION),
+                           Line(0.0, "robot", LineKind.QUESTION, QUESTION, "robot-1"),
                            Listen(True)]                     # barge-in: listening while it asks
     assert n.tick(2.0) == []
     n.on_speech_done(3.0)
@@ -75,7 +76,7 @@ def test_yes_gives_the_object_to_the_robot_and_releases_its_hold():
         Line(4.2, "human", LineKind.HEARD, "yes", "robot-1"), Listen(False),
         Resolve(Resolution("robot-1", "cup", "robot", "yes")), Hold("cup", False, "robot"),
         Say("Alright I will place the cup."), Line(4.2, "robot", LineKind.SAID, "Alright I will place the cup.",
-                                                  "robot-1")]
+                                                   "robot-1")]
     n.on_speech_done(5.5)
     assert n.tick(5.5) == [] and not n.busy
 
@@ -94,7 +95,8 @@ def test_words_that_are_neither_ask_again_then_a_yes_counts():
     asked(n, CUP)
     out = answered(n, "banana", 4.0)
     assert said(out) == [QUESTION] and not resolutions(out)
-    assert out[-4:] == [Listen(False), Say(QUESTION), Line(4.0, "robot", LineKind.QUESTION, QUESTION, "robot-1"), Listen(True)]
+    assert out[-4:] == [Listen(False), Say(QUESTION), Line(4.0, "robot", LineKind.QUESTION, QUESTION, "robot-1"),
+                        Listen(True)]
     n.on_speech_done(7.0)
     assert n.tick(7.0) == []
     assert resolutions(answered(n, "yes", 8.0)) == [Resolution("robot-1", "cup", "robot", "yes")]
@@ -149,11 +151,14 @@ def test_while_the_robot_asks_unclear_words_and_its_own_words_are_ignored():
     n = Negotiator(CONFIG)
     n.on_issue(CUP, 0.0)
     n.tick(0.0)
-    assert answered(n, "banana", 1.0) == [Line(1.0, "human", LineKind.HEARD, "banana", "robot-1")]       # not asked again
+    # not asked again
+    assert answered(n, "banana", 1.0) == [Line(1.0, "human", LineKind.HEARD, "banana", "robot-1")]
     out = answered(n, "should I grab the cup", 2.0)
-    assert out == [Line(2.0, "human", LineKind.HEARD, "should I grab the cup (the robot's own words: ignored)", "robot-1")]
+    assert out == [Line(2.0, "human", LineKind.HEARD, "should I grab the cup (the robot's own words: ignored)",
+                        "robot-1")]
     n.on_speech_done(3.0)
-    assert answered(n, "grab the", 3.4) == [Line(3.4, "human", LineKind.HEARD, "grab the (the robot's own words: ignored)", "robot-1")]
+    assert answered(n, "grab the", 3.4) == [Line(3.4, "human", LineKind.HEARD,
+                                                 "grab the (the robot's own words: ignored)", "robot-1")]
     assert said(answered(n, "maybe", 3.5)) == []           # begun while the robot spoke (echo_tail)
     assert said(answered(n, "maybe", 4.0)) == [QUESTION]    # after it: asked again
     n.on_speech_done(7.0)

@@ -70,7 +70,8 @@ def test_json_lines_follow_the_documented_schema(capsys):
 
 
 def test_the_text_timeline_shows_the_dialogue_and_a_summary(capsys):
-    assert main(["dry-run", config_path("tea_table.yaml"), "--human-script", config_path("scenarios", "paper.yaml")]) == 0
+    assert main(["dry-run", config_path("tea_table.yaml"),
+                 "--human-script", config_path("scenarios", "paper.yaml")]) == 0
     out = capsys.readouterr().out
     assert "It appears that you are going to grab the cup. Should I grab the cup?" in out
     assert "Okay, then please place the apple. Thank you." in out

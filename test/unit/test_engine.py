@@ -17,7 +17,8 @@ MENU = ("THEN", "menu", [("OR", "main", [("LEAF", "fish"), ("AND", "veg", [("LEA
 def robot(tree, name="robot", index=0, eff: Optional[Dict[str, float]] = None, **params) -> Controller:
     """A started robot controller whose efficiency comes from a table (default 0.5)."""
     table = eff or {}
-    c = Controller(tree, name, AgentKind.ROBOT, index, lambda leaf: table.get(leaf.name, 0.5), params=EngineParams(**params))
+    c = Controller(tree, name, AgentKind.ROBOT, index, lambda leaf: table.get(leaf.name, 0.5),
+                   params=EngineParams(**params))
     c.start()
     return c
 
@@ -106,7 +107,8 @@ def test_levels_decay_by_the_falloff_once_no_longer_refreshed():
 def test_or_spreads_to_every_child_until_one_is_claimed():
     tree = build_tree(MENU)
     out = robot(tree, eff={"fish": 0.2, "bean": 0.9}).tick(0.0)
-    assert states(out, "fish", "veg", "bean", "pea", "tea") == [State.ACTIVE, State.ACTIVE, State.ACTIVE, State.ACTIVE, State.INACTIVE]
+    assert states(out, "fish", "veg", "bean", "pea", "tea") == [State.ACTIVE, State.ACTIVE, State.ACTIVE,
+                                                                State.ACTIVE, State.INACTIVE]
 
 
 def test_or_is_done_when_any_child_is_done_and_its_other_children_stop():

@@ -66,8 +66,8 @@ def timings(draw) -> dryrun.DryRunConfig:
         rate=20.0,
         arm=simulated.ArmConfig(speed=draw(st.floats(0.3, 3.0)), grasp_time=draw(seconds), place_time=draw(seconds)),
         person=simulated.PersonConfig(reach_time=draw(st.floats(0.2, 1.5)), grasp_time=draw(seconds),
-                                   carry_time=draw(seconds), place_time=draw(seconds),
-                                   return_time=draw(seconds), started_after=draw(st.floats(0.1, 0.8))),
+                                      carry_time=draw(seconds), place_time=draw(seconds),
+                                      return_time=draw(seconds), started_after=draw(st.floats(0.1, 0.8))),
         talk=simulated.TalkConfig(question_time=draw(seconds), reply_time=draw(seconds)),
         dialogue=DialogueConfig(answer_timeout=draw(seconds), retries=draw(st.integers(0, 2))))
 
@@ -90,13 +90,13 @@ def executed_is_one_way_of_doing(node: Node, executed: Set[str]) -> bool:
     if node.kind == Kind.LEAF:
         return node.name in executed
     if node.kind == Kind.OR:
-        touched = [c for c in node.children if any(l.name in executed for l in _leaves(c))]
+        touched = [c for c in node.children if any(leaf.name in executed for leaf in _leaves(c))]
         return len(touched) == 1 and executed_is_one_way_of_doing(touched[0], executed)
     return all(executed_is_one_way_of_doing(c, executed) for c in node.children)
 
 
 def _leaves(node: Node) -> List[Node]:
-    return [node] if node.kind == Kind.LEAF else [l for c in node.children for l in _leaves(c)]
+    return [node] if node.kind == Kind.LEAF else [leaf for c in node.children for leaf in _leaves(c)]
 
 
 @given(tree=task_trees(), agents=teams(), config=timings(), seed=st.integers(0, 2 ** 16))

@@ -12,7 +12,7 @@ from hrc_tree.tree import TreeError, available_leaves, build_tree, load_tree, or
 GOOD = {
     "task": {"name": "tea_table", "kind": "THEN", "children": [
         {"name": "drinks", "kind": "AND", "children": [{"name": "cup", "object": "cup"},
-                                                      {"name": "teapot", "object": "teapot"}]},
+                                                       {"name": "teapot", "object": "teapot"}]},
         {"name": "food", "kind": "AND", "children": [{"object": "apple"}, {"object": "burger"}]}]},
     "objects": {name: {"start": [0.1 * i, 0.2, 0.0], "goal": [0.1 * i, -0.2, 0.0]}
                 for i, name in enumerate(["cup", "teapot", "apple", "burger"])},
@@ -98,14 +98,16 @@ def test_unreadable_and_malformed_files_name_the_file(tmp_path):
 
 
 def test_or_rivals_are_the_leaves_under_the_other_children():
-    tree = build_tree((Kind.THEN, "r", [(Kind.OR, "o", [(Kind.LEAF, "a"), (Kind.AND, "b", [(Kind.LEAF, "b1"), (Kind.LEAF, "b2")])]),
-                                   (Kind.LEAF, "c")]))
+    tree = build_tree((Kind.THEN, "r", [(Kind.OR, "o", [(Kind.LEAF, "a"),
+                                                        (Kind.AND, "b", [(Kind.LEAF, "b1"), (Kind.LEAF, "b2")])]),
+                                        (Kind.LEAF, "c")]))
     assert tree.conflicts == {"a": ("b1", "b2"), "b1": ("a",), "b2": ("a",), "c": ()}
 
 
 def test_available_leaves_follow_then_and_or_and_commit_an_or_on_progress():
-    tree = build_tree((Kind.THEN, "r", [(Kind.OR, "o", [(Kind.LEAF, "a"), (Kind.THEN, "b", [(Kind.LEAF, "b1"), (Kind.LEAF, "b2")])]),
-                                   (Kind.AND, "n", [(Kind.LEAF, "c"), (Kind.LEAF, "d")])]))
+    tree = build_tree((Kind.THEN, "r", [(Kind.OR, "o", [(Kind.LEAF, "a"),
+                                                        (Kind.THEN, "b", [(Kind.LEAF, "b1"), (Kind.LEAF, "b2")])]),
+                                        (Kind.AND, "n", [(Kind.LEAF, "c"), (Kind.LEAF, "d")])]))
 
     def names(done):
         return [n.name for n in available_leaves(tree, set(done))]
@@ -118,7 +120,8 @@ def test_available_leaves_follow_then_and_or_and_commit_an_or_on_progress():
 
 def test_order_met_checks_the_earlier_siblings_of_every_then_above():
     tree = build_tree((Kind.THEN, "r", [(Kind.AND, "a", [(Kind.LEAF, "a1"), (Kind.LEAF, "a2")]),
-                                   (Kind.THEN, "b", [(Kind.OR, "o", [(Kind.LEAF, "x"), (Kind.LEAF, "y")]), (Kind.LEAF, "b2")])]))
+                                        (Kind.THEN, "b", [(Kind.OR, "o", [(Kind.LEAF, "x"), (Kind.LEAF, "y")]),
+                                                          (Kind.LEAF, "b2")])]))
     assert order_met(tree, "a2", set())
     assert not order_met(tree, "x", {"a1"})
     assert order_met(tree, "x", {"a1", "a2"})

@@ -16,9 +16,9 @@ def rows(states):
 def snapshot(colour=False, width=None, footer=None):
     depths = view.depths(load_tree(config_path("tea_table.yaml")))
     robot = view.AgentView("robot", "robot", 42, 0.0, rows(["WORKING", "WORKING", "WORKING", "ACTIVE",
-                                                             "INACTIVE", "INACTIVE", "INACTIVE"]))
+                                                            "INACTIVE", "INACTIVE", "INACTIVE"]))
     human = view.AgentView("human", "human", 41, 0.0, rows(["ACTIVE", "ACTIVE", "ACTIVE", "DONE",
-                                                             "INACTIVE", "INACTIVE", "INACTIVE"]))
+                                                            "INACTIVE", "INACTIVE", "INACTIVE"]))
     return view.render([robot, human], depths, footer or view.Footer(), colour, width)
 
 
