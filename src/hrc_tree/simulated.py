@@ -76,7 +76,7 @@ def load_script(path: str, tree: Tree) -> Tuple[List[Step], Dict[str, Any]]:
                         % ", ".join(unknown))
     if not isinstance(data["steps"], list):
         raise TreeError(path, "steps", "expected a list of steps")
-    objects = {leaf.object for leaf in tree.leaves}
+    objects = {leaf.leaf_object for leaf in tree.leaves}
     steps = []
     for i, item in enumerate(data["steps"]):
         where = "steps[%d]" % i
@@ -143,15 +143,15 @@ class World:
         """Take the leaf's object; returns why not, or ''."""
         if leaf.name in self.placed_by:
             return "already placed by %s" % self.placed_by[leaf.name]
-        if leaf.object in self.holder:
-            return "object held by %s" % self.holder[leaf.object]
-        self.holder[leaf.object] = agent
+        if leaf.leaf_object in self.holder:
+            return "object held by %s" % self.holder[leaf.leaf_object]
+        self.holder[leaf.leaf_object] = agent
         return ""
 
     def place(self, leaf: Node, agent: str, t: float) -> None:
         """Put the object at its goal: the leaf is done, by `agent`."""
-        self.holder.pop(leaf.object, None)
-        self.position[leaf.object] = self.tree.objects[leaf.object].goal
+        self.holder.pop(leaf.leaf_object, None)
+        self.position[leaf.leaf_object] = self.tree.objects[leaf.leaf_object].goal
         if leaf.name in self.placed_by:
             self.violations.append("%.2f s: %s placed %s, already placed by %s"
                                    % (t, agent, leaf.name, self.placed_by[leaf.name]))
@@ -168,8 +168,8 @@ class World:
 
     def put_down(self, leaf: Node, at: Point) -> None:
         """Let go of the object where it is."""
-        self.holder.pop(leaf.object, None)
-        self.position[leaf.object] = (at[0], at[1], 0.0)
+        self.holder.pop(leaf.leaf_object, None)
+        self.position[leaf.leaf_object] = (at[0], at[1], 0.0)
 
 
 class SimArm:
@@ -192,7 +192,7 @@ class SimArm:
 
     def efficiency(self, leaf: Node) -> float:
         """Higher when the end effector is nearer the object; 0 when the object is out of reach."""
-        position = self.world.position[leaf.object]
+        position = self.world.position[leaf.leaf_object]
         if _dist(self.config.base, position) > self.config.reach:
             return 0.0
         return 1.0 / (1.0 + _dist(self.position, position))
@@ -200,16 +200,16 @@ class SimArm:
     def send(self, command: Command) -> None:
         """Executor interface: start / cancel / hold / resume."""
         if command.action == Action.START:
-            putting_down = self.phase == "put_down" and self.leaf is not None
-            if putting_down:                       # a new goal preempts: let go of the old object first
-                self.world.put_down(self.leaf, self.position)
+            putting_down = self.leaf if self.phase == "put_down" else None
+            if putting_down is not None:           # a new goal preempts: let go of the old object first
+                self.world.put_down(putting_down, self.position)
             self.leaf = self.world.tree.node(command.leaf)
             self.held = False
-            self._go("reach", self.world.position[self.leaf.object])
-            if putting_down:
+            self._go("reach", self.world.position[self.leaf.leaf_object])
+            if putting_down is not None:
                 self.phase_time += self.config.place_time
         elif command.action == Action.CANCEL and self.leaf is not None and self.leaf.name == command.leaf:
-            if self.world.holder.get(self.leaf.object) == self.agent:
+            if self.world.holder.get(self.leaf.leaf_object) == self.agent:
                 self._go("put_down", self.position, self.config.place_time)
             else:
                 self.leaf = None
@@ -232,10 +232,14 @@ class SimArm:
         progress = self.elapsed / self.phase_time if self.phase_time > 0 else 1.0
         self.position = _lerp(self.phase_from, self.phase_to, progress)
         leaf = self.leaf
-        if leaf is not None and self.world.holder.get(leaf.object) == self.agent:
-            self.world.position[leaf.object] = self.position
+        if leaf is not None and self.world.holder.get(leaf.leaf_object) == self.agent:
+            self.world.position[leaf.leaf_object] = self.position
         if progress < 1.0:
             return
+        if self.phase == "return":
+            self.phase = "idle"
+            return
+        assert leaf is not None                    # every phase but idle and return has a leaf
         if self.phase == "reach":
             self._go("grasp", self.position, self.config.grasp_time)
         elif self.phase == "grasp":
@@ -245,7 +249,7 @@ class SimArm:
                 self.leaf = None
                 self._go("return", self.home)
             else:
-                self._go("carry", self.world.tree.objects[leaf.object].goal)
+                self._go("carry", self.world.tree.objects[leaf.leaf_object].goal)
         elif self.phase == "carry":
             self._go("place", self.position, self.config.place_time)
         elif self.phase == "place":
@@ -258,8 +262,6 @@ class SimArm:
             self.results.append(ExecResult(leaf.name, False, "cancelled"))
             self.leaf = None
             self._go("return", self.home)
-        else:
-            self.phase = "idle"
 
 
 class Motion(Protocol):
@@ -323,7 +325,7 @@ class SimPerson:
         pool = others if others and self.rng.random() < 0.7 else free
         leaf = self.rng.choice(pool)
         answers = tuple(self.rng.choice(["yes", "no", "no", "yes", "", "banana"]) for _ in range(2))
-        self._begin(leaf, Step(leaf.object, answers, self.rng.uniform(0.0, 1.5)), t)
+        self._begin(leaf, Step(leaf.leaf_object, answers, self.rng.uniform(0.0, 1.5)), t)
 
     def _begin(self, leaf: Node, step: Step, t: float) -> None:
         self.target, self.step = leaf, step
@@ -334,7 +336,7 @@ class SimPerson:
         """What this person says when asked about `issue`."""
         if self.step is None or self.target is None:
             return ("yes",)                          # not going for anything: let the robot have it
-        if self.world.holder.get(self.target.object) == self.agent:
+        if self.world.holder.get(self.target.leaf_object) == self.agent:
             return ("no",)                           # already holding it
         return self.step.answers
 
@@ -366,7 +368,7 @@ class SimPerson:
         self._abandon(t)
 
     def _abandon(self, t: float) -> None:
-        if self.target is not None and self.world.holder.get(self.target.object) == self.agent:
+        if self.target is not None and self.world.holder.get(self.target.leaf_object) == self.agent:
             self.world.put_down(self.target, self.position)
         self.target, self.step = None, None
         self._go("return", self.config.home, self.config.return_time)
@@ -400,7 +402,7 @@ class SimPerson:
                     self._abandon(t)
                     return
                 self.reach_starts.append((t, target.name))
-                self._go("reach", self.world.position[target.object], self.config.reach_time)
+                self._go("reach", self.world.position[target.leaf_object], self.config.reach_time)
             return
         self._advance(dt)
         if self.elapsed < self.phase_time:
@@ -412,7 +414,7 @@ class SimPerson:
                 return
             self._go("grasp", self.position, self.config.grasp_time)
         elif self.phase == "grasp":
-            self._go("carry", self.world.tree.objects[target.object].goal, self.config.carry_time)
+            self._go("carry", self.world.tree.objects[target.leaf_object].goal, self.config.carry_time)
         elif self.phase == "carry":
             self._go("place", self.position, self.config.place_time)
         elif self.phase == "place":
@@ -423,12 +425,13 @@ class SimPerson:
     def _advance(self, dt: float) -> None:
         self.elapsed += dt
         if self.path is not None:
-            self.position = tuple(float(v) for v in self.path.at(self.elapsed))   # type: ignore[assignment]
+            x, y, z = (float(v) for v in self.path.at(self.elapsed))
+            self.position = (x, y, z)
         else:
             progress = self.elapsed / self.phase_time if self.phase_time > 0 else 1.0
             self.position = _lerp(self.phase_from, self.phase_to, progress)
-        if self.target is not None and self.world.holder.get(self.target.object) == self.agent:
-            self.world.position[self.target.object] = self.position
+        if self.target is not None and self.world.holder.get(self.target.leaf_object) == self.agent:
+            self.world.position[self.target.leaf_object] = self.position
 
     # ------------------------------------------------------------- the ideal tracker
 

@@ -67,6 +67,13 @@ class Node:
         """True for a behaviour node (acts on one object)."""
         return self.kind == Kind.LEAF
 
+    @property
+    def leaf_object(self) -> str:
+        """The object a leaf acts on (the loaders give every leaf one); a ValueError for an inner node."""
+        if self.object is None:
+            raise ValueError("%s %s acts on no object: it is not a leaf" % (self.kind, self.name))
+        return self.object
+
     def __repr__(self) -> str:
         return "Node(%s %s)" % (self.kind, self.name)
 
@@ -310,7 +317,7 @@ def build_tree(spec: Any, objects: Optional[Dict[str, ObjectSpec]] = None) -> Tr
         objects = {}
         for i, leaf in enumerate(leaves):
             x = -0.3 + 0.6 * i / max(1, len(leaves) - 1)
-            objects.setdefault(leaf.object, ObjectSpec(leaf.object, (x, 0.2, 0.0), (x, -0.2, 0.0)))
+            objects.setdefault(leaf.leaf_object, ObjectSpec(leaf.leaf_object, (x, 0.2, 0.0), (x, -0.2, 0.0)))
     data_names = [n.name for n in _preorder(root)]
     if len(set(data_names)) != len(data_names):
         raise TreeError("<built>", "", "duplicate node names")
