@@ -43,7 +43,8 @@ _REQUEST_IDS = itertools.count(1)          # every Request's id is unique in the
 
 Vector = Tuple[float, float, float]
 Quaternion = Tuple[float, float, float, float]
-IK = Callable[[str, Sequence[float], Sequence[float], Optional[Sequence[float]]], Optional[List[float]]]
+Coordinates = Union[Sequence[float], np.ndarray]   # a point or an orientation: a list, a tuple or a numpy array
+IK = Callable[[str, Coordinates, Coordinates, Optional[Sequence[float]]], Optional[List[float]]]
 
 
 def joint_names(arm: str) -> List[str]:
@@ -100,7 +101,7 @@ class Checks:
     goal_tolerance: float = 0.02
     pose_timeout: float = 1.0
 
-    def on_the_table(self, point: Sequence[float]) -> bool:
+    def on_the_table(self, point: Coordinates) -> bool:
         """Whether a table-frame point lies over the table top."""
         return abs(point[0]) <= self.table_size[0] / 2 and abs(point[1]) <= self.table_size[1] / 2
 
@@ -177,7 +178,7 @@ class Planner:
         self.motion = config.motion
         self.ik = ik
 
-    def pick_and_place(self, arm: str, name: str, pick: Sequence[float], place: Sequence[float],
+    def pick_and_place(self, arm: str, name: str, pick: Coordinates, place: Coordinates,
                        q: Sequence[float]) -> Union[List[Phase], str]:
         """The phases that move object `name` standing at `pick` (its bottom centre, base frame) to
         stand at `place`, with the arm now at `q`; or why it cannot."""
@@ -209,8 +210,8 @@ class Planner:
                     Phase("release", gripper=RELEASE), Phase("retreat", retreat), Phase("home", [home])]
         return why
 
-    def put_down(self, arm: str, name: str, where: Sequence[float], gripper_at: Sequence[float],
-                 orientation: Sequence[float], q: Sequence[float], as_place: bool = False) -> Union[List[Phase], str]:
+    def put_down(self, arm: str, name: str, where: Coordinates, gripper_at: Coordinates,
+                 orientation: Coordinates, q: Sequence[float], as_place: bool = False) -> Union[List[Phase], str]:
         """The phases that put the held object down standing at `where` (base frame), then release,
         retreat and go home; the gripper is now at `gripper_at` with `orientation`, the arm at `q`.
         With `as_place` it is the goal's own place (phases carry and place, not put_down)."""
@@ -229,7 +230,7 @@ class Planner:
                  else [Phase("put_down", [q_over] + lowering)])
         return moves + [Phase("release", gripper=RELEASE), Phase("retreat", retreat), Phase("home", [home])]
 
-    def retreat(self, arm: str, gripper_at: Sequence[float], orientation: Sequence[float], q: Sequence[float],
+    def retreat(self, arm: str, gripper_at: Coordinates, orientation: Coordinates, q: Sequence[float],
                 release: bool) -> List[Phase]:
         """Open first (with `release`), go up by the approach height, then home: the way out of a
         goal that ends early. Parts that cannot be solved are left out (the arm stays)."""
@@ -270,11 +271,12 @@ class Planner:
     def _home(self, arm: str, seed: Sequence[float]) -> Optional[List[float]]:
         return self.ik(arm, self.motion.home_position(arm), down(0.0), seed)
 
-    def _line(self, arm: str, start: Sequence[float], end: Sequence[float], orientation: Sequence[float],
+    def _line(self, arm: str, start: Coordinates, end: Coordinates, orientation: Coordinates,
               seed: Sequence[float]) -> Optional[List[List[float]]]:
         """IK waypoints along the straight line from `start` to `end` (every `line_step`), each
         seeded by the previous one; None when a point cannot be reached."""
-        a, b = np.asarray(start, dtype=float), np.asarray(end, dtype=float)
+        a: np.ndarray = np.asarray(start, dtype=float)
+        b: np.ndarray = np.asarray(end, dtype=float)
         steps = max(1, int(math.ceil(float(np.linalg.norm(b - a)) / self.motion.line_step)))
         out: List[List[float]] = []
         q = list(seed)
@@ -313,7 +315,7 @@ class Step(NamedTuple):
 def trajectory_duration(waypoints: Sequence[Sequence[float]], limits: Sequence[float], speed_scale: float) -> float:
     """Seconds for a minimum-jerk move through `waypoints` whose peak joint speed is `speed_scale`
     of `limits` (at least 0.2 s)."""
-    path = np.asarray(waypoints, dtype=float)
+    path: np.ndarray = np.asarray(waypoints, dtype=float)
     if len(path) < 2:
         return 0.2
     steps = np.abs(np.diff(path, axis=0)) / (np.asarray(limits, dtype=float) * speed_scale)
@@ -324,7 +326,7 @@ def along(waypoints: Sequence[Sequence[float]], s: float, limits: Sequence[float
     """The point at share `s` of a piecewise-linear joint path, shares measured in time at the
     joints' velocity `limits` (each segment takes as long as its slowest joint needs), so that a
     minimum-jerk `s` keeps every joint within its share of the limits on every segment."""
-    path = np.asarray(waypoints, dtype=float)
+    path: np.ndarray = np.asarray(waypoints, dtype=float)
     costs = np.max(np.abs(np.diff(path, axis=0)) / np.asarray(limits, dtype=float), axis=1)
     total = float(np.sum(costs))
     if total <= 1e-12:
@@ -456,8 +458,20 @@ class Request(NamedTuple):
     release: bool                      # a retreat opens the gripper first
 
 
-def refusal(checks: Checks, name: str, known: Sequence[str], arm: str, here: Sequence[float],
-            place: Sequence[float]) -> str:
+def vector(values: Coordinates) -> Vector:
+    """A point as a tuple of three floats."""
+    x, y, z = (float(v) for v in values)
+    return (x, y, z)
+
+
+def quaternion(values: Coordinates) -> Quaternion:
+    """An orientation as a tuple of four floats (x, y, z, w)."""
+    x, y, z, w = (float(v) for v in values)
+    return (x, y, z, w)
+
+
+def refusal(checks: Checks, name: str, known: Sequence[str], arm: str, here: Coordinates,
+            place: Coordinates) -> str:
     """Why a goal for `name`, standing at `here` and to stand at `place` (table frame), is
     refused; '' when it is not."""
     if name not in known:
@@ -475,15 +489,15 @@ def refusal(checks: Checks, name: str, known: Sequence[str], arm: str, here: Seq
     return ""
 
 
-def arms_for(arm: str, pick: Sequence[float]) -> Tuple[str, ...]:
+def arms_for(arm: str, pick: Coordinates) -> Tuple[str, ...]:
     """The arms to try for an object at `pick` (base frame): the one asked, else the nearer first."""
     if arm:
         return (arm,)
     return ("left", "right") if pick[1] >= 0 else ("right", "left")
 
 
-def placement(config: Config, name: str, bottom: Sequence[float], orientation: Sequence[float],
-              place: Sequence[float]) -> str:
+def placement(config: Config, name: str, bottom: Coordinates, orientation: Coordinates,
+              place: Coordinates) -> str:
     """'' when the object, its bottom at `bottom` with `orientation`, stands at `place`; else why not."""
     off = math.hypot(bottom[0] - place[0], bottom[1] - place[1])
     upright = not config.objects.get(name, Grasp()).upright or is_upright(orientation)
@@ -492,7 +506,7 @@ def placement(config: Config, name: str, bottom: Sequence[float], orientation: S
     return "%s placed %.3f m from its goal%s" % (name, off, "" if upright else ", tipped over")
 
 
-def rotation(orientation: Sequence[float]) -> np.ndarray:
+def rotation(orientation: Coordinates) -> np.ndarray:
     """The rotation matrix of a unit quaternion (x, y, z, w)."""
     x, y, z, w = orientation
     return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
@@ -500,7 +514,7 @@ def rotation(orientation: Sequence[float]) -> np.ndarray:
                      [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
 
 
-def is_upright(orientation: Sequence[float], tolerance: float = 0.2) -> bool:
+def is_upright(orientation: Coordinates, tolerance: float = 0.2) -> bool:
     """Whether the z axis of an (x, y, z, w) orientation is within `tolerance` rad of vertical."""
     return math.acos(max(-1.0, min(1.0, float(rotation(orientation)[2, 2])))) <= tolerance
 
@@ -514,13 +528,13 @@ class Job:
     is commanded nothing (Baxter holds its last position command). `outcome` is None while the
     job runs, then '' (the plan ran to its end), CANCELLED, or why it failed."""
 
-    def __init__(self, config: Config, name: str, arms: Sequence[str], pick: Sequence[float],
-                 place: Sequence[float], readings: Dict[str, ArmReading], holding: bool = False) -> None:
+    def __init__(self, config: Config, name: str, arms: Sequence[str], pick: Coordinates,
+                 place: Coordinates, readings: Dict[str, ArmReading], holding: bool = False) -> None:
         self.config = config
         self.name = name
         self.arm = arms[0]
-        self.pick = tuple(float(v) for v in pick)
-        self.place = tuple(float(v) for v in place)
+        self.pick = vector(pick)
+        self.place = vector(place)
         self.run: Optional[Run] = None
         self.cancelled = False
         self.failure = ""
@@ -619,5 +633,5 @@ class Job:
         self._awaited, self._asked_at = next(_REQUEST_IDS), None
         self._q = readings[arms[0]].q
         self._request = Request(self._awaited, kind, self.name, arms, self.pick, self.place,
-                                {arm: list(readings[arm].q) for arm in arms}, tuple(at), tuple(orientation),
+                                {arm: list(readings[arm].q) for arm in arms}, vector(at), quaternion(orientation),
                                 release)

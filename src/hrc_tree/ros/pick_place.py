@@ -56,7 +56,8 @@ from std_srvs.srv import SetBool, SetBoolResponse
 
 from hrc_tree import pick_place
 from hrc_tree.msg import ArmState, ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
-from hrc_tree.pick_place import AT_PLACE, ARMS, CANCELLED, GRIP, ArmReading, GripperReading, Job, Planner, joint_names
+from hrc_tree.pick_place import (AT_PLACE, ARMS, CANCELLED, GRIP, ArmReading, Coordinates, GripperReading, Job, Planner,
+                                 Quaternion, joint_names)
 from hrc_tree.ros import checks, convert
 from hrc_tree.ros.goal_client import ClientWatch, goal_client
 from hrc_tree.ros.task_tree import package_file
@@ -79,10 +80,10 @@ class ServiceIK:
                                                 SolvePositionIK) for arm in ARMS}
         self.calls = 0
 
-    def __call__(self, arm: str, position: Sequence[float], orientation: Sequence[float],
+    def __call__(self, arm: str, position: Coordinates, orientation: Coordinates,
                  seed: Optional[Sequence[float]]) -> Optional[List[float]]:
         request = SolvePositionIKRequest()
-        pose = PoseStamped(pose=convert.pose_msg(position, orientation))
+        pose = PoseStamped(pose=convert.pose_msg(pick_place.vector(position), pick_place.quaternion(orientation)))
         pose.header.frame_id = self.base_frame
         pose.header.stamp = rospy.Time(0)
         request.pose_stamp = [pose]
@@ -110,7 +111,7 @@ class Arms:
 
     def __init__(self) -> None:
         self.joints: Dict[str, float] = {}
-        self.endpoint: Dict[str, Tuple[np.ndarray, Tuple[float, ...]]] = {}
+        self.endpoint: Dict[str, Tuple[np.ndarray, Quaternion]] = {}
         self.gripper: Dict[str, EndEffectorState] = {}
         self.robot: Optional[AssemblyState] = None
 
@@ -212,6 +213,7 @@ class PickPlaceNode:
         """Before serving: Baxter's states, the robot enabled, the grippers calibrated, tf."""
         if not self.arms.ready():
             return
+        assert self.arms.robot is not None               # ready() waits for it
         if not self.arms.robot.enabled:
             if self.enable:
                 self.enable_pub.publish(Bool(True))
@@ -323,6 +325,7 @@ class PickPlaceNode:
     def _adopt(self, handle: Any) -> None:
         """A goal for the object the arm is working on continues that work (a restarted client)."""
         job = self.job
+        assert job is not None                           # _on_goal adopts a goal only for a running job
         if self.handle is not None:
             self.handle.set_canceled(PickPlaceResult(False, "superseded by a new goal for the same object", job.arm),
                                      "superseded")
@@ -441,7 +444,7 @@ class PickPlaceNode:
             return self.poses[name][1]
         return np.asarray(self.tree.objects[name].start, dtype=float)
 
-    def _to_base(self, point: Sequence[float]) -> np.ndarray:
+    def _to_base(self, point: Coordinates) -> np.ndarray:
         """A table-frame point in Baxter's base frame (tf; the transform is static)."""
         t = self.tf_buffer.lookup_transform(self.base_frame, self.frame, rospy.Time(0)).transform
         q = t.rotation
@@ -453,7 +456,9 @@ class PickPlaceNode:
         out = {}
         for arm in ARMS:
             at, orientation = self.arms.endpoint[arm]
-            out[arm] = ArmReading(self.arms.q(arm), tuple(at), orientation, self._gripper_reading(arm))
+            q = self.arms.q(arm)
+            assert q is not None                         # read once the arms are ready()
+            out[arm] = ArmReading(q, pick_place.vector(at), orientation, self._gripper_reading(arm))
         return out
 
     # ------------------------------------------------------------- planning (worker thread)

@@ -19,7 +19,7 @@ import numpy as np
 import pybullet as p
 
 from hrc_tree import pick_place
-from hrc_tree.pick_place import ARMS, GRIP, ArmReading, GripperReading, Job, Planner
+from hrc_tree.pick_place import ARMS, GRIP, ArmReading, Coordinates, GripperReading, Job, Planner
 from hrc_tree.sim.baxter import GRIPPER_FRAME
 from hrc_tree.sim.gripper import HARDWARE_ID, ElectricGripper
 from hrc_tree.sim.ik_solver import IkSolver, SeedMode
@@ -49,7 +49,7 @@ class DirectArm:
 
     # ------------------------------------------------------------- requests
 
-    def start(self, name: str, arm: str = "", place: Optional[Sequence[float]] = None) -> str:
+    def start(self, name: str, arm: str = "", place: Optional[Coordinates] = None) -> str:
         """Begin a goal (its plan is solved at once); '' when accepted, else why it is refused."""
         if self.job is not None:
             return "busy with %s: cancel it first" % self.job.name
@@ -57,8 +57,8 @@ class DirectArm:
         here = self.world.object_resting_position(name) if name in objects else np.zeros(3)
         if self.world.held_by_person is not None and self.world.held_by_person[0] == name:
             here = here + (0.0, 0.0, 1.0)                 # lifted: someone holds it
-        goal = np.asarray(place if place is not None else (objects[name].goal if name in objects else here),
-                          dtype=float)
+        goal: np.ndarray = np.asarray(place if place is not None
+                                      else (objects[name].goal if name in objects else here), dtype=float)
         why = pick_place.refusal(self.config.checks, name, list(objects), arm, here, goal)
         if why:
             return why
@@ -143,20 +143,21 @@ class DirectArm:
         self.sent[arm] = (args, self.sequence)
         self.grippers[arm].command(HARDWARE_ID, "go", args, SENDER, self.sequence, robot_enabled=True)
 
-    def _ik(self, arm: str, position: Sequence[float], orientation: Sequence[float],
+    def _ik(self, arm: str, position: Coordinates, orientation: Coordinates,
             seed: Optional[Sequence[float]]) -> Optional[List[float]]:
         """IK of a base-frame pose as the IK service solves it (seed mode auto)."""
         names = pick_place.joint_names(arm)
         user = dict(zip(names, seed)) if seed is not None else None
         current = dict(zip(names, self.world.robot.arm_positions(arm)))
-        answer, _ = self.solver.solve(arm, position, orientation, SeedMode.AUTO, user, current)
+        answer, _ = self.solver.solve(arm, pick_place.vector(position), pick_place.quaternion(orientation),
+                                      SeedMode.AUTO, user, current)
         return answer.joints if answer.valid else None
 
     def close(self) -> None:
         """Disconnect the solver's private client (the world is the caller's)."""
         self.solver.close()
 
-    def _to_base(self, point: Sequence[float]) -> np.ndarray:
+    def _to_base(self, point: Coordinates) -> np.ndarray:
         return np.asarray(p.multiplyTransforms(*self._base_inverse, point, (0.0, 0.0, 0.0, 1.0))[0])
 
     def _placement(self, job: Job) -> str:
