@@ -20,7 +20,7 @@ once per pixel of the image when the model is first used, so it may be slow.
 """
 
 from dataclasses import dataclass
-from typing import Any, Dict, Optional, Sequence, Tuple
+from typing import Any, Dict, Optional, Sequence, Tuple, Union
 
 import cv2
 import numpy as np
@@ -60,7 +60,7 @@ class HandDetectorConfig:
         pairs = [("hsv", self.hsv_low, self.hsv_high), ("ycrcb", self.ycrcb_low, self.ycrcb_high),
                  ("workspace", self.workspace_min, self.workspace_max)]
         for name, low, high in pairs:
-            if low is not None and any(a > b for a, b in zip(low, high)):
+            if low is not None and high is not None and any(a > b for a, b in zip(low, high)):
                 raise ValueError("%s: every low bound must be <= its high bound, got %s and %s"
                                  % (name, list(low), list(high)))
         if not any(self.person_side):
@@ -105,7 +105,7 @@ class CameraModel:
             raise ValueError("K must have 9 numbers (row-major 3×3), got %d" % len(k))
         return cls(k[0], k[4], k[2], k[5], width, height, camera_to_table)
 
-    def rays(self, u: np.ndarray, v: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    def rays(self, u: Union[float, np.ndarray], v: Union[float, np.ndarray]) -> Tuple[np.ndarray, np.ndarray]:
         """Pixel (u, v) -> the camera-frame ray (x/z, y/z). The one place of the back-projection."""
         return (np.asarray(u, dtype=float) - self.cx) / self.fx, (np.asarray(v, dtype=float) - self.cy) / self.fy
 
@@ -140,7 +140,7 @@ class CameraModel:
 def look_at(eye: Sequence[float], target: Sequence[float]) -> np.ndarray:
     """camera_to_table (4×4) of an optical frame (x right, y down, z forward) at `eye` looking at
     `target`, z up in the world."""
-    eye_v = np.asarray(eye, dtype=float)
+    eye_v: np.ndarray = np.asarray(eye, dtype=float)
     forward = np.asarray(target, dtype=float) - eye_v
     forward /= np.linalg.norm(forward)
     right = np.cross(forward, (0.0, 0.0, 1.0))
@@ -224,7 +224,7 @@ def _far_end(contour: np.ndarray, skin: np.ndarray, depth: np.ndarray, camera: C
     """The hand as the end of a hand-and-forearm blob: its skin pixels (table frame) within
     hand_length of the one farthest from the person, their median point and mean pixel."""
     x0, y0, w, h = cv2.boundingRect(contour)
-    blob = np.zeros((h, w), dtype=np.uint8)
+    blob: np.ndarray = np.zeros((h, w), dtype=np.uint8)
     cv2.drawContours(blob, [contour], -1, 255, thickness=-1, offset=(-x0, -y0))
     z = depth_metres(depth[y0:y0 + h, x0:x0 + w], config)
     rows, cols = np.nonzero((blob > 0) & (skin[y0:y0 + h, x0:x0 + w] > 0) & (z > 0) & np.isfinite(z))
@@ -233,7 +233,7 @@ def _far_end(contour: np.ndarray, skin: np.ndarray, depth: np.ndarray, camera: C
     zs = z[rows, cols]
     c = camera.table_coefficients()[:, y0 + rows, x0 + cols]
     points = (c * zs).T + camera.camera_to_table[:3, 3]
-    side = np.asarray(config.person_side, dtype=float)
+    side: np.ndarray = np.asarray(config.person_side, dtype=float)
     reach = points @ (side / np.linalg.norm(side))
     hand = reach <= reach.min() + config.hand_length
     position = np.median(points[hand], axis=0)
@@ -243,7 +243,7 @@ def _far_end(contour: np.ndarray, skin: np.ndarray, depth: np.ndarray, camera: C
 
 
 def _check_frame(bgr: Any, depth: Any, camera: CameraModel) -> None:
-    if not isinstance(bgr, np.ndarray) or bgr.dtype != np.uint8 or bgr.ndim != 3 or bgr.shape[2] != 3:
+    if not isinstance(bgr, np.ndarray) or bgr.dtype != np.uint8 or bgr.ndim != 3 or bgr.shape[-1] != 3:
         raise FrameError("the colour image must be an H×W×3 uint8 BGR array, got %s"
                          % _describe(bgr))
     if not isinstance(depth, np.ndarray) or depth.ndim != 2 or depth.dtype not in (
@@ -266,7 +266,7 @@ def _describe(image: Any) -> str:
     return "a %s" % type(image).__name__
 
 
-def _nothing(depth: np.ndarray) -> None:
+def _nothing(depth: np.ndarray) -> Optional[HandDetection]:
     """No hand: None, unless the depth image has no valid pixel at all (FrameError)."""
     if depth.dtype == np.uint16:
         valid = cv2.countNonZero(depth) > 0
@@ -317,7 +317,7 @@ def _skin_depths(contour: np.ndarray, skin: np.ndarray, depth: np.ndarray, confi
     x0, y0, x1, y1 = box
     if x1 <= x0 or y1 <= y0:
         return np.zeros(0, dtype=np.float32)
-    blob = np.zeros((y1 - y0, x1 - x0), dtype=np.uint8)
+    blob: np.ndarray = np.zeros((y1 - y0, x1 - x0), dtype=np.uint8)
     cv2.drawContours(blob, [contour], -1, 255, thickness=-1, offset=(-x0, -y0))
     z = depth_metres(depth[y0:y1, x0:x1], config)
     return z[(blob > 0) & (skin[y0:y1, x0:x1] > 0) & (z > 0) & np.isfinite(z)]
