@@ -273,7 +273,7 @@ def _summary(tree: Tree, world: World, controllers: Sequence[Controller], issues
                             if leaf.name in world.placed_by},
             "collisions": issues + conflicts, "issues": issues, "robot_conflicts": conflicts,
             "answers": [{"node": a["node"], "heard": a["heard"], "winner": a["winner"]} for a in answers],
-            "makespan_s": round(finished_at, 3) if done else None,
+            "makespan_s": round(finished_at, 3) if finished_at is not None else None,
             "placed_at": {leaf: round(t, 3) for leaf, t in world.placed_at.items()},
             "question_delay_s": question_delays,
             "agents": {c.agent: c.kind for c in controllers},

@@ -12,7 +12,7 @@ from typing import Any, Dict, List, Optional, Protocol, Sequence, Set, Tuple, Un
 
 from hrc_tree import dialogue, settings
 from hrc_tree.common import Action, Kind, LineKind
-from hrc_tree.engine import Command, ExecResult, Issue, ObjectObservation, Resolution
+from hrc_tree.engine import Command, ExecResult, Executor, Issue, ObjectObservation, Resolution
 from hrc_tree.tree import Node, Point, Tree, TreeError, available_leaves, read_yaml
 
 
@@ -172,7 +172,7 @@ class World:
         self.position[leaf.leaf_object] = (at[0], at[1], 0.0)
 
 
-class SimArm:
+class SimArm(Executor):
     """A robot's arm: pick-and-place phases timed from distances; honours hold and cancel."""
 
     def __init__(self, agent: str, config: ArmConfig, world: World, home: Point) -> None:

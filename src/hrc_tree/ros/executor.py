@@ -21,7 +21,7 @@ from actionlib_msgs.msg import GoalStatus, GoalStatusArray
 from std_srvs.srv import SetBool
 
 from hrc_tree.common import Action
-from hrc_tree.engine import Command, ExecResult
+from hrc_tree.engine import Command, ExecResult, Executor
 from hrc_tree.msg import ArmState, PickPlaceAction, PickPlaceGoal
 from hrc_tree.ros import convert
 
@@ -56,7 +56,7 @@ class HoldCaller:
             rospy.logwarn("%s failed: %s", where, err)
 
 
-class ActionExecutor:
+class ActionExecutor(Executor):
     """Sends a robot controller's commands to a PickPlace action server."""
 
     def __init__(self, action: str, report: Callable[[ExecResult], None], log: convert.LogOnce) -> None:
