@@ -31,7 +31,7 @@ import os
 import queue
 import sys
 import time
-from typing import Any, Callable, Dict, List, Optional, Tuple
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 import rosgraph
 import rospkg
@@ -128,7 +128,7 @@ class RobotSenses:
 
     def efficiency(self, leaf: Node) -> float:
         """Engine callback (runs inside the tick)."""
-        target = self.objects[leaf.object]
+        target = self.objects[leaf.leaf_object]
         if self.base is not None and _dist(self.base, target) > self.reach:
             return 0.0
         origins = self.ees or ([self.base] if self.base is not None else [])
@@ -137,7 +137,7 @@ class RobotSenses:
         return 1.0 / (1.0 + min(_dist(o, target) for o in origins))
 
 
-def _dist(a: Point, b: Point) -> float:
+def _dist(a: Sequence[float], b: Sequence[float]) -> float:
     return math.sqrt(sum((x - y) ** 2 for x, y in zip(a, b)))
 
 
@@ -210,7 +210,7 @@ class TaskTreeNode:
         self.perception_grace = convert.number_param("~perception_grace", 2.0, zero_ok=True)
         self.careful_until = 0.0
         self.taken_distance = convert.number_param("~taken_distance", 0.05)
-        self.picking: Optional[Tuple[str, Point]] = None     # the goal's leaf, its object where it was
+        self.picking: Optional[Tuple[str, Sequence[float]]] = None   # the goal's leaf, its object where it was
         self.issue_sent = 0.0
         self.paused: Optional[bool] = None
         self.started_at = rospy.get_time()
@@ -272,9 +272,9 @@ class TaskTreeNode:
             self.book.add(issue.id, issue.node, issue.agents)
             self.issue_pub.publish(convert.issue_msg(issue, stamp))
             self.issue_sent = now
-        issue = c.open_issue
-        if issue is not None and issue.id and not out.issues and now - self.issue_sent >= self.issue_repeat:
-            self.issue_pub.publish(convert.issue_msg(issue, stamp))   # still open (for a restarted dialogue)
+        open_issue = c.open_issue
+        if open_issue is not None and open_issue.id and not out.issues and now - self.issue_sent >= self.issue_repeat:
+            self.issue_pub.publish(convert.issue_msg(open_issue, stamp))   # still open (for a restarted dialogue)
             self.issue_sent = now
         for change in out.changes:
             if self.tree.node(change.node).is_leaf or change.node == self.tree.root.name:
@@ -430,7 +430,9 @@ class TaskTreeNode:
         if self.person:
             self.perception.heard("perception", received)
         if self.kind == AgentKind.HUMAN:
-            self.controller.on_object_status(convert.observation_from_msg(msg))
+            observation = convert.observation_from_msg(msg)     # not None: object_status_problem checked the numbers
+            if observation is not None:
+                self.controller.on_object_status(observation)
 
     def _resolution(self, msg: Resolution) -> None:
         if not self.inbound.allowed("/hrc/resolution", msg, self.senders["resolution"]):
