@@ -59,7 +59,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         print("hrc_tree listen: error: %s" % err, file=sys.stderr)
         return 2
     if not args.mic:        # the whole file at once, with the half second of room a microphone has around it
-        pad = np.zeros(speech.RATE // 2, np.int16)
+        pad: np.ndarray = np.zeros(speech.RATE // 2, np.int16)
         whole = speech.chunks(np.concatenate([pad, mic.audio, pad]), 0.1)
         mic.read = lambda: whole
     lines = 0
@@ -73,8 +73,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                 if recognizer.feed(chunk):
                     while True:
                         recognizer.end_of_utterance()
-                        print(describe(fed, recognizer.last, config.asr), flush=True)
-                        lines += 1
+                        if recognizer.last is not None:     # feed() said an utterance ended
+                            print(describe(fed, recognizer.last, config.asr), flush=True)
+                            lines += 1
                         if not recognizer.feed(chunk[:0]):
                             break
             if not args.mic:
@@ -91,8 +92,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         mic.close()
     if recognizer.in_speech:
         recognizer.end_of_utterance()
-        print(describe(fed, recognizer.last, config.asr))
-        lines += 1
+        if recognizer.last is not None:
+            print(describe(fed, recognizer.last, config.asr))
+            lines += 1
     if not lines:
         print("no speech found (is the level too low? the microphone node logs it)")
     return 0

@@ -22,7 +22,7 @@ import subprocess
 import sys
 from collections import deque
 from dataclasses import dataclass
-from typing import Callable, Deque, List, Optional, TextIO, Tuple, Union
+from typing import Callable, Deque, Dict, List, Optional, TextIO, Tuple, Union
 
 import numpy as np
 
@@ -63,7 +63,7 @@ def _samples(audio: Audio) -> np.ndarray:
 def _energies(samples: np.ndarray) -> np.ndarray:
     """dB (re 1 LSB²) of each whole 10 ms frame."""
     n = len(samples) // FRAME
-    frames = samples[:n * FRAME].astype(np.float64).reshape(n, FRAME)
+    frames: np.ndarray = samples[:n * FRAME].astype(np.float64).reshape(n, FRAME)
     return 10.0 * np.log10(np.mean(frames * frames, axis=1) + 1.0)
 
 
@@ -165,7 +165,7 @@ def _trim(samples: np.ndarray, rate: int, below_db: float = 50.0) -> np.ndarray:
     n = len(samples) // frame
     if n == 0:
         return samples[:0]
-    x = samples[:n * frame].astype(np.float64).reshape(n, frame)
+    x: np.ndarray = samples[:n * frame].astype(np.float64).reshape(n, frame)
     energy = 10.0 * np.log10(np.mean(x * x, axis=1) + 1.0)
     loud = np.flatnonzero(energy > energy.max() - below_db)
     return samples[loud[0] * frame:(loud[-1] + 1) * frame]
@@ -199,7 +199,7 @@ def resample(samples: np.ndarray, source_rate: int, rate: int, half_width: int =
     of the lower Nyquist frequency, `half_width` zero crossings each side)."""
     if source_rate <= 0 or rate <= 0:
         raise ValueError("sampling rates must be > 0, got %r and %r" % (source_rate, rate))
-    x = np.asarray(samples, dtype=np.float64)
+    x: np.ndarray = np.asarray(samples, dtype=np.float64)
     if source_rate == rate or len(x) == 0:
         return np.asarray(samples, dtype=np.int16).copy()
     step = source_rate / rate                       # input samples per output sample
@@ -247,7 +247,7 @@ class EnergyEndpointer:
     def __init__(self, config: ASRConfig) -> None:
         self.config = config
         self._noise: Deque[float] = deque(maxlen=self.HISTORY)
-        self._rest = np.zeros(0, dtype=np.int16)               # samples short of a whole frame
+        self._rest: np.ndarray = np.zeros(0, dtype=np.int16)   # samples short of a whole frame
         keep = self.ONSET + int(round(config.pre_roll * 100))
         self._pre: Deque[Tuple[np.ndarray, float]] = deque(maxlen=keep)     # (frame, energy) before an onset
         self._run = 0
@@ -471,25 +471,31 @@ class YesNoRecognizer:
             d.process_raw(data, full_utt=whole)
 
     def _finish(self, samples: int) -> Recognition:
-        scores, hypotheses = {}, {}
+        scores: Dict[str, Optional[float]] = {}
+        hypotheses: Dict[str, str] = {}
         for polarity, d in list(self._polarity.items()) + [("free", self._free)]:
             d.end_utt()
             hyp = d.hyp()
             hypotheses[polarity] = hyp.hypstr if hyp is not None else ""
             scores[polarity] = d.get_logmath().log(hyp.score) if hyp is not None and hyp.score > 0 else None
         self._use_grammars()                    # the robot's words given during the utterance
-        found = [p for p in (YES, NO) if scores[p] is not None]
+        found: Dict[str, float] = {}                # the polarities that recognised something, in order
+        for p in (YES, NO):
+            score = scores[p]
+            if score is not None:
+                found[p] = score
         if not found:
             return Recognition("", None, "")
-        best = max(found, key=lambda p: scores[p])
+        best = max(found, key=found.__getitem__)
         hypothesis = hypotheses[best]
         heard = " ".join(w for w in hypothesis.split() if not w.startswith(ECHO))
         if not heard:
             return Recognition("", None, hypothesis)            # only the robot's own words
         frames = max(1, samples // FRAME)
         other = scores[NO if best == YES else YES]
-        margin = (scores[best] - other) / frames if other is not None else math.inf
-        free = (scores["free"] - scores[best]) / frames if scores["free"] is not None else 0.0
+        margin = (found[best] - other) / frames if other is not None else math.inf
+        free_score = scores["free"]
+        free = (free_score - found[best]) / frames if free_score is not None else 0.0
         answer = classify(heard, self.vocabulary)
         c = self.config
         trusted = answer == best and (margin >= c.yes_margin and free <= c.yes_free if best == YES
