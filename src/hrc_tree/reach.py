@@ -4,7 +4,7 @@ person (hrc_tree.sim, sim_human) and by the intention benchmark."""
 
 import math
 from dataclasses import dataclass
-from typing import Sequence, Tuple
+from typing import Sequence, Tuple, Union
 
 import numpy as np
 
@@ -47,10 +47,12 @@ class ReachStyle:
     spread: float = math.radians(70)               # the grasp point's bearing: ± this from the hand's side
 
 
-def grasp_point(rng: np.random.Generator, start: Sequence[float], obj: Sequence[float],
+def grasp_point(rng: np.random.Generator, start: Union[Sequence[float], np.ndarray],
+                obj: Union[Sequence[float], np.ndarray],
                 style: ReachStyle = ReachStyle()) -> np.ndarray:
     """Where the hand stops to grasp `obj`: beside it, on the side the hand comes from."""
-    start_v, obj_v = np.asarray(start, dtype=float), np.asarray(obj, dtype=float)
+    start_v: np.ndarray = np.asarray(start, dtype=float)
+    obj_v: np.ndarray = np.asarray(obj, dtype=float)
     towards = start_v[:2] - obj_v[:2]
     angle = math.atan2(towards[1], towards[0]) + rng.uniform(-style.spread, style.spread)
     side = rng.uniform(*style.beside)
@@ -58,7 +60,8 @@ def grasp_point(rng: np.random.Generator, start: Sequence[float], obj: Sequence[
                      obj_v[2] + rng.uniform(*style.above)])
 
 
-def random_reach(rng: np.random.Generator, start: Sequence[float], obj: Sequence[float],
+def random_reach(rng: np.random.Generator, start: Union[Sequence[float], np.ndarray],
+                 obj: Union[Sequence[float], np.ndarray],
                  style: ReachStyle = ReachStyle()) -> HandPath:
     """A reach from `start` to beside `obj`, its shape drawn from `style`."""
     end = grasp_point(rng, start, obj, style)
@@ -79,8 +82,8 @@ class PersonMotion:
 
     def plan(self, phase: str, start: Sequence[float], target: Sequence[float], duration: float) -> HandPath:
         """The path of one phase (`duration` is the script's; reaches draw their own)."""
-        begin = np.asarray(start, dtype=float)
-        end = np.asarray(target, dtype=float)
+        begin: np.ndarray = np.asarray(start, dtype=float)
+        end: np.ndarray = np.asarray(target, dtype=float)
         if phase == "reach":
             return random_reach(self.rng, begin, end, self.style)
         if phase == "carry":

@@ -71,7 +71,7 @@ def check(name: str, value: str, rule: str, args: Dict[str, str]) -> str:
 def problems(pairs: Dict[str, List[str]]) -> List[Tuple[str, str, str]]:
     """(name, value, why) for each bad argument, in name order; the tree before the scenario."""
     args = {name: str(pair[0]) for name, pair in pairs.items()}
-    bad = []
+    bad: List[Tuple[str, str, str]] = []
     order = sorted(pairs, key=lambda n: (str(pairs[n][1]) == "scenario", n))
     for name in order:
         value, rule = str(pairs[name][0]), str(pairs[name][1])

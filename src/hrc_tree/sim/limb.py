@@ -55,7 +55,7 @@ class Limb:
         self.joints = tuple(joints)
         self.side = self.joints[0].split("_")[0]
         self._index = {name: k for k, name in enumerate(self.joints)}
-        table = np.asarray(limits, dtype=float)
+        table: np.ndarray = np.asarray(limits, dtype=float)
         self.lower, self.upper, self.velocity, self.effort = table.T
         self.speed_ratio = DEFAULT_SPEED_RATIO
         self.timeout = DEFAULT_TIMEOUT

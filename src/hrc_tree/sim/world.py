@@ -7,7 +7,7 @@ an object the person holds follows the hand rigidly and drops onto the table whe
 """
 
 import math
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import pybullet as p
@@ -51,7 +51,7 @@ class World:
             self.robot.reset_arm(arm, rest)
         self.robot.hold_position({})
         self.hand, self.forearm = self._person()
-        self.hand_position = np.asarray(scene.human.home, dtype=float)
+        self.hand_position: np.ndarray = np.asarray(scene.human.home, dtype=float)
         self.held_by_person: Optional[Tuple[str, np.ndarray]] = None   # (object, offset from the hand)
         self.grasps: Dict[str, Grasp] = {arm: Grasp(self, arm) for arm in ARMS}
         self.set_hand(self.hand_position)
@@ -126,10 +126,10 @@ class World:
 
     # ------------------------------------------------------------- the person
 
-    def set_hand(self, position: Sequence[float]) -> None:
+    def set_hand(self, position: Union[Sequence[float], np.ndarray]) -> None:
         """Put the hand's centre at `position`, the forearm behind it towards the elbow."""
         h = self.scene.human
-        hand = np.asarray(position, dtype=float)
+        hand: np.ndarray = np.asarray(position, dtype=float)
         back = np.asarray(h.elbow, dtype=float) - hand
         back /= max(float(np.linalg.norm(back)), 1e-9)
         yaw = math.atan2(-back[1], -back[0])                 # the fingers point away from the elbow
@@ -224,10 +224,10 @@ class World:
             lightSpecularCoeff=0.05, physicsClientId=self.client)
         rgba = np.asarray(rgba, dtype=np.uint8).reshape(cam.height, cam.width, 4)
         bgr = np.ascontiguousarray(rgba[:, :, 2::-1])
-        buffer = np.asarray(depth_buffer, dtype=np.float32).reshape(cam.height, cam.width)
+        buffer: np.ndarray = np.asarray(depth_buffer, dtype=np.float32).reshape(cam.height, cam.width)
         z = cam.far * cam.near / (cam.far - (cam.far - cam.near) * buffer)     # metres along the optical axis
-        depth = np.where((buffer < 1.0) & (z >= cam.near), np.round(z * 1000.0), 0).astype(np.uint16)
-        segmentation = np.asarray(seg, dtype=np.int32).reshape(cam.height, cam.width)
+        depth: np.ndarray = np.where((buffer < 1.0) & (z >= cam.near), np.round(z * 1000.0), 0).astype(np.uint16)
+        segmentation: np.ndarray = np.asarray(seg, dtype=np.int32).reshape(cam.height, cam.width)
         return bgr, depth, segmentation
 
     def intrinsics(self) -> List[float]:
