@@ -148,21 +148,24 @@ def classify(words: str, vocabulary: Optional[Vocabulary] = None) -> Optional[st
     best: List[Optional[Tuple[int, Set[frozenset]]]] = [None] * (len(tokens) + 1)
     best[0] = (0, {frozenset()})
     for i in range(len(tokens)):
-        if best[i] is None:
+        here = best[i]
+        if here is None:
             continue
-        parts, readings = best[i]
+        parts, readings = here
         for phrase, polarity in phrases:
             j = i + len(phrase)
             if tokens[i:j] != phrase:
                 continue
             new = {r | {polarity} if polarity else r for r in readings}
-            if best[j] is None or parts + 1 < best[j][0]:
+            there = best[j]
+            if there is None or parts + 1 < there[0]:
                 best[j] = (parts + 1, new)
-            elif parts + 1 == best[j][0]:
-                best[j][1].update(new)
-    if not tokens or best[-1] is None:
+            elif parts + 1 == there[0]:
+                there[1].update(new)
+    whole = best[-1]
+    if not tokens or whole is None:
         return None
-    answers = {next(iter(r)) if len(r) == 1 else None for r in best[-1][1]}
+    answers = {next(iter(r)) if len(r) == 1 else None for r in whole[1]}
     return answers.pop() if len(answers) == 1 else None
 
 

@@ -17,7 +17,7 @@ import re
 import struct
 import sys
 from dataclasses import dataclass, field
-from typing import Dict, Iterable, List, NamedTuple, Optional, Sequence, Tuple
+from typing import Any, Dict, Iterable, List, NamedTuple, Optional, Sequence, Tuple
 
 from hrc_tree.common import Kind, State
 
@@ -152,7 +152,7 @@ def read_bag(path: str) -> Recording:
     return _recording(raw)
 
 
-def _recording(raw: List[Tuple[str, object, float]]) -> Recording:
+def _recording(raw: List[Tuple[str, Any, float]]) -> Recording:
     rec = Recording(origin=min(t for _topic, _msg, t in raw))
     issues = set()                     # an open issue is published again each second: its first only
     for topic, msg, stamp in sorted(raw, key=lambda r: r[2]):

@@ -15,7 +15,7 @@ from hrc_tree.common import State
 from hrc_tree.tree import Tree
 
 # 256-colour palette indices: brown, orange, green, blue (Fig. 5).
-STATE_COLOURS = {State.INACTIVE: 130, State.ACTIVE: 208, State.WORKING: 34, State.DONE: 33}
+STATE_COLOURS: Dict[str, int] = {State.INACTIVE: 130, State.ACTIVE: 208, State.WORKING: 34, State.DONE: 33}
 RESET = "\x1b[0m"
 HOME = "\x1b[H"
 CLEAR_LINE = "\x1b[K"

@@ -187,7 +187,7 @@ class ElectricGripper:
 
     def _go(self, args: Dict[str, Any]) -> str:
         position = args.get("position")
-        if not _percent(position):
+        if position is None or not _percent(position):
             return "position must be a number from 0 (closed) to 100 (open), got %r" % (position,)
         speed = self.parameters["velocity"] / 100.0 / FULL_STROKE_TIME
         self._start("go", float(position) / 100.0, speed, self.max_force * self.parameters["moving_force"] / 100.0)
