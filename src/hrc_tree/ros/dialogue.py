@@ -68,7 +68,7 @@ class DialogueNode:
         rospy.Subscriber("/hrc/issue", Issue, lambda msg: self.inbox.put(("issue", msg)), queue_size=10)
         tree = load_tree(rospy.get_param("~tree", "") or package_file("config", "tea_table.yaml"))
         self.tree = tree
-        self.objects = {leaf.name: leaf.object for leaf in tree.leaves}
+        self.objects = {leaf.name: leaf.leaf_object for leaf in tree.leaves}
         self.inbound = checks.Inbound("dialogue")            # [J] messages checked against their claims
         self.senders = {kind: checks.senders(kind) for kind in ("issue", "object_status")}
         self.agents = checks.run_agents()
@@ -132,7 +132,8 @@ class DialogueNode:
         if said and self.echoes and not getattr(self.tts, "busy", False):
             self.echo_until = now + self.config.echo_tail     # then the robot's voice has died away
         if self.echo_until and now >= self.echo_until:
-            self.recognizer.robot_says("")
+            if self.recognizer is not None:                   # always: only echoes set echo_until
+                self.recognizer.robot_says("")
             self.echo_until = 0.0
         for action in n.tick(now):
             self._act(action, now)
@@ -168,7 +169,7 @@ class DialogueNode:
     def _act(self, action: Any, now: float) -> None:
         if isinstance(action, dialogue.Say):
             self.tts.say(action.text)
-            if self.echoes:
+            if self.echoes and self.recognizer is not None:      # echoes: a recognizer that hears the robot
                 self.recognizer.robot_says(action.text)     # its voice in the microphone is not an answer
                 self.echo_until = 0.0
         elif isinstance(action, dialogue.Listen):
