@@ -40,6 +40,7 @@ from hrc_tree.sim.head import Head
 from hrc_tree.sim.ignored import Ignored
 from hrc_tree.sim.ik_solver import IkAnswer, IkProcess
 from hrc_tree.sim.limb import Limb, Mode
+from hrc_tree.sim.world import World
 
 SOFTWARE_VERSION = "1.2.0"
 MOVES = {"joint_command": "joint commands", "command_head_pan": "head pan commands",
@@ -49,7 +50,7 @@ MOVES = {"joint_command": "joint commands", "command_head_pan": "head pan comman
 class BaxterApi:
     """The robot's API in a hrc_tree.sim.world.World; `log` logs each dropped command's cause once."""
 
-    def __init__(self, world: Any, log: convert.LogOnce, rate: float, tf_rate: float) -> None:
+    def __init__(self, world: World, log: convert.LogOnce, rate: float, tf_rate: float) -> None:
         self.world = world
         self.robot = robot = world.robot
         self.log = log

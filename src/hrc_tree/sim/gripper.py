@@ -35,9 +35,15 @@ MOVES = ("calibrate", "go", "grip", "release")
 class FingerDrive(Protocol):
     """The fingers the gripper drives (hrc_tree.sim.grasp.Grasp)."""
 
-    opening: float      # 0 closed .. 1 open
     held: str           # the object held ('' none)
-    force: float        # N per finger
+
+    @property
+    def opening(self) -> float:
+        """0 closed .. 1 open."""
+
+    @property
+    def force(self) -> float:
+        """N per finger."""
 
     def drive(self, opening: float, force: Optional[float] = None, speed: Optional[float] = None) -> None:
         """Drive the fingers towards `opening` with at most `force` N, at `speed` (openings per s)."""
