@@ -264,6 +264,13 @@ class SimArm(Executor):
             self._go("return", self.home)
 
 
+class Robot(Protocol):
+    """What a simulated person sees of a robot: the leaf it is going for (a SimArm, or a view of
+    a robot's published status)."""
+
+    leaf: Optional[Node]
+
+
 class Motion(Protocol):
     """How a person's hand moves in a phase (reach, grasp, carry, place, return)."""
 
@@ -275,7 +282,7 @@ class SimPerson:
     """A person following a script or a random policy, with an ideal intention tracker."""
 
     def __init__(self, agent: str, config: PersonConfig, world: World, steps: Optional[List[Step]],
-                 rng: Optional[random.Random], robots: Sequence[SimArm], motion: Optional[Motion] = None) -> None:
+                 rng: Optional[random.Random], robots: Sequence[Robot], motion: Optional[Motion] = None) -> None:
         self.agent = agent
         self.motion = motion                    # None: straight lines at constant speed
         self.config = config

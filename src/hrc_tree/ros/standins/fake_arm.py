@@ -166,7 +166,7 @@ class FakeArm:
 
     def _holding(self) -> bool:
         leaf = self.arm.leaf
-        return leaf is not None and self.world.holder.get(leaf.object) == self.agent
+        return leaf is not None and self.world.holder.get(leaf.leaf_object) == self.agent
 
     def _free(self) -> bool:
         """Nothing to wind down: the arm is idle or going home empty-handed."""
@@ -208,7 +208,7 @@ class FakeArm:
     def _start(self, leaf: str) -> None:
         self.waiting = None
         self.stop_when_released = False
-        self.arm.send(Command(Action.START, leaf, self.tree.node(leaf).object))
+        self.arm.send(Command(Action.START, leaf, self.tree.node(leaf).leaf_object))
 
     def _preempt(self) -> None:
         if self.goal_leaf is None or not self.server.is_preempt_requested() or self.server.is_new_goal_available():

@@ -39,7 +39,7 @@ from hrc_tree.tree import Node, load_tree
 
 
 class RobotView:
-    """What the person sees of one robot: the leaf it is going for (duck-types simulated.SimArm)."""
+    """What the person sees of one robot: the leaf it is going for (a simulated.Robot)."""
 
     def __init__(self) -> None:
         self.leaf: Optional[Node] = None
@@ -220,7 +220,7 @@ class HumanScript:
                 samples = np.concatenate([self.voiced[words], np.zeros(speech.RATE // 2, np.int16)])   # then silence
                 self.audio.extend(speech.chunks(samples, self.period))
         if self.answers == "voice":        # a microphone streams all the time: room noise between words
-            noise = self.rng.normal(0.0, 5.0, int(round(speech.RATE * self.period))).astype(np.int16)
+            noise: np.ndarray = self.rng.normal(0.0, 5.0, int(round(speech.RATE * self.period))).astype(np.int16)
             chunk = self.audio.pop(0) if self.audio else noise
             msg = Audio(sample_rate=speech.RATE, samples=chunk.tolist())
             msg.header.stamp = stamp
@@ -254,8 +254,8 @@ class HumanScript:
         for obj, holder in list(self.world.holder.items()):   # a robot "holds" what it goes for
             if holder == msg.agent:
                 del self.world.holder[obj]
-        if view.leaf is not None and view.leaf.object not in self.world.holder:
-            self.world.holder[view.leaf.object] = msg.agent
+        if view.leaf is not None and view.leaf.leaf_object not in self.world.holder:
+            self.world.holder[view.leaf.leaf_object] = msg.agent
 
 
 def main(argv: Optional[List[str]] = None) -> int:

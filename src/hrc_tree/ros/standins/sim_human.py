@@ -42,7 +42,8 @@ class SimHuman(HumanScript):
         if not rospy.has_param("~rate"):
             rospy.set_param("~rate", 60.0)
         super().__init__()
-        home = tuple(float(v) for v in load_scene(rospy.get_param("~scene", "")).human.home)
+        x, y, z = (float(v) for v in load_scene(rospy.get_param("~scene", "")).human.home)
+        home = (x, y, z)
         self.person.config = replace(self.person.config, home=home)
         self.person.position = home
 
@@ -66,7 +67,7 @@ class SimHuman(HumanScript):
 
     def _publish_person(self, now: float, stamp: rospy.Time) -> None:
         person = self.person
-        position = np.asarray(person.position, dtype=float)
+        position: np.ndarray = np.asarray(person.position, dtype=float)
         holding = next((obj for obj, who in self.world.holder.items() if who == self.agent), "")
         if holding != self.holding:
             if holding:                   # the grasp: the object keeps its offset from the hand
