@@ -46,10 +46,11 @@ class SoundDeviceSource:
                  sd: Any = None) -> None:
         if sd is None:
             try:
-                import sounddevice as sd
+                import sounddevice
             except (ImportError, OSError) as err:       # OSError: the PortAudio library is missing
                 raise MicrophoneError("python-sounddevice cannot start (%s): apt-get install libportaudio2, "
                                       "pip install sounddevice" % err) from None
+            sd = sounddevice
         self.sd, self.gain, self.chunk_s = sd, gain, chunk_s
         self.device = _device_id(device)
         self.name = self._check_device()

@@ -4,7 +4,7 @@ import argparse
 import json
 import logging
 import sys
-from typing import Any, Dict, List, Optional, Sequence
+from typing import Any, Callable, Dict, List, Optional, Sequence
 
 from hrc_tree import dryrun, listen, replay, simulated, unr
 from hrc_tree.common import AgentKind, State
@@ -120,7 +120,8 @@ def format_timeline(events: List[Dict[str, Any]], tree: Tree, args: Any) -> str:
     return "\n".join(lines)
 
 
-COMMANDS = {"dry-run": dry_run_main, "intention-replay": replay.main, "listen": listen.main}
+COMMANDS: Dict[str, Callable[[Sequence[str]], int]] = {
+    "dry-run": dry_run_main, "intention-replay": replay.main, "listen": listen.main}
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
