@@ -15,7 +15,7 @@ from hrc_tree.common import State
 from hrc_tree.tree import Tree
 
 # 256-colour palette indices: brown, orange, green, blue (Fig. 5).
-STATE_COLOURS = {State.INACTIVE: 130, State.ACTIVE: 208, State.WORKING: 34, State.DONE: 33}
+STATE_COLOURS: Dict[str, int] = {State.INACTIVE: 130, State.ACTIVE: 208, State.WORKING: 34, State.DONE: 33}
 RESET = "\x1b[0m"
 HOME = "\x1b[H"
 CLEAR_LINE = "\x1b[K"
@@ -170,7 +170,7 @@ def issue_text(issue_id: str, node: str, agents: Sequence[str], t: float) -> str
 def resolution_text(issue_id: str, winner: str, heard: str, t: float) -> str:
     """One line for a Resolution stamped `t`."""
     return "%s: %s keeps it (heard %s) at %s" % (issue_id, winner, '"%s"' % heard if heard else "nothing",
-                                                clock(t))
+                                                 clock(t))
 
 
 def dialogue_text(t: float, speaker: str, kind: str, text: str) -> str:

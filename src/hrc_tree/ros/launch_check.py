@@ -50,7 +50,7 @@ def check(name: str, value: str, rule: str, args: Dict[str, str]) -> str:
         finite = number == number and abs(number) != float("inf")
         ok = finite and (not floor or (number > 0 if floor == [">", "0"] else number >= 0))
         return "" if ok else "a number%s%s, not %r" % ("".join(" " + part for part in floor),
-                                                        " or max" if rule.endswith(" or max") else "", value)
+                                                       " or max" if rule.endswith(" or max") else "", value)
     if rule == "bool":
         return "" if value.lower() in ("true", "false", "1", "0") else "true or false, not %r" % value
     if rule in ("file", "tree", "scenario"):
@@ -70,7 +70,7 @@ def check(name: str, value: str, rule: str, args: Dict[str, str]) -> str:
 def problems(pairs: Dict[str, List[str]]) -> List[Tuple[str, str, str]]:
     """(name, value, why) for each bad argument, in name order; the tree before the scenario."""
     args = {name: str(pair[0]) for name, pair in pairs.items()}
-    bad = []
+    bad: List[Tuple[str, str, str]] = []
     order = sorted(pairs, key=lambda n: (str(pairs[n][1]) == "scenario", n))
     for name in order:
         value, rule = str(pairs[name][0]), str(pairs[name][1])

@@ -22,13 +22,14 @@ that long at its goal, an object rests there); robot only: ~action (pick_place),
 ~person (the person whose perception it watches: human when a peer, else none),
 ~perception_timeout (1 s), ~perception_grace (2 s: still careful after perception is back),
 ~taken_distance (0.05 m: an object moved this far before the grasp was taken by someone else),
-~issue_repeat (1 s: an open issue is published again, for a dialogue that restarted). Global: /hrc/senders/{resolution,issue,object_status}, /hrc/agents (checks).
+~issue_repeat (1 s: an open issue is published again, for a dialogue that restarted).
+Global: /hrc/senders/{resolution,issue,object_status}, /hrc/agents (checks).
 """
 
 import math
 import sys
 import time
-from typing import Any, Callable, Dict, List, Optional, Tuple
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 import rosgraph
 import rospy
@@ -93,7 +94,7 @@ class RobotSenses:
 
     def efficiency(self, leaf: Node) -> float:
         """Engine callback (runs inside the tick)."""
-        target = self.objects[leaf.object]
+        target = self.objects[leaf.leaf_object]
         if self.base is not None and math.dist(self.base, target) > self.reach:
             return 0.0
         origins = self.ees or ([self.base] if self.base is not None else [])
@@ -165,13 +166,13 @@ class TaskTreeNode:
                               self.agent, self.executor.action, timeout)
             self.arm_states = self._published(self.executor.action + "/state")
         self.silence = Silence(params.peer_timeout, self.peers, start=rospy.get_time())
-        self.perception = Silence(plumbing.number_param("~perception_timeout", 1.0), ["perception"] if self.person else [],
-                                  start=rospy.get_time())
+        self.perception = Silence(plumbing.number_param("~perception_timeout", 1.0),
+                                  ["perception"] if self.person else [], start=rospy.get_time())
         self.issue_repeat = plumbing.number_param("~issue_repeat", 1.0)
         self.perception_grace = plumbing.number_param("~perception_grace", 2.0, zero_ok=True)
         self.careful_until = 0.0
         self.taken_distance = plumbing.number_param("~taken_distance", 0.05)
-        self.picking: Optional[Tuple[str, Point]] = None     # the goal's leaf, its object where it was
+        self.picking: Optional[Tuple[str, Sequence[float]]] = None   # the goal's leaf, its object where it was
         self.issue_sent = 0.0
         self.paused: Optional[bool] = None
         self.started_at = rospy.get_time()
@@ -233,9 +234,9 @@ class TaskTreeNode:
             self.book.add(issue.id, issue.node, issue.agents)
             self.issue_pub.publish(convert.issue_msg(issue, stamp))
             self.issue_sent = now
-        issue = c.open_issue
-        if issue is not None and issue.id and not out.issues and now - self.issue_sent >= self.issue_repeat:
-            self.issue_pub.publish(convert.issue_msg(issue, stamp))   # still open (for a restarted dialogue)
+        open_issue = c.open_issue
+        if open_issue is not None and open_issue.id and not out.issues and now - self.issue_sent >= self.issue_repeat:
+            self.issue_pub.publish(convert.issue_msg(open_issue, stamp))   # still open (for a restarted dialogue)
             self.issue_sent = now
         for change in out.changes:
             if self.tree.node(change.node).is_leaf or change.node == self.tree.root.name:
@@ -386,7 +387,9 @@ class TaskTreeNode:
         if self.person:
             self.perception.heard("perception", received)
         if self.kind == AgentKind.HUMAN:
-            self.controller.on_object_status(convert.observation_from_msg(msg))
+            observation = convert.observation_from_msg(msg)     # not None: object_status_problem checked the numbers
+            if observation is not None:
+                self.controller.on_object_status(observation)
 
     def _resolution(self, msg: Resolution) -> None:
         if not self.inbound.allowed(names.RESOLUTION, msg, self.senders["resolution"]):

@@ -35,9 +35,15 @@ MOVES = ("calibrate", "go", "grip", "release")
 class FingerDrive(Protocol):
     """The fingers the gripper drives (hrc_tree.sim.grasp.Grasp)."""
 
-    opening: float      # 0 closed .. 1 open
     held: str           # the object held ('' none)
-    force: float        # N per finger
+
+    @property
+    def opening(self) -> float:
+        """0 closed .. 1 open."""
+
+    @property
+    def force(self) -> float:
+        """N per finger."""
 
     def drive(self, opening: float, force: Optional[float] = None, speed: Optional[float] = None) -> None:
         """Drive the fingers towards `opening` with at most `force` N, at `speed` (openings per s)."""
@@ -187,7 +193,7 @@ class ElectricGripper:
 
     def _go(self, args: Dict[str, Any]) -> str:
         position = args.get("position")
-        if not _percent(position):
+        if position is None or not _percent(position):
             return "position must be a number from 0 (closed) to 100 (open), got %r" % (position,)
         speed = self.parameters["velocity"] / 100.0 / FULL_STROKE_TIME
         self._start("go", float(position) / 100.0, speed, self.max_force * self.parameters["moving_force"] / 100.0)

@@ -38,7 +38,7 @@ from hrc_tree.tree import Node
 
 
 class RobotView:
-    """What the person sees of one robot: the leaf it is going for (duck-types simulated.SimArm)."""
+    """What the person sees of one robot: the leaf it is going for (a simulated.Robot)."""
 
     def __init__(self) -> None:
         self.leaf: Optional[Node] = None
@@ -69,7 +69,7 @@ class HumanScript:
         self.book = checks.IssueBook()
         self.action = ""
         self.person = simulated.SimPerson(self.agent, config.person, self.world, steps, rng, list(self.robots.values()),
-                                       self._motion())
+                                          self._motion())
         self.answers = rospy.get_param("~answers", "resolution")
         if self.answers not in ("resolution", "voice", "topic"):
             raise ValueError("parameter ~answers must be resolution, voice or topic, got %r" % (self.answers,))
@@ -212,7 +212,7 @@ class HumanScript:
                 samples = np.concatenate([self.voiced[words], np.zeros(speech.RATE // 2, np.int16)])   # then silence
                 self.audio.extend(speech.chunks(samples, self.period))
         if self.answers == "voice":        # a microphone streams all the time: room noise between words
-            noise = self.rng.normal(0.0, 5.0, int(round(speech.RATE * self.period))).astype(np.int16)
+            noise: np.ndarray = self.rng.normal(0.0, 5.0, int(round(speech.RATE * self.period))).astype(np.int16)
             chunk = self.audio.pop(0) if self.audio else noise
             msg = Audio(sample_rate=speech.RATE, samples=chunk.tolist())
             msg.header.stamp = stamp
@@ -246,8 +246,8 @@ class HumanScript:
         for obj, holder in list(self.world.holder.items()):   # a robot "holds" what it goes for
             if holder == msg.agent:
                 del self.world.holder[obj]
-        if view.leaf is not None and view.leaf.object not in self.world.holder:
-            self.world.holder[view.leaf.object] = msg.agent
+        if view.leaf is not None and view.leaf.leaf_object not in self.world.holder:
+            self.world.holder[view.leaf.leaf_object] = msg.agent
 
 
 def main(argv: Optional[List[str]] = None) -> int:
