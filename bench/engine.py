@@ -27,8 +27,9 @@ try:
 except ImportError:  # the comparison is skipped, the rest still runs
     py_trees = None
 
-TEA_TABLE = (Kind.THEN, "tea_table", [(Kind.AND, "drinks", [(Kind.LEAF, "cup", "cup"), (Kind.LEAF, "teapot", "teapot")]),
-                                 (Kind.AND, "food", [(Kind.LEAF, "apple", "apple"), (Kind.LEAF, "burger", "burger")])])
+TEA_TABLE = (Kind.THEN, "tea_table",
+             [(Kind.AND, "drinks", [(Kind.LEAF, "cup", "cup"), (Kind.LEAF, "teapot", "teapot")]),
+              (Kind.AND, "food", [(Kind.LEAF, "apple", "apple"), (Kind.LEAF, "burger", "burger")])])
 SHAPE = ("seeded random, exactly N nodes: root and upper inner nodes AND with 4-8 children; "
          "each node directly over leaves (2-10 leaves) is THEN, AND or OR at random; "
          "the 7-node tree is the paper's tea table THEN(AND(cup,teapot),AND(apple,burger))")
@@ -184,18 +185,18 @@ def report(res: Dict[str, Any]) -> None:
     print("trees: " + res["shape"] + "\n")
     print("1. one robot agent (started, constant-ish efficiency), vs py_trees %s root.tick_once()"
           % (res["py_trees_version"] or "(not installed)"))
-    print("%6s  %-40s %10s %10s %9s %12s %9s %7s" % ("nodes", "tree", "us/tick", "ticks/s", "eligible",
-                                                   "py_trees us", "running", "ratio"))
+    print("%6s  %-40s %10s %10s %9s %12s %9s %7s"
+          % ("nodes", "tree", "us/tick", "ticks/s", "eligible", "py_trees us", "running", "ratio"))
     for r in res["single"]:
         pt = ("%12.1f %9d %6.2fx" % (r["py_trees_us_per_tick"], r["py_trees_running"], r["ratio"])
               if "ratio" in r else "%12s" % "-")
-        print("%6d  %-40s %10.1f %10.0f %9d %s" % (r["nodes"], r["tree"].split(", ", 1)[1], r["us_per_tick"],
-                                                 r["ticks_per_s"], r["eligible"], pt))
+        print("%6d  %-40s %10.1f %10.0f %9d %s"
+              % (r["nodes"], r["tree"].split(", ", 1)[1], r["us_per_tick"], r["ticks_per_s"], r["eligible"], pt))
     print("   eligible = nodes ACTIVE/WORKING after a tick; running = py_trees behaviours RUNNING "
           "after a tick; ratio = py_trees time / hrc_tree time\n")
     print("2. N robot agents exchanging statuses (each gets every peer's latest TreeStatus before its tick)")
-    print("%6s %7s %12s %10s %15s %14s" % ("nodes", "agents", "us/round", "rounds/s", "us/agent-tick",
-                                         "agent-ticks/s"))
+    print("%6s %7s %12s %10s %15s %14s"
+          % ("nodes", "agents", "us/round", "rounds/s", "us/agent-tick", "agent-ticks/s"))
     for r in res["multi"]:
         print("%6d %7d %12.1f %10.0f %15.1f %14.0f" % (r["nodes"], r["agents"], r["us_per_round"],
                                                        r["rounds_per_s"], r["us_per_agent_tick"],

@@ -18,10 +18,10 @@ from hrc_tree.dialogue import DialogueConfig
 from hrc_tree.engine import Controller, EngineParams
 from hrc_tree.files import read_yaml
 from hrc_tree.simulated import ArmConfig, PersonConfig, SimArm, SimDialogue, SimPerson, Step, TalkConfig, World
+from hrc_tree.tree import Tree, TreeError, order_met
 
 
 # --------------------------------------------------------------------------- configuration
-from hrc_tree.tree import Tree, TreeError, order_met
 
 
 # --------------------------------------------------------------------------- configuration

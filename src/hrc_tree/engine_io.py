@@ -26,7 +26,7 @@ class TreeStatus(NamedTuple):
 
     agent: str
     kind: str
-    index: int
+    index: int      # type: ignore[assignment]  # the message's field name; it shadows tuple.index, unused here
     tick: int
     stamp: float
     names: Sequence[str]

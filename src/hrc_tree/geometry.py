@@ -1,7 +1,7 @@
 """Geometry shared by the package's modules: the minimum-jerk profile (the person's reaches, the
 intention rules, the arm's moves), a camera pose looking at a point, and a quaternion's rotation."""
 
-from typing import Sequence
+from typing import Sequence, Union
 
 import numpy as np
 
@@ -15,7 +15,7 @@ def min_jerk(tau: np.ndarray) -> np.ndarray:
 def look_at(eye: Sequence[float], target: Sequence[float]) -> np.ndarray:
     """camera_to_table (4×4) of an optical frame (x right, y down, z forward) at `eye` looking at
     `target`, z up in the world."""
-    eye_v = np.asarray(eye, dtype=float)
+    eye_v: np.ndarray = np.asarray(eye, dtype=float)
     forward = np.asarray(target, dtype=float) - eye_v
     forward /= np.linalg.norm(forward)
     right = np.cross(forward, (0.0, 0.0, 1.0))
@@ -26,7 +26,7 @@ def look_at(eye: Sequence[float], target: Sequence[float]) -> np.ndarray:
     return transform
 
 
-def rotation_matrix(orientation: Sequence[float]) -> np.ndarray:
+def rotation_matrix(orientation: Union[Sequence[float], np.ndarray]) -> np.ndarray:
     """The rotation matrix of a unit quaternion (x, y, z, w)."""
     x, y, z, w = orientation
     return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],

@@ -351,7 +351,7 @@ class IntentionTracker:
     def reset(self) -> None:
         """Forget everything: objects back at their starts, nothing Started or Done."""
         self._pos = self._start.copy()
-        self._done = np.zeros(len(self.names), dtype=bool)
+        self._done: np.ndarray = np.zeros(len(self.names), dtype=bool)
         self._claim = -1
         self._lost = -1
         self._hand: Optional[np.ndarray] = None
@@ -438,8 +438,8 @@ class IntentionTracker:
         n = len(self.names)
         self._chance = np.zeros(n)
         self._sim = np.zeros(n)
-        self._prev_top = np.zeros(n, dtype=bool)
-        self._excluded = np.zeros(n, dtype=bool)
+        self._prev_top: np.ndarray = np.zeros(n, dtype=bool)
+        self._excluded: np.ndarray = np.zeros(n, dtype=bool)
 
     def _enter_home(self, hand: np.ndarray, t: float) -> None:
         self._phase = _HOME

@@ -297,7 +297,7 @@ class SimPerson:
         self.elapsed = 0.0
         self.path: Any = None                   # the motion's path of the phase, if any
         self.wait_until = 0.0
-        self.listening = 0                     # open questions addressed to this person
+        self.asked: Set[str] = set()           # issue ids whose question this person is listening to
         self.plans: Dict[str, List[str]] = {}  # issue id -> the answers still to say when asked
         self.settled: Set[str] = set()         # issue ids answered (an open one is published again)
         self.reported: Dict[str, ObjectObservation] = {}
@@ -345,12 +345,12 @@ class SimPerson:
         return self.step.answers
 
     def hear_issue(self, issue: Issue) -> None:
-        """The robot raised `issue` with this person: stand still, listen, and know the answers to give
-        (each issue once: one published again while open, or after it was settled, changes nothing)."""
+        """The robot raised `issue` with this person: know the answers to give, from what the person is
+        doing now (each issue once: one published again while open, or after it was settled, changes
+        nothing). The person stands still from the issue's first question until it is settled."""
         if self.agent not in issue.agents or issue.id in self.plans or issue.id in self.settled:
             return
         self.plans[issue.id] = list(self.answers_for(issue))
-        self.listening += 1
 
     def answer(self, issue_id: str) -> str:
         """The words for the robot's next question about an issue this person heard ('' is silence):
@@ -358,6 +358,7 @@ class SimPerson:
         plan = self.plans.get(issue_id)
         if not plan:
             return ""
+        self.asked.add(issue_id)                     # listening: still until the answer is settled
         return plan.pop(0) if len(plan) > 1 else plan[0]
 
     def on_resolution(self, resolution: Resolution, t: float) -> None:
@@ -366,7 +367,7 @@ class SimPerson:
         if self.plans.pop(resolution.issue_id, None) is None:
             return
         self.settled.add(resolution.issue_id)
-        self.listening -= 1
+        self.asked.discard(resolution.issue_id)
         if resolution.winner == self.agent or self.target is None:
             return
         self._abandon(t)
@@ -388,7 +389,7 @@ class SimPerson:
 
     def update(self, dt: float, t: float) -> None:
         """Advance by dt."""
-        if self.listening:
+        if self.asked:
             return                                   # a person listening to the robot's question
         if self.phase in ("idle", "return") and self.target is None:
             if self.phase == "return":
@@ -417,6 +418,8 @@ class SimPerson:
                 self._abandon(t)                     # gone, taken, or no longer allowed
                 return
             self._go("grasp", self.position, self.config.grasp_time)
+        elif not self.world.allows(target.name):
+            self._abandon(t)                         # an alternative of it was done meanwhile: put it down
         elif self.phase == "grasp":
             self._go("carry", self.world.tree.objects[target.leaf_object].goal, self.config.carry_time)
         elif self.phase == "carry":

@@ -26,7 +26,6 @@ from hrc_tree.task_file import load_tree
 from hrc_tree.tree import TreeError
 
 
-
 def check(name: str, value: str, rule: str, args: Dict[str, str]) -> str:
     """Why launch argument `name`:=`value` breaks `rule` ('' when it holds)."""
     rule = rule.strip()

@@ -94,8 +94,6 @@ def start_time(timeout: float = 10.0) -> float:
     return rospy.get_time()
 
 
-
-
 def launch_verdict(timeout: float = 30.0) -> bool:
     """Start-up only: wait (at most `timeout` s of wall time) for launch_check's verdict on the
     launch's arguments, when the launch has one; False when they failed (launch_check said why)."""
@@ -138,7 +136,6 @@ def run_node(name: str, make: Callable[[], Any], argv: Optional[List[str]] = Non
     except rospy.ROSInterruptException:
         pass
     return int(getattr(node, "exit_status", 0))      # a node may tell how it ended
-
 
 
 def number_param(name: str, default: float, zero_ok: bool = False) -> float:

@@ -113,7 +113,8 @@ class TaskTreeNode:
             raise ValueError("parameter ~kind must be robot or human, got %r" % (self.kind,))
         tree_path = plumbing.config_param("~tree", "tea_table.yaml")
         self.tree = plumbing.tree_param(self.agent)
-        self.peers = plumbing.list_param("~peers", [AgentKind.HUMAN] if self.kind == AgentKind.ROBOT else [AgentKind.ROBOT])
+        self.peers = plumbing.list_param("~peers", [AgentKind.HUMAN] if self.kind == AgentKind.ROBOT
+                                         else [AgentKind.ROBOT])
         params = engine_params()
         self.log = plumbing.LogOnce()
         self.inbound = checks.Inbound(self.agent)

@@ -259,7 +259,7 @@ class FakeArm:
     def _publish_state(self, now: float) -> None:
         arm = self.arm
         working = arm.leaf is not None
-        self.state.publish(arm.leaf.object if arm.leaf is not None else "", arm.phase if working else "idle",
+        self.state.publish(arm.leaf.leaf_object if arm.leaf is not None else "", arm.phase if working else "idle",
                            self._holding(), arm.held, goal_client(self.goal_id) if self.goal_leaf is not None else "",
                            now)
 
