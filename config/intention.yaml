@@ -19,8 +19,17 @@ hand:                          # skin-contour hand detection (hrc_tree.hand)
                                # in the paper, which a skin-coloured forearm pulls up the arm
 
 intention:                     # SimScore / Chance / Started / Done (hrc_tree.intention)
-  home_centre: [0.55, 0.0, 0.15]   # where the person's hand rests; null: no home zone
-  home_radius: 0.04            # m; an episode starts when the hand leaves the zone; 0: no zone
+  # No home zone is needed: a movement starts where the hand rested, wherever that is, once the hand
+  # is onset_distance (at least 3 × the noise measured at rest) away from it.
+  home_centre: null            # [x, y, z]: movements inside this zone (home_radius) are not reaches
+  home_radius: 0.0             # m
+  onset_distance: 0.03         # m from where the hand rested: a movement starts
+  still_radius: 0.015          # m RMS (at least 2.2 × the noise) over still_time: the hand is at rest
+  still_time: 0.25             # s
+  reach_radius: 0.12           # m on the table plane: a rest this close to the Started object reached it
+  release_distance: 0.20       # m on the table plane: the hand this far from that object has left it
+  withdraw_after: 1.5          # s at rest away from the Started object: the Started is withdrawn
+  reaim_s: 0.1                 # s another object must be the sole most likely to take the Started
   min_displacement: 0.02       # m from H0 before a frame is scored
   margin: 4                    # Chance units (about frames) the leader must be ahead by to be Started
   margin_s: 0.06               # if set: the margin in seconds (× frame_rate), used instead of margin
@@ -28,18 +37,27 @@ intention:                     # SimScore / Chance / Started / Done (hrc_tree.in
   frame_rate: 30               # Hz of the hand positions
   goal_tolerance: 0.03         # m: an object this close to its goal rests there (Done)
   rule: bayes                  # paper: the paper's SimScore; reach: path + reach length; bayes: the
-                               # posterior of each object under a minimum-jerk reach model (see below)
+                               # posterior of each object under wide reach models (see below)
+  learn: true                  # rule bayes: learn the person's reaches (the node's ~person_file keeps them)
   tie_tolerance: 1.0e-9        # rule paper: SimScores this close to the highest tie
   path_tolerance: 0.05         # m, rule reach: paths this much farther from the hand tie
   reach_noise: 0.01            # m, rule reach: noise of the hand's distance from its rest position
   reach_confidence: 9.0        # rule reach: minimum-jerk fits within this many noise² of the best count
   reach_duration: [0.5, 3.0]   # s, rule reach: the shortest and the longest reach considered
   reach_slack: 0.08            # m, rule reach: slack on the reach length (grasping beside an object)
-  bayes_duration: [1.0, 1.5]   # s, rule bayes: a reach's shortest and longest duration (the person's;
-                               # a wider range is safer for a person not measured, and later)
-  bayes_noise: 0.01            # m, rule bayes: the hand position's noise per axis
-  bayes_noise_time: 0.0667     # s, rule bayes: the noise's correlation time (1/15 s)
-  bayes_grasp_offset: 0.035    # m, rule bayes: the hand stops this far short of the object's centre
-  bayes_grasp_spread: [0.015, 0.03]   # m, rule bayes: that grasp point's spread along and across the reach
-  bayes_curve: 0.025           # m, rule bayes: spread of the reach's lateral curve
-  bayes_odds: 20               # rule bayes: objects within this factor of the most likely one tie
+  # rule bayes: the priors of a person never measured (learned and narrowed as reaches are done)
+  bayes_duration: [0.6, 2.0]   # s: a reach's shortest and longest duration
+  bayes_profiles: [0.5, 0.4, 0.3]   # velocity peaks (share of the reach): 0.5 minimum-jerk, earlier
+                               # peaks a longer deceleration
+  bayes_noise: 0.01            # m: the hand position's noise per axis until it is measured at rest
+  bayes_misfit: 0.004          # m: added to it: how far a person's path strays from the models
+  bayes_noise_time: 0.0333     # s: the noise's correlation time (faster frames weigh less)
+  bayes_grasp_offset: 0.04     # m: the hand stops this far short of the object's centre, on average
+  bayes_grasp_spread: [0.03, 0.04]  # m: that stop's spread along and across the reach (0-8 cm short
+                               # of or beside the object)
+  bayes_curve: 0.045           # m: spread of the reach's lateral curve (up to ±8 cm)
+  bayes_skew: 0.1              # spread of the profile's skew: a bump along the reach, × its length
+  bayes_rest: 0.015            # m: spread of where the movement starts around the rest position
+  bayes_null: 0.3              # prior probability of a movement for no object (a return, a fidget)
+  bayes_null_spread: 0.4       # m: spread of where such a movement ends
+  bayes_odds: 20               # Started once an object is this many times as likely as all else together

@@ -3,34 +3,52 @@
 One :class:`IntentionTracker` follows one person. It is driven by plain calls with explicit time
 stamps and imports no ROS module::
 
-    tracker = IntentionTracker({name: (start, goal)}, config)
+    tracker = IntentionTracker({name: (start, goal)}, config, person)
     tracker.update_objects({name: (x, y, z)}, t)      # object poses (objects move)
     views = tracker.update_hand((x, y, z) or None, t)  # one camera frame -> one view per object
 
-An *episode* is one reach. It starts when the hand leaves the home zone; H0 is the hand position at
-that moment. Every later frame whose hand lies at least ``min_displacement`` from H0 is *scored*:
+An *episode* is one movement of the hand. No home zone is needed: :class:`hrc_tree.motion.HandMotion`
+finds where the hand rests (anywhere, fidgeting or not) and when it starts to move (its distance
+from the rest beyond the noise measured at rest). H0 is the rest position the movement left. Every
+later frame at least ``min_displacement`` from H0 is *scored* by the rule:
 
-- SimScore_i = cos∠(O_i − H0, O_i − H_t) for each candidate object (``rule: paper``);
-- Chance +1 for the object(s) with the highest SimScore; on a tie, every tied object gets +1, except
-  the one(s) that were highest in the previous scored frame, which get +2;
-- Started: once the leading Chance beats the runner-up by the margin, that object is Started (one per
-  episode), and scoring stops until the next episode;
+- SimScore_i per candidate object (the rule's; ``rule: paper``: cos∠(O_i − H0, O_i − H_t));
+- Chance +1 for the object(s) with the highest rank; on a tie, every tied object gets +1, except
+  the one(s) that were highest in the previous scored frame, which get +2. ``rule: bayes`` ranks
+  one more hypothesis, *no object* (a movement that is not a reach for an object: a return, a
+  fidget); it takes part in the ties and the margin but has no status;
+- Started (one object at most at a time): ``rule: paper`` and ``reach``, whose scores have no
+  memory, go by the Chance votes: the leading Chance beats the runner-up by the margin.
+  ``rule: bayes`` is a posterior that already sums the evidence of the whole movement: an object is
+  Started once it is ``bayes_odds`` times as likely as everything else together (no object
+  included) for the margin (``margin_s``). An object the hand takes (it leaves where it lay while
+  the hand is at it) is Started whatever the rule said: the person carries it;
 - Done: the Started object rests at its goal (within ``goal_tolerance``): this person placed it.
 
-Candidates are the objects that are neither Done nor resting at their goal (nobody reaches for a
-placed object), minus the one that :meth:`IntentionTracker.new_episode` took from the person.
-After Done, the next episode starts when the hand has been back in the home zone and leaves it.
-A hand back home before Started abandons the episode (the chances go back to 0); after Started,
-the Started object stays Started until it is Done, another object is Started, or a new episode.
-Without a home zone (``home_radius: 0``) an episode starts at the first hand frame (and after Done).
+What happens to a Started object (the human model's WORKING follows it, hrc_tree.engine):
 
-Three rules give the SimScore and the rank that Chance goes by. ``rule: paper`` (:class:`PaperRule`) is
-the paper's; on reaches shaped like a person's it names a wrong object in about half of them, because
-the angle seen from an object barely changes for objects far away or in line behind the target.
-``rule: reach`` (:class:`ReachRule`) also uses how far the hand is going, and is right but late.
-``rule: bayes`` (:class:`BayesRule`, the default) is each object's posterior under a minimum-jerk
-reach model with the person's reach duration, and is right about as often and earlier.
-bench/intention.py measures the three side by side. Chance, Started and Done are the same for all.
+- it stays Started while the hand moves on towards it, once the hand has *reached* it (the hand
+  came to rest within ``reach_radius`` of it), and while the hand is with it (carrying it);
+- it is *withdrawn* (Started back to false, not Done) when the Started proves wrong: another
+  object is the rule's sole most likely object for ``reaim_s`` while the hand is still on its way
+  (a re-aim: that object is Started in the same frame), the hand rests elsewhere for
+  ``withdraw_after`` seconds, the hand leaves it (``release_distance``) without it, or
+  :meth:`IntentionTracker.new_episode` (the person lost it in a dialogue);
+- it stops being Started when it is Done. Then, if the rule learns, the reach that reached it is
+  learned (its target is known for sure): :class:`hrc_tree.person.PersonModel`.
+
+Candidates are the objects that are neither Done nor resting at their goal, minus the one that
+:meth:`IntentionTracker.new_episode` took from the person (in that movement and the next one).
+A movement that resumes within 1.5 s of the last one (a hesitation) starts from half of where the
+last one was heading. With ``home_centre`` set, movements inside that zone are not episodes.
+
+Three rules give the SimScore and the rank. ``rule: paper`` (:class:`PaperRule`) is the paper's.
+``rule: reach`` (:class:`ReachRule`) also uses how far the hand is going. ``rule: bayes``
+(:class:`BayesRule`, the default) is each object's posterior under a family of reach models wide
+enough for a person never measured; after every reach whose target became known it learns the
+person (:class:`hrc_tree.person.PersonModel`), so later reaches are named earlier.
+bench/intention.py measures the three against a Bayes-limit oracle on reach models none of them is
+built from.
 """
 
 import math
@@ -40,6 +58,8 @@ from typing import Any, Callable, Deque, Dict, List, Mapping, Optional, Sequence
 
 import numpy as np
 
+from hrc_tree.motion import ONSET, HandMotion
+from hrc_tree.person import PersonModel, ReachEstimate, ReachPriors
 from hrc_tree.tree import TreeError, config_file, read_yaml
 
 Vec3 = Tuple[float, float, float]
@@ -52,27 +72,41 @@ _EPS = 1e-9  # m: shorter vectors have no direction
 class IntentionConfig:
     """Thresholds of the tracker (table frame, metres, seconds)."""
 
-    home_centre: Optional[Vec3] = (0.55, 0.0, 0.15)
-    home_radius: float = 0.04          # m; 0 or no centre: no home zone
+    home_centre: Optional[Vec3] = None  # if set (with home_radius > 0): no episode starts inside it
+    home_radius: float = 0.0           # m
+    onset_distance: float = 0.03       # m from the rest (at least 3 × the measured noise): a movement
+    still_radius: float = 0.015        # m RMS (at least 2.2 × the noise) over still_time: at rest
+    still_time: float = 0.25           # s
+    reach_radius: float = 0.12         # m on the table plane: a rest this close has reached the object
+    release_distance: float = 0.20     # m on the table plane: the hand this far has left the object
+    withdraw_after: float = 1.5        # s at rest away from the Started object: withdrawn
+    reaim_s: float = 0.1               # s another object must be the sole top to take the Started
     min_displacement: float = 0.02     # m from H0 before a frame is scored
     margin: float = 4.0                # Chance units (about frames) the leader must be ahead by
     margin_s: Optional[float] = 0.06   # if set, the margin in seconds instead (× frame_rate)
-    frame_rate: float = 30.0           # Hz of the hand positions (used with margin_s)
+    frame_rate: float = 30.0           # Hz of the hand positions (used with margin_s and reaim_s)
     goal_tolerance: float = 0.03       # m: an object this close to its goal rests there
     tie_tolerance: float = 1e-9        # rule paper: SimScores this close to the highest tie
     rule: str = "bayes"                # paper | reach | bayes (measured in bench/intention.py)
+    learn: bool = True                 # rule bayes: learn the person's reaches
     path_tolerance: float = 0.05       # m: rule reach, paths this much farther from the hand tie
     reach_noise: float = 0.01          # m: rule reach, noise of the hand's distance from rest
     reach_confidence: float = 9.0      # rule reach: fits within this many noise² of the best count
     reach_duration: Tuple[float, float] = (0.5, 3.0)   # s: rule reach, shortest and longest reach
     reach_slack: float = 0.08          # m: rule reach, slack on the reach length
-    bayes_duration: Tuple[float, float] = (1.0, 1.5)   # s: rule bayes, a reach's shortest and longest
-    bayes_noise: float = 0.01          # m: rule bayes, the hand's noise per axis (with the model's misfit)
-    bayes_noise_time: float = 0.0667   # s: rule bayes, the noise's correlation time (sample weights)
-    bayes_grasp_offset: float = 0.035  # m: rule bayes, the grasp point lies this far short of the object
-    bayes_grasp_spread: Tuple[float, float] = (0.015, 0.03)   # m: rule bayes, its spread along, across
-    bayes_curve: float = 0.025         # m: rule bayes, spread of the lateral curve
-    bayes_odds: float = 20.0           # rule bayes: objects within this factor of the most likely tie
+    bayes_duration: Tuple[float, float] = (0.6, 2.0)   # s: rule bayes, a reach's shortest and longest
+    bayes_profiles: Tuple[float, ...] = (0.5, 0.4, 0.3)   # rule bayes: velocity peaks (share of the reach)
+    bayes_noise: float = 0.01          # m: the hand's noise per axis until it is measured at rest
+    bayes_misfit: float = 0.004        # m: rule bayes, how far a person's path strays from the models
+    bayes_noise_time: float = 0.0333   # s: rule bayes, the noise's correlation time (sample weights)
+    bayes_grasp_offset: float = 0.04   # m: rule bayes, the hand stops this far short of the object
+    bayes_grasp_spread: Tuple[float, float] = (0.03, 0.04)   # m: rule bayes, its spread along, across
+    bayes_curve: float = 0.045         # m: rule bayes, spread of the lateral curve
+    bayes_skew: float = 0.1            # rule bayes: spread of the profile's skew (a bump along the way, × its length)
+    bayes_rest: float = 0.015          # m: rule bayes, spread of where the movement starts
+    bayes_null: float = 0.3            # rule bayes: prior probability of a movement for no object
+    bayes_null_spread: float = 0.4     # m: rule bayes, spread of where such a movement ends
+    bayes_odds: float = 20.0           # rule bayes: hypotheses within this factor of the most likely tie
 
     def __post_init__(self) -> None:
         if self.rule not in RULES:
@@ -83,12 +117,18 @@ class IntentionConfig:
             short, long = getattr(self, name)
             if not 0 < short <= long:
                 raise ValueError("%s must be [shortest, longest] with 0 < shortest <= longest" % name)
+        if not self.bayes_profiles or not all(0.05 <= p <= 0.95 for p in self.bayes_profiles):
+            raise ValueError("bayes_profiles must be one or more velocity peaks in [0.05, 0.95]")
 
     def margin_frames(self) -> float:
         """The Started margin in Chance units: margin_s × frame_rate if margin_s is set, else margin."""
         if self.margin_s is not None:
             return float(self.margin_s) * self.frame_rate
         return float(self.margin)
+
+    def reaim_frames(self) -> int:
+        """Frames another object must be the sole top to take the Started (at least 2)."""
+        return max(2, int(math.ceil(self.reaim_s * self.frame_rate - 1e-9)))
 
 
 @dataclass(frozen=True)
@@ -100,6 +140,21 @@ class ObjectStatusView:
     chance: float
     started: bool
     done: bool
+
+
+@dataclass(frozen=True)
+class Episode:
+    """What a rule is given when a movement starts: the hand's samples from a little before the
+    movement was detected (`track`, oldest first), where the hand rested (`rest`), when the
+    movement was detected (`detected`), the measured noise (m per axis), the person's priors, and
+    how likely each object is beforehand (a movement that resumes after a pause)."""
+
+    track: Track
+    rest: np.ndarray
+    detected: float
+    noise: float
+    priors: ReachPriors
+    objects: Optional[np.ndarray] = None   # prior probability of each object (None: all alike)
 
 
 def paper_scores(h0: np.ndarray, hand: np.ndarray, objects: np.ndarray) -> np.ndarray:
@@ -122,31 +177,50 @@ def min_jerk(tau: np.ndarray) -> np.ndarray:
     return tau * tau * tau * (10.0 + tau * (6.0 * tau - 15.0))
 
 
-_REST_LEAD = 0.25   # s before H0 that the hand is taken to be still at rest
+_PROFILE_POINTS = 257
 
 
-def rest_position(track: Track) -> np.ndarray:
-    """Where the hand rested before the reach, on the table plane: the mean of the track's samples
-    older than 0.25 s before H0 (its last sample), else its oldest sample."""
-    t_h0 = track[-1][0]
-    resting = [p for t, p in track if t <= t_h0 - _REST_LEAD] or [track[0][1]]
-    return np.mean(resting, axis=0)[:2]
+def velocity_profiles(peaks: Sequence[float]) -> np.ndarray:
+    """Tables (len(peaks) × 257) of the share done at τ = 0, 1/256, …, 1 for bell-shaped velocity
+    profiles v(τ) ∝ τ^(α−1)·(1−τ)^(β−1) with α + β = 6 and the peak at `peak` = (α−1)/4. The peak
+    0.5 is the minimum-jerk profile (α = β = 3); earlier peaks decelerate longer."""
+    tau = np.linspace(0.0, 1.0, _PROFILE_POINTS)
+    fine = np.linspace(0.0, 1.0, 16 * (_PROFILE_POINTS - 1) + 1)
+    tables = []
+    for peak in peaks:
+        alpha = 1.0 + 4.0 * float(peak)
+        beta = 6.0 - alpha
+        density = fine ** (alpha - 1.0) * (1.0 - fine) ** (beta - 1.0)
+        share = np.concatenate([[0.0], np.cumsum((density[1:] + density[:-1]) * 0.5)])
+        tables.append(np.interp(tau, fine, share / share[-1]))
+    return np.array(tables)
+
+
+def _table_lookup(tables: np.ndarray, which: np.ndarray, tau: np.ndarray) -> np.ndarray:
+    """tables[which, τ] with linear interpolation (τ clipped to [0, 1])."""
+    position = np.clip(tau, 0.0, 1.0) * (tables.shape[1] - 1)
+    low = np.minimum(position.astype(np.int64), tables.shape[1] - 2)
+    frac = position - low
+    return tables[which, low] * (1.0 - frac) + tables[which, low + 1] * frac
 
 
 class PaperRule:
-    """The paper's SimScore; scores within ``tie_tolerance`` of the highest tie."""
+    """The paper's SimScore from H0, the rest position; scores within ``tie_tolerance`` of the
+    highest tie."""
 
-    def __init__(self, config: IntentionConfig, track: Track) -> None:
-        self.h0 = track[-1][1]
+    cumulative = True   # Started goes by the Chance votes
+
+    def __init__(self, config: IntentionConfig, episode: Episode) -> None:
+        self.h0 = np.asarray(episode.rest, dtype=float)
         self.tolerance = config.tie_tolerance
 
     def update(self, hand: np.ndarray, t: float) -> None:
         """The paper's score has no memory."""
 
-    def score(self, hand: np.ndarray, objects: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
-        """(SimScore, rank) of each object; Chance goes to the highest rank."""
+    def score(self, hand: np.ndarray, objects: np.ndarray) -> Tuple[np.ndarray, np.ndarray, float]:
+        """(SimScore, rank) of each object and the rank of *no object* (-inf: none)."""
         sim = paper_scores(self.h0, hand, objects)
-        return sim, sim
+        return sim, sim, -math.inf
 
 
 class ReachRule:
@@ -163,22 +237,22 @@ class ReachRule:
     speeds up, D and T trade off and only the shortest length is known; the longest closes in once
     the hand slows down. An object farther than ``reach_slack`` outside these bounds does not fit:
     it gets no Chance in that frame. SimScore_i = exp(−distance / path_tolerance), 0 if it does not fit.
-
-    The rest position is :func:`rest_position` of the track.
     """
 
     _T0_STEP = 0.04     # s: grid of onsets
     _T_STEP = 0.1       # s: grid of durations
+    cumulative = True   # Started goes by the Chance votes
 
-    def __init__(self, config: IntentionConfig, track: Track) -> None:
-        t_h0 = track[-1][0]
-        self.origin = rest_position(track)
+    def __init__(self, config: IntentionConfig, episode: Episode) -> None:
+        track = episode.track
+        self.origin = np.asarray(episode.rest, dtype=float)[:2]
         self.tolerance = config.path_tolerance
         self.slack = config.reach_slack
         self._spread = config.reach_confidence * config.reach_noise ** 2
         short, long = config.reach_duration
         durations = np.arange(short, long + 1e-9, self._T_STEP)
-        onsets = np.arange(track[0][0] - short, t_h0 + 1e-9, self._T0_STEP)   # up to H0
+        first = track[0][0] if track else episode.detected
+        onsets = np.arange(first - short, episode.detected + 1e-9, self._T0_STEP)
         grid_t0, grid_t = np.meshgrid(onsets, durations)
         self._t0 = grid_t0.ravel()
         self._inv_t = 1.0 / grid_t.ravel()
@@ -213,8 +287,8 @@ class ReachRule:
         fits = length[rss <= rss.min() + self._spread]
         return float(fits.min()), float(fits.max())
 
-    def score(self, hand: np.ndarray, objects: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
-        """(SimScore, rank) of each object; Chance goes to the highest rank (-inf: to none)."""
+    def score(self, hand: np.ndarray, objects: np.ndarray) -> Tuple[np.ndarray, np.ndarray, float]:
+        """(SimScore, rank) of each object (-inf: it gets no Chance) and the rank of *no object*."""
         path = objects[:, :2] - self.origin
         length = np.sqrt(np.einsum("ij,ij->i", path, path))
         h = hand[:2] - self.origin
@@ -224,116 +298,283 @@ class ReachRule:
         low, high = self.reach_bounds()
         fits = (length >= low - self.slack) & (length <= high + self.slack)
         return (np.where(fits, np.exp(-distance / self.tolerance), 0.0),
-                np.where(fits, -distance, -np.inf))
+                np.where(fits, -distance, -np.inf), -math.inf)
+
+
+def _gauss3(a11: np.ndarray, a12: np.ndarray, a13: np.ndarray, a22: np.ndarray, a23: np.ndarray,
+            a33: np.ndarray, b1: np.ndarray, b2: np.ndarray,
+            b3: np.ndarray) -> Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """For the symmetric 3×3 precision A (its six entries) and the vector b, element-wise:
+    (bᵀA⁻¹b, log det A, and components 2 and 3 of A⁻¹b)."""
+    c11 = a22 * a33 - a23 * a23
+    c12 = a13 * a23 - a12 * a33
+    c13 = a12 * a23 - a13 * a22
+    c22 = a11 * a33 - a13 * a13
+    c23 = a12 * a13 - a11 * a23
+    c33 = a11 * a22 - a12 * a12
+    det = a11 * c11 + a12 * c12 + a13 * c13
+    m1 = (c11 * b1 + c12 * b2 + c13 * b3) / det
+    m2 = (c12 * b1 + c22 * b2 + c23 * b3) / det
+    m3 = (c13 * b1 + c23 * b2 + c33 * b3) / det
+    return b1 * m1 + b2 * m2 + b3 * m3, np.log(det), m2, m3
+
+
+def _logsumexp(values: np.ndarray, axis: int = 0) -> np.ndarray:
+    top = values.max(axis=axis)
+    return top + np.log(np.exp(values - np.expand_dims(top, axis)).sum(axis=axis))
 
 
 class BayesRule:
-    """``rule: bayes``: the posterior of each object being the reach's goal, from a minimum-jerk reach
-    model (Flash & Hogan 1985) fitted to the hand's path on the table plane.
+    """``rule: bayes``: the posterior of each object being the reach's goal, and of *no object*,
+    from reach models fitted to the hand's path on the table plane.
 
-    Hypothesis (object i, onset t0, duration T): from its rest position r the hand follows
-    y(t) = s·(G_i + a·u_i + q·n_i) + c·sin(π·s)·n_i, s = min_jerk((t − t0)/T). G_i is where a person
-    grasps object i: ``bayes_grasp_offset`` short of its centre, on the side the hand comes from; u_i
-    is the unit vector from r towards it, n_i its normal. The grasp point's scatter a (along) and q
-    (across) and the lateral curve c are Gaussian (``bayes_grasp_spread``, ``bayes_curve``); the hand
-    is seen with Gaussian noise ``bayes_noise`` per axis. a, q and c enter linearly, so the evidence of
-    a hypothesis is a closed-form Gaussian integral of a few running sums over the samples. t0 runs
-    over a grid of the second before H0, T over ``bayes_duration``, both uniform.
-    SimScore_i = P(i | path); rank = log P(i | path); objects within a factor ``bayes_odds`` of the
-    most likely one tie.
+    Hypothesis (object i, onset t0, duration T, velocity profile p): with z = hand − r̂ (r̂ where the
+    hand rested) and s = p((t − t0)/T) the share of the reach done, the hand follows
+
+        z(t) = (1 − s)·δ + s·(L_i + a)·u_i + s·q·n_i + sin(π·s)·(k·u_i + c·n_i)
+
+    u_i the unit vector from r̂ towards object i, n_i its normal, L_i the distance; δ: where the
+    movement starts, off r̂; a, q: where the hand stops, along and across the approach; c: the lateral
+    curve; k: a skew of the velocity profile (the hand ahead of or behind its bell mid-way). The
+    profiles are bells with their velocity peak at each of ``bayes_profiles`` (0.5: minimum-jerk).
+    δ, a, q, c and k are Gaussian (``bayes_rest``; the person's priors, a person never measured:
+    a mean of −``bayes_grasp_offset`` with ``bayes_grasp_spread``, ``bayes_curve``, ``bayes_skew`` ×
+    L_i). The hand is seen with Gaussian noise (the noise measured at rest and ``bayes_misfit`` in
+    quadrature), each sample weighted by the share of ``bayes_noise_time`` it covers. The parameters
+    enter linearly, so the evidence of a hypothesis is a closed-form Gaussian integral over a few
+    running sums. t0 runs over a grid from 0.6 s before the movement was detected to 1 s after, T over
+    ``bayes_duration`` (log-spaced, weighted by the person's durations), p by the person's profiles.
+    *No object* (a return, a fidget): the movement ends anywhere (``bayes_null_spread`` around the
+    rest) and bows either way; its prior is ``bayes_null``. When even the best hypothesis fits the
+    path worse than the noise (χ² per degree of freedom κ > 1), the likelihood is tempered by 1/κ: a
+    path none of the models follows is weaker evidence than its frames' count.
+    SimScore_i = P(i | path); rank = log P(i | path), the rank of *no object* log P(none | path);
+    hypotheses within a factor ``bayes_odds`` of the most likely one tie.
     """
 
-    _T0_STEP = 0.02     # s: grid of onsets
-    _T0_SPAN = 1.0      # s: onsets considered before H0
-    _T_STEP = 0.05      # s: grid of durations
+    _T0_STEP = 0.04     # s: grid of onsets
+    _T0_LEAD = 0.6      # s: onsets considered before the movement was detected
+    _T0_AFTER = 1.0     # s: and after
+    _T_RATIO = 1.08     # successive durations of the grid
+    cumulative = False  # the posterior already sums the evidence: Started goes by it alone
 
-    def __init__(self, config: IntentionConfig, track: Track) -> None:
-        t_h0 = track[-1][0]
-        self.origin = rest_position(track)
+    def __init__(self, config: IntentionConfig, episode: Episode) -> None:
+        self.origin = np.asarray(episode.rest, dtype=float)[:2]
         self.tolerance = math.log(config.bayes_odds)
-        self._inv_noise2 = config.bayes_noise ** -2
-        self._offset = config.bayes_grasp_offset
-        along, across = config.bayes_grasp_spread
-        self._prior = (along ** -2, across ** -2, config.bayes_curve ** -2)
+        noise2 = episode.noise ** 2 + config.bayes_misfit ** 2
+        self._inv_noise2 = 1.0 / noise2
+        priors = episode.priors
+        self.priors = priors
+        self._prior_rest = config.bayes_rest ** -2
+        self._prior_null_end = config.bayes_null_spread ** -2
+        self._log_null = math.log(config.bayes_null) if config.bayes_null > 0 else -math.inf
+        self._log_object = math.log(max(1.0 - config.bayes_null, 1e-12))
         short, long = config.bayes_duration
-        durations = np.arange(short, long + 1e-9, self._T_STEP)
-        onsets = np.arange(t_h0 - self._T0_SPAN, t_h0 + 1e-9, self._T0_STEP)
-        grid_t0, grid_t = np.meshgrid(onsets, durations)
+        count = max(1, int(round(math.log(long / short) / math.log(self._T_RATIO))) + 1)
+        durations = np.geomspace(short, long, count) if count > 1 else np.array([short])
+        self.durations = durations
+        self._tables = velocity_profiles(config.bayes_profiles)
+        n_profiles = len(config.bayes_profiles)
+        onsets = np.arange(episode.detected - self._T0_LEAD, episode.detected + self._T0_AFTER + 1e-9,
+                           self._T0_STEP)
+        self.onsets = onsets
+        grid_t0, grid_t, grid_k = np.meshgrid(onsets, durations, np.arange(n_profiles), indexing="ij")
         self._t0 = grid_t0.ravel()
         self._inv_t = 1.0 / grid_t.ravel()
+        self._log_t = np.log(grid_t.ravel())
+        self._k = grid_k.ravel()
+        self._per_onset = count * n_profiles
+        log_weight_t = np.log(np.maximum(priors.duration_weights(list(durations)), 1e-300))
+        log_weight_k = np.log(np.maximum(np.asarray(priors.profiles if len(priors.profiles) == n_profiles
+                                                    else [1.0] * n_profiles), 1e-300))
+        self._log_prior = (log_weight_t[:, None] + log_weight_k[None, :]).ravel()[
+            np.tile(np.arange(self._per_onset), onsets.size)] - math.log(onsets.size)
         self._noise_time = config.bayes_noise_time
         self._last_t: Optional[float] = None
         n = self._t0.size
-        self._ss = np.zeros(n)          # Σ s²
-        self._sb = np.zeros(n)          # Σ s·b   (b = sin(π s))
-        self._bb = np.zeros(n)          # Σ b²
-        self._sy = np.zeros((n, 2))     # Σ s·y   (y = hand − rest, on the table plane)
-        self._by = np.zeros((n, 2))     # Σ b·y
-        for t, position in track:
-            self.update(position, t)
+        self._sw = 0.0                  # Σ w
+        self._wz = np.zeros(2)          # Σ w·z
+        self._wzz = np.zeros((2, 2))    # Σ w·z·zᵀ
+        self._ws = np.zeros(n)          # Σ w·s
+        self._wss = np.zeros(n)         # Σ w·s²
+        self._wb = np.zeros(n)          # Σ w·b   (b = sin(π s))
+        self._wsb = np.zeros(n)         # Σ w·s·b
+        self._wbb = np.zeros(n)         # Σ w·b²
+        self._wsz = np.zeros((n, 2))    # Σ w·s·z
+        self._wbz = np.zeros((n, 2))    # Σ w·b·z
+        self._objects: Optional[np.ndarray] = None
+        self._object_prior = episode.objects
+        self.kappa = 1.0                # the last score's misfit (see misfit)
+        for t, position in episode.track:
+            self.update(np.asarray(position, dtype=float), t)
 
     def update(self, hand: np.ndarray, t: float) -> None:
         """One more sample of the hand on the table plane, weighted by the share of a noise
         correlation time it covers (faster cameras see the same errors more often)."""
         weight = 1.0 if self._last_t is None else min(1.0, max(t - self._last_t, 0.0) / self._noise_time)
         self._last_t = t
-        y = hand[:2] - self.origin
-        s = min_jerk((t - self._t0) * self._inv_t)
+        z = hand[:2] - self.origin
+        s = _table_lookup(self._tables, self._k, (t - self._t0) * self._inv_t)
         b = np.sin(math.pi * s)
-        ws = weight * s
-        wb = weight * b
-        self._ss += ws * s
-        self._sb += ws * b
-        self._bb += wb * b
-        self._sy += ws[:, None] * y
-        self._by += wb[:, None] * y
+        ws, wb = weight * s, weight * b
+        self._sw += weight
+        self._wz += weight * z
+        self._wzz += weight * np.outer(z, z)
+        self._ws += ws
+        self._wss += ws * s
+        self._wb += wb
+        self._wsb += ws * b
+        self._wbb += wb * b
+        self._wsz += ws[:, None] * z[None, :]
+        self._wbz += wb[:, None] * z[None, :]
 
-    def score(self, hand: np.ndarray, objects: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
-        """(SimScore, rank) of each object: its posterior, and the log of it."""
-        path = objects[:, :2] - self.origin
-        distance = np.maximum(np.linalg.norm(path, axis=1), _EPS)
-        u = path / distance[:, None]
-        normal = np.stack([-u[:, 1], u[:, 0]], axis=1)
-        reach = np.maximum(distance - self._offset, 0.0)                  # |G_i|
+    def _active(self) -> int:
+        """How many hypotheses have their onset at or before the last sample (a prefix)."""
+        if self._last_t is None:
+            return 0
+        onsets = int(np.searchsorted(self.onsets, self._last_t, side="right"))
+        return max(1, onsets) * self._per_onset
+
+    def _object_evidence(self, objects: np.ndarray, active: int) -> Dict[str, np.ndarray]:
+        """For each active hypothesis × object: χ² of the best fit (with its prior's penalty) and the
+        log normaliser (log evidence = −χ²/2 + normaliser), and the posterior means of the stop
+        (along, across), the curve and the skew."""
         w = self._inv_noise2
-        ss, sb, bb = self._ss[:, None], self._sb[:, None], self._bb[:, None]
-        sy_u, sy_n, by_n = self._sy @ u.T, self._sy @ normal.T, self._by @ normal.T   # (grid, objects)
-        # e = y − s·G_i: the part of eᵀe that differs between hypotheses
-        ee = -2.0 * reach * sy_u + reach * reach * ss
-        # along u: one parameter (a)
-        p_a = self._prior[0] + w * ss
-        r_a = w * (sy_u - reach * ss)
-        log_ev = -0.5 * w * ee + 0.5 * r_a * r_a / p_a - 0.5 * np.log(p_a)
-        # along n: two (q, c), precision [[p_q, k], [k, p_c]]
-        p_q, p_c, k = self._prior[1] + w * ss, self._prior[2] + w * bb, w * sb
-        r_q, r_c = w * sy_n, w * by_n
-        det = p_q * p_c - k * k
-        log_ev += 0.5 * (p_c * r_q * r_q - 2.0 * k * r_q * r_c + p_q * r_c * r_c) / det - 0.5 * np.log(det)
-        top = log_ev.max(axis=0)
-        per_object = top + np.log(np.exp(log_ev - top).sum(axis=0))
-        best = per_object.max()
-        log_post = per_object - (best + math.log(float(np.exp(per_object - best).sum())))
-        return np.exp(log_post), log_post
+        priors = self.priors
+        (mean_a, sd_a), (mean_q, sd_q), (mean_c, sd_c) = priors.stop_along, priors.stop_across, priors.curve
+        pa, pq, pc, pr = sd_a ** -2, sd_q ** -2, sd_c ** -2, self._prior_rest
+        path = objects[:, :2] - self.origin
+        length = np.linalg.norm(path, axis=1)
+        u = np.where(length[:, None] > _EPS, path / np.maximum(length, _EPS)[:, None], np.array([1.0, 0.0]))
+        normal = np.stack([-u[:, 1], u[:, 0]], axis=1)
+        sl = slice(0, active)
+        ws, wss, wb, wsb, wbb = (x[sl, None] for x in (self._ws, self._wss, self._wb, self._wsb, self._wbb))
+        wsz, wbz = self._wsz[sl], self._wbz[sl]
+        sw = self._sw
+        s_mm = sw - 2.0 * ws + wss
+        s_ms = ws - wss
+        s_mb = wb - wsb
+        ysu, ysn, ybu, ybn = wsz @ u.T, wsz @ normal.T, wbz @ u.T, wbz @ normal.T   # (hyp, objects)
+        zu = self._wz @ u.T
+        zn = self._wz @ normal.T
+        zuzu = np.einsum("ij,jk,ik->i", u, self._wzz, u)
+        znzn = np.einsum("ij,jk,ik->i", normal, self._wzz, normal)
+        L = length[None, :]
+        # along u: z_u − L·s = (1 − s)·δ_u + s·a + sin(π s)·k (k: the profile's skew, a share of L)
+        mean_k, sd_k = priors.skew
+        pk = (sd_k * L) ** -2
+        mk = mean_k * L
+        e_s = ysu - L * wss                                                   # Σ w·s·e_u
+        e_m = (zu - L * ws) - e_s                                             # Σ w·(1 − s)·e_u
+        e_b = ybu - L * wsb                                                   # Σ w·b·e_u
+        q_u = zuzu - 2.0 * L * ysu + L * L * wss                              # Σ w·e_u²
+        quad_u, det_u, post_a, post_k = _gauss3(w * s_mm + pr, w * s_ms, w * s_mb, w * wss + pa, w * wsb,
+                                                w * wbb + pk, w * e_m, w * e_s + pa * mean_a, w * e_b + pk * mk)
+        chi2 = w * q_u + pa * mean_a ** 2 + pk * mk * mk - quad_u
+        log_norm = -0.5 * det_u + 0.5 * np.log(pr * pa * pk)
+        # across u: z_n = (1 − s)·δ_n + s·q + sin(π s)·c
+        quad_n, det_n, post_q, post_c = _gauss3(w * s_mm + pr, w * s_ms, w * s_mb, w * wss + pq, w * wsb,
+                                                w * wbb + pc, w * (zn - ysn), w * ysn + pq * mean_q,
+                                                w * ybn + pc * mean_c)
+        chi2 += w * znzn + pq * mean_q ** 2 + pc * mean_c ** 2 - quad_n
+        log_norm += -0.5 * det_n + 0.5 * math.log(pr * pq * pc)
+        return {"chi2": chi2, "log_norm": log_norm, "along": post_a, "across": post_q, "curve": post_c,
+                "skew": post_k / np.maximum(L, _EPS)}
+
+    def _null_evidence(self, active: int) -> Tuple[np.ndarray, np.ndarray]:
+        """χ² and log normaliser of *no object* per active hypothesis: per axis z = (1 − s)·δ + s·E
+        + sin(π s)·C."""
+        w = self._inv_noise2
+        pr, pe, pc = self._prior_rest, self._prior_null_end, self.priors.curve[1] ** -2
+        sl = slice(0, active)
+        ws, wss, wb, wsb, wbb = (x[sl] for x in (self._ws, self._wss, self._wb, self._wsb, self._wbb))
+        s_mm, s_ms, s_mb = self._sw - 2.0 * ws + wss, ws - wss, wb - wsb
+        chi2 = np.zeros(active)
+        log_norm = np.zeros(active)
+        for axis in (0, 1):
+            ys, yb = self._wsz[sl, axis], self._wbz[sl, axis]
+            quad, det, _, _ = _gauss3(w * s_mm + pr, w * s_ms, w * s_mb, w * wss + pe, w * wsb, w * wbb + pc,
+                                      w * (self._wz[axis] - ys), w * ys, w * yb)
+            chi2 += w * self._wzz[axis, axis] - quad
+            log_norm += -0.5 * det + 0.5 * math.log(pr * pe * pc)
+        return chi2, log_norm
+
+    def _tempered(self, chi2: np.ndarray, log_norm: np.ndarray, kappa: float, sl: slice) -> np.ndarray:
+        """log evidence + log prior of each hypothesis, the likelihood tempered by 1/kappa."""
+        log_prior = self._log_prior[sl]
+        return (-0.5 * chi2 + log_norm) / kappa + (log_prior[:, None] if chi2.ndim == 2 else log_prior)
+
+    def misfit(self, chi2_min: float) -> float:
+        """How much worse than the noise the best hypothesis fits: χ²/dof of it, at least 1. The
+        likelihood is tempered by it (a person's path that none of the models follows closely is
+        evidence of less than its frames' count)."""
+        dof = max(1.0, 2.0 * self._sw - 6.0)
+        return max(1.0, chi2_min / dof)
+
+    def score(self, hand: np.ndarray, objects: np.ndarray) -> Tuple[np.ndarray, np.ndarray, float]:
+        """(SimScore, rank) of each object and the rank of *no object*."""
+        active = self._active()
+        if active == 0:
+            flat = np.full(len(objects), 1.0 / len(objects))
+            return flat, np.log(flat), -math.inf
+        self._objects = objects.copy()
+        fit = self._object_evidence(objects, active)
+        null_chi2, null_norm = self._null_evidence(active)
+        kappa = self.misfit(min(float(fit["chi2"].min()), float(null_chi2.min())))
+        self.kappa = kappa
+        sl = slice(0, active)
+        per_object = _logsumexp(self._tempered(fit["chi2"], fit["log_norm"], kappa, sl), axis=0)
+        if self._object_prior is not None and len(self._object_prior) == len(objects):
+            per_object += self._log_object + np.log(np.maximum(self._object_prior, 1e-12))
+        else:
+            per_object += self._log_object - math.log(len(objects))
+        null = float(_logsumexp(self._tempered(null_chi2, null_norm, kappa, sl))) + self._log_null
+        everything = np.append(per_object, null)
+        log_post = everything - float(_logsumexp(everything))
+        return np.exp(log_post[:-1]), log_post[:-1], float(log_post[-1])
+
+    def estimate(self, target: int) -> Optional[ReachEstimate]:
+        """The reach's duration, stop, curve and profiles, given that object `target` (an index into
+        the objects of the last score) was its goal; None before any score."""
+        if self._objects is None:
+            return None
+        active = self._active()
+        fit = self._object_evidence(self._objects, active)
+        log_ev = self._tempered(fit["chi2"][:, target], fit["log_norm"][:, target], self.kappa, slice(0, active))
+        p = np.exp(log_ev - float(_logsumexp(log_ev)))
+        profiles = np.bincount(self._k[:active], weights=p, minlength=self._tables.shape[0])
+        return ReachEstimate(duration=float(math.exp(p @ self._log_t[:active])),
+                             stop_along=float(p @ fit["along"][:, target]),
+                             stop_across=float(p @ fit["across"][:, target]),
+                             curve=float(p @ fit["curve"][:, target]),
+                             skew=float(p @ fit["skew"][:, target]),
+                             profiles=tuple(float(v) for v in profiles))
 
 
 _RULES = {"paper": PaperRule, "reach": ReachRule, "bayes": BayesRule}
 
-# episode phases
-_WAIT = "wait"          # for the hand to be in the home zone
-_HOME = "home"          # the hand is in the home zone; the episode starts when it leaves
-_SCORING = "scoring"    # H0 set (or set by the next hand frame), frames are scored
-_STARTED = "started"    # this episode's object is Started; waiting for Done
-_HOME_TRACK_S = 1.0     # s of hand positions kept while the hand is at home (for the reach rule)
+# tracker phases
+_REST = "rest"          # no movement under way (or one that named nothing): nothing is scored
+_MOVING = "moving"      # an episode: its frames are scored
+_WITH = "with"          # the hand reached the Started object, or carries it
+_TRACK_LEAD = 0.8       # s of samples before a detected movement given to the rule
+_SETTLE_S = 1.0         # s at rest that end an episode that named no object
+_RESUME_S = 1.5         # s: a movement this soon after the last one moved resumes it (a hesitation)
+_RESUME_WEIGHT = 0.5    # the share of its prior a resumed movement takes from where the last was heading
 
 
 class IntentionTracker:
     """The intention tracker of one person over a set of objects (see the module's doc)."""
 
-    def __init__(self, objects: Mapping[str, Any], config: Optional[IntentionConfig] = None) -> None:
-        """`objects`: name -> (start, goal), or name -> an object with .start and .goal."""
+    def __init__(self, objects: Mapping[str, Any], config: Optional[IntentionConfig] = None,
+                 person: Optional[PersonModel] = None) -> None:
+        """`objects`: name -> (start, goal), or name -> an object with .start and .goal; `person`:
+        what is known of this person's reaches (learned as the tracker runs; a new one if None)."""
         if not objects:
             raise ValueError("the intention tracker needs at least one object")
         self.config = config or IntentionConfig()
+        self.person = person if person is not None else PersonModel()
+        self.learned = 0                # reaches learned by this tracker
         self.names: List[str] = list(objects)
         self._index = {name: i for i, name in enumerate(self.names)}
         starts, goals = [], []
@@ -345,24 +586,32 @@ class IntentionTracker:
         self._goal = np.array(goals)
         self._rule_class = _RULES[self.config.rule]
         self._margin = self.config.margin_frames()
-        self._home = (None if self.config.home_centre is None or self.config.home_radius <= 0
-                      else np.array(_point(self.config.home_centre, "home_centre")))
+        c = self.config
+        home = None if c.home_centre is None else _point(c.home_centre, "home_centre")
+        self._motion = HandMotion(c.still_radius, c.still_time, c.onset_distance, c.bayes_noise,
+                                  home, c.home_radius)
         self.reset()
 
     # ------------------------------------------------------------------ inputs
 
     def reset(self) -> None:
-        """Forget everything: objects back at their starts, nothing Started or Done."""
+        """Forget the task: objects back at their starts, nothing Started or Done, the hand unseen.
+        What was learned of the person stays."""
         self._pos = self._start.copy()
+        self._anchor = self._start.copy()          # where each object lies (see _check_taken)
         self._done = np.zeros(len(self.names), dtype=bool)
         self._claim = -1
         self._lost = -1
         self._hand: Optional[np.ndarray] = None
-        self._home_track: List[Tuple[float, np.ndarray]] = []
         self._h0: Optional[np.ndarray] = None
         self._rule: Any = None
+        self._reaimed = False
+        self._lesson: Optional[ReachEstimate] = None
+        self._heading: Optional[Tuple[float, np.ndarray]] = None   # (t, objects' posterior) while moving
+        self._motion.reset()
+        self._excluded = np.zeros(len(self.names), dtype=bool)
         self._clear_scores()
-        self._phase = _SCORING if self._home is None else _WAIT
+        self._phase = _REST
 
     def update_objects(self, positions: Mapping[str, Sequence[float]], t: float) -> None:
         """New object positions (table frame) from the pose topic, stamped t (the rules do not use the
@@ -371,6 +620,7 @@ class IntentionTracker:
             i = self._index.get(name)
             if i is not None:
                 self._pos[i] = _point(position, "position of %s" % name)
+        self._check_taken()
         self._check_done()
 
     def update_hand(self, position: Optional[Sequence[float]], t: float) -> List[ObjectStatusView]:
@@ -379,42 +629,30 @@ class IntentionTracker:
             return self.status()
         hand = np.array(_point(position, "hand position"))
         self._hand = hand
-        at_home = self._home is not None and float(np.linalg.norm(hand - self._home)) <= self.config.home_radius
-        phase = self._phase
-        if phase == _WAIT:
-            if at_home:
-                self._enter_home(hand, t)
-        elif phase == _HOME:
-            if at_home:
-                track = self._home_track
-                track.append((t, hand))
-                while t - track[0][0] > _HOME_TRACK_S:
-                    track.pop(0)
-            else:
-                self._begin(hand, t, self._home_track)
-        elif at_home:                          # back home: this reach is over
-            if phase == _SCORING:
-                self._clear_scores()
-            self._enter_home(hand, t)
-        elif phase == _SCORING:
-            if self._h0 is None:
-                self._begin(hand, t, [])
-            else:
-                self._score_frame(hand, t)
+        event = self._motion.update(t, hand)
+        if self._phase == _WITH:
+            self._check_with(hand, t)
+        elif event == ONSET and (self._phase == _REST or self._claim < 0):
+            self._begin(t)                     # a new movement (an episode that named nothing ends)
+        if self._phase == _MOVING:
+            self._score_frame(hand, t)
+            if not self._motion.moving:
+                self._at_rest(hand, t)
         self._check_done()
         return self.status()
 
     def new_episode(self, t: float) -> None:
-        """The person was sent elsewhere (a resolution they lost): drop the Started object and start
-        a new episode from the current hand position (or the next one seen). The dropped object is
-        not a candidate in that episode."""
-        self._lost, self._claim = self._claim, -1
-        self._phase = _SCORING
-        if self._hand is None:
-            self._h0 = None
-            self._clear_scores()
-        else:
-            self._begin(self._hand, t, [])
+        """The person was sent elsewhere (a resolution they lost): the Started object is withdrawn
+        and is not a candidate in the current movement and the next one."""
+        lost, self._claim = self._claim, -1
+        if lost < 0:
+            return
+        self._excluded[lost] = True
+        self._lost = lost
+        self._chance[lost] = 0.0
+        self._lesson = None
+        if self._phase == _WITH:
+            self._phase = _REST
 
     # ------------------------------------------------------------------ outputs
 
@@ -430,38 +668,100 @@ class IntentionTracker:
 
     @property
     def h0(self) -> Optional[Vec3]:
-        """Where the current episode started (None between episodes)."""
-        if self._h0 is None or self._phase not in (_SCORING, _STARTED):
+        """Where the current episode's movement started (None between episodes)."""
+        if self._h0 is None or self._phase != _MOVING:
             return None
         return (float(self._h0[0]), float(self._h0[1]), float(self._h0[2]))
 
-    # ------------------------------------------------------------------ the rules
+    @property
+    def noise(self) -> float:
+        """The hand positions' noise per axis (m), as measured at rest."""
+        return self._motion.noise
+
+    # ------------------------------------------------------------------ episodes
 
     def _clear_scores(self) -> None:
         n = len(self.names)
         self._chance = np.zeros(n)
         self._sim = np.zeros(n)
         self._prev_top = np.zeros(n, dtype=bool)
-        self._excluded = np.zeros(n, dtype=bool)
+        self._null_chance = 0.0
+        self._prev_null_top = False
+        self._run_object, self._run = -1, 0
 
-    def _enter_home(self, hand: np.ndarray, t: float) -> None:
-        self._phase = _HOME
-        self._home_track = [(t, hand)]
-
-    def _begin(self, hand: np.ndarray, t: float, before: Track) -> None:
-        """A new episode from `hand`; `before`: the hand's samples just before, oldest first."""
+    def _begin(self, t: float) -> None:
+        """A new episode: the hand started moving from where it rested."""
+        c = self.config
         self._clear_scores()
-        if self._lost >= 0:                    # the object a resolution took away
+        self._excluded[:] = False
+        if self._lost >= 0:                    # the object a resolution took away: one more movement
             self._excluded[self._lost] = True
             self._lost = -1
-        self._h0 = hand.copy()
-        self._phase = _SCORING
-        self._rule = self._rule_class(self.config, list(before) + [(t, self._h0)])
-        self._home_track = []
+        motion = self._motion
+        self._h0 = motion.rest.copy()
+        priors = self.person.priors((-c.bayes_grasp_offset, c.bayes_grasp_spread[0]),
+                                    (0.0, c.bayes_grasp_spread[1]), (0.0, c.bayes_curve), (0.0, c.bayes_skew),
+                                    len(c.bayes_profiles))
+        onset = motion.moved_at if motion.moved_at is not None else t
+        carried = None
+        if self._heading is not None and onset - self._heading[0] <= _RESUME_S:
+            n = len(self.names)                # a pause, not a new reach: the heading carries over
+            carried = _RESUME_WEIGHT * self._heading[1] + (1.0 - _RESUME_WEIGHT) / n
+        self._heading = None
+        track = [(ts, p) for ts, p in motion.recent(onset - _TRACK_LEAD) if ts < t]   # this frame: scored next
+        episode = Episode(track, self._h0, onset, motion.noise, priors, carried)
+        self._rule = self._rule_class(c, episode)
+        self._reaimed = False
+        self._lesson = None
+        self._phase = _MOVING
+
+    def _at_rest(self, hand: np.ndarray, t: float) -> None:
+        """The hand is still during an episode: the reach is over, paused, or was not one."""
+        still = self._motion.still_for(t)
+        claim = self._claim
+        if claim < 0:
+            if still >= _SETTLE_S:
+                self._end_episode()
+            return
+        if self._plane_distance(hand, claim) <= self.config.reach_radius:
+            self._phase = _WITH                # reached: what it teaches counts once it is Done
+            self._lesson = self._estimate(claim)
+        elif still >= self.config.withdraw_after:
+            self._claim = -1                   # stopped elsewhere: the Started proved wrong
+            self._end_episode()
+
+    def _check_with(self, hand: np.ndarray, t: float) -> None:
+        """The hand was with the Started object: has it left it (without it)?"""
+        if self._plane_distance(hand, self._claim) <= self.config.release_distance:
+            return
+        self._claim = -1                       # withdrawn: the person let it be
+        if self._motion.moving:
+            self._begin(t)
+        else:
+            self._end_episode()
+
+    def _end_episode(self) -> None:
+        self._clear_scores()
+        self._rule = None
+        self._lesson = None
+        self._phase = _REST
+
+    def _estimate(self, target: int) -> Optional[ReachEstimate]:
+        """The reach just ended, as the rule saw it, if its target was `target` (None: nothing to
+        learn: learning is off, the rule does not learn, or the reach was re-aimed)."""
+        if not self.config.learn or self._reaimed or not isinstance(self._rule, BayesRule):
+            return None
+        return self._rule.estimate(target)
+
+    def _plane_distance(self, hand: np.ndarray, i: int) -> float:
+        gap = hand[:2] - self._pos[i, :2]
+        return math.sqrt(float(gap @ gap))
 
     def _at_goal(self) -> np.ndarray:
         gap = self._pos - self._goal
         return np.einsum("ij,ij->i", gap, gap) <= self.config.goal_tolerance ** 2
+
+    # ------------------------------------------------------------------ the rules
 
     def _score_frame(self, hand: np.ndarray, t: float) -> None:
         self._rule.update(hand, t)
@@ -470,24 +770,70 @@ class IntentionTracker:
         candidates = ~(self._done | self._excluded | self._at_goal())
         if not candidates.any():
             return
-        sim, rank = self._rule.score(hand, self._pos)
+        sim, rank, null = self._rule.score(hand, self._pos)
         self._sim = np.where(candidates, sim, 0.0)
-        best = rank[candidates].max()
+        if self._motion.moving and not self._rule.cumulative and self._claim < 0:
+            among = np.where(candidates, np.exp(rank - rank[candidates].max()), 0.0)
+            self._heading = (t, among / among.sum())   # where the hand was heading, among the objects
+        best = max(float(rank[candidates].max()), null)
         if best == -np.inf:                    # no candidate fits this frame
             return
-        top = candidates & (rank >= best - self._rule.tolerance)
-        if np.count_nonzero(top) > 1:
+        tolerance = self._rule.tolerance
+        top = candidates & (rank >= best - tolerance)
+        null_top = null >= best - tolerance
+        if np.count_nonzero(top) + null_top > 1:
             self._chance += np.where(top, np.where(self._prev_top, 2.0, 1.0), 0.0)
+            self._null_chance += (2.0 if self._prev_null_top else 1.0) if null_top else 0.0
         else:
             self._chance += top
-        self._prev_top = top
-        ranked = np.where(candidates, self._chance, -np.inf)
-        lead = int(np.argmax(ranked))
-        ranked[lead] = -np.inf
-        runner_up = max(float(ranked.max()), 0.0)
-        if self._chance[lead] - runner_up >= self._margin:
-            self._claim = lead
-            self._phase = _STARTED
+            self._null_chance += float(null_top)
+        self._prev_top, self._prev_null_top = top, null_top
+        sole = int(np.argmax(top)) if np.count_nonzero(top) == 1 and not null_top else -1
+        if sole >= 0 and not self._rule.cumulative:  # a posterior: it must beat all the rest together
+            rest = 1.0 - float(np.exp(rank[sole]))
+            if rest > 0 and float(np.exp(rank[sole])) < math.exp(tolerance) * rest:
+                sole = -1
+        if sole >= 0 and sole != self._claim:      # frames in a row this object alone is on top
+            self._run = self._run + 1 if sole == self._run_object else 1
+            self._run_object = sole
+        else:
+            self._run_object, self._run = -1, 0
+        if self._claim < 0:
+            if self._rule.cumulative:              # the score has no memory: Chance votes count
+                ranked = np.where(candidates, self._chance, -np.inf)
+                lead = int(np.argmax(ranked))
+                ranked[lead] = -np.inf
+                runner_up = max(float(ranked.max()), self._null_chance, 0.0)
+                if self._chance[lead] - runner_up >= self._margin:
+                    self._claim = lead
+            elif self._run >= self._margin:        # the posterior remembers: it decides
+                self._claim = sole
+                self._run_object, self._run = -1, 0
+        elif self._run >= self.config.reaim_frames():    # on the way: a re-aim moves the Started
+            self._claim, self._reaimed = sole, True
+            self._run_object, self._run = -1, 0
+
+    def _check_taken(self) -> None:
+        """An object that left where it lay while the hand is at it (reach_radius) has been taken by
+        this person: it is Started (the person carries it), whatever was Started before. Where an
+        object lies is where it was last seen with the hand away from it (release_distance)."""
+        hand = self._hand
+        if hand is None:
+            self._anchor = self._pos.copy()
+            return
+        distance = np.linalg.norm(self._pos[:, :2] - hand[None, :2], axis=1)
+        away = distance > self.config.release_distance
+        self._anchor[away] = self._pos[away]
+        moved = np.linalg.norm(self._pos - self._anchor, axis=1) > self.config.goal_tolerance
+        taken = moved & (distance <= self.config.reach_radius) & ~self._done & ~self._at_goal()
+        taken[self._claim if self._claim >= 0 and self._phase == _WITH else []] = False
+        if not taken.any():
+            return
+        i = int(np.argmax(taken))
+        lesson = self._estimate(i) if self._phase == _MOVING else None
+        self._claim = i
+        self._phase = _WITH
+        self._lesson = lesson
 
     def _check_done(self) -> None:
         i = self._claim
@@ -497,10 +843,10 @@ class IntentionTracker:
         if float(gap @ gap) <= self.config.goal_tolerance ** 2:
             self._done[i] = True
             self._claim = -1
-            if self._home is None:
-                self._phase, self._h0 = _SCORING, None
-            else:
-                self._phase = _WAIT
+            if self._lesson is not None:       # the target is known for sure: learn the reach
+                self.person.learn(self._lesson)
+                self.learned += 1
+            self._end_episode()
 
 
 def _point(value: Any, what: str) -> Vec3:
@@ -546,6 +892,24 @@ def vector(size: int, item: FieldParser) -> FieldParser:
         if not isinstance(value, (list, tuple)) or len(value) != size:
             raise TreeError(source, path, "expected a list of %d numbers, got %r" % (size, value))
         return tuple(item(v, source, path) for v in value)
+    return parse
+
+
+def numbers(item: FieldParser) -> FieldParser:
+    """A parser of a non-empty list of items, each parsed by `item`; gives a tuple."""
+    def parse(value: Any, source: str, path: str) -> Any:
+        if not isinstance(value, (list, tuple)) or not value:
+            raise TreeError(source, path, "expected a list of one or more numbers, got %r" % (value,))
+        return tuple(item(v, source, path) for v in value)
+    return parse
+
+
+def boolean() -> FieldParser:
+    """A parser of true / false."""
+    def parse(value: Any, source: str, path: str) -> Any:
+        if not isinstance(value, bool):
+            raise TreeError(source, path, "expected true or false, got %r" % (value,))
+        return value
     return parse
 
 
@@ -601,6 +965,13 @@ def load_section(path: str, section: str, default: Any, parsers: Mapping[str, Fi
 INTENTION_FIELDS: Dict[str, FieldParser] = {
     "home_centre": optional(vector(3, number())),
     "home_radius": number(0.0),
+    "onset_distance": number(0.0, low_open=True),
+    "still_radius": number(0.0, low_open=True),
+    "still_time": number(0.0, low_open=True),
+    "reach_radius": number(0.0, low_open=True),
+    "release_distance": number(0.0, low_open=True),
+    "withdraw_after": number(0.0, low_open=True),
+    "reaim_s": number(0.0, low_open=True),
     "min_displacement": number(0.0),
     "margin": number(0.0, low_open=True),
     "margin_s": optional(number(0.0, low_open=True)),
@@ -608,17 +979,24 @@ INTENTION_FIELDS: Dict[str, FieldParser] = {
     "goal_tolerance": number(0.0),
     "tie_tolerance": number(0.0),
     "rule": choice(RULES),
+    "learn": boolean(),
     "path_tolerance": number(0.0, low_open=True),
     "reach_noise": number(0.0, low_open=True),
     "reach_confidence": number(0.0, low_open=True),
     "reach_duration": vector(2, number(0.0, low_open=True)),
     "reach_slack": number(0.0),
     "bayes_duration": vector(2, number(0.0, low_open=True)),
+    "bayes_profiles": numbers(number(0.05, 0.95)),
     "bayes_noise": number(0.0, low_open=True),
+    "bayes_misfit": number(0.0),
     "bayes_noise_time": number(0.0, low_open=True),
-    "bayes_grasp_offset": number(0.0),
+    "bayes_grasp_offset": number(),
     "bayes_grasp_spread": vector(2, number(0.0, low_open=True)),
     "bayes_curve": number(0.0, low_open=True),
+    "bayes_skew": number(0.0, low_open=True),
+    "bayes_rest": number(0.0, low_open=True),
+    "bayes_null": number(0.0, 0.99),
+    "bayes_null_spread": number(0.0, low_open=True),
     "bayes_odds": number(1.0),
 }
 

@@ -1,4 +1,5 @@
-"""The intention tracker: SimScore, Chance, Started, Done, episodes, the three rules, and its config file."""
+"""The intention tracker: SimScore, Chance, Started (and its withdrawal), Done, episodes without a home
+zone, the three rules, learning the person, and the config file."""
 
 import math
 from dataclasses import replace
@@ -7,15 +8,18 @@ import numpy as np
 import pytest
 
 from conftest import config_path
-from hrc_tree.intention import (BayesRule, IntentionConfig, IntentionTracker, ReachRule,
-                                load_intention_config, min_jerk, paper_scores)
+from hrc_tree.intention import (BayesRule, Episode, IntentionConfig, IntentionTracker, ReachRule,
+                                load_intention_config, min_jerk, paper_scores, velocity_profiles)
+from hrc_tree.person import PersonModel
 from hrc_tree.reach import HandPath
 from hrc_tree.tree import TreeError, load_tree
 
-# The paper's rule with no home zone and no minimum displacement: every hand frame after the
-# first is scored, and H0 is the first hand position.
-PLAIN = IntentionConfig(rule="paper", home_centre=None, home_radius=0.0, min_displacement=0.0,
+DT = 1 / 30
+# The paper's rule; a movement starts 1 cm from where the hand rested; every frame after that is
+# scored; Started only when a test lowers the margin.
+PLAIN = IntentionConfig(rule="paper", onset_distance=0.01, still_radius=0.004, min_displacement=0.0,
                         margin=100.0, margin_s=None)
+REST = 12                  # frames at rest before a movement (0.4 s: the hand is still)
 
 
 def tracker(objects, **changes):
@@ -26,11 +30,20 @@ def chances(views):
     return {v.object: v.chance for v in views}
 
 
-def run(track, hands, t0=0.0, dt=1 / 30):
+def run(track, hands, t0=0.0, dt=DT):
     views = None
     for k, hand in enumerate(hands):
         views = track.update_hand(hand, t0 + k * dt)
     return views
+
+
+def moving(rest, hands):
+    """REST frames at `rest`, then one frame just off it (a movement is seen on its second frame
+    away), then `hands`: the first of them is the first scored frame."""
+    rest = np.asarray(rest, dtype=float)
+    first = np.asarray(hands[0], dtype=float)
+    step = rest + 0.5 * (first - rest)
+    return [tuple(rest)] * REST + [tuple(step)] + [tuple(h) for h in hands]
 
 
 # --------------------------------------------------------------------------- SimScore
@@ -48,10 +61,11 @@ def test_simscore_is_the_cosine_of_the_angle_seen_from_the_object():
     assert scores[3] == 1.0                                    # the hand is at the object
 
 
-def test_views_publish_the_simscore_of_each_object():
+def test_views_publish_the_simscore_of_each_object_from_where_the_hand_rested():
     track = tracker({"a": ((1, 0, 0), (9, 9, 9)), "b": ((0, 1, 0), (9, 9, 9))})
-    views = run(track, [(0, 0, 0), (0.5, 0.5, 0)])
+    views = run(track, moving((0, 0, 0), [(0.5, 0.5, 0)]))
     sims = {v.object: v.sim_score for v in views}
+    assert track.h0 == pytest.approx((0, 0, 0))
     assert sims["a"] == pytest.approx(math.cos(math.radians(45)))
     assert sims["b"] == pytest.approx(math.cos(math.radians(45)))
 
@@ -61,30 +75,30 @@ def test_views_publish_the_simscore_of_each_object():
 
 def test_chance_goes_to_the_highest_simscore_only():
     track = tracker({"a": ((1, 0, 0), (9, 9, 9)), "b": ((0, 1, 0), (9, 9, 9))})
-    assert chances(run(track, [(0, 0, 0), (0.1, 0, 0), (0.2, 0, 0)])) == {"a": 2, "b": 0}
+    assert chances(run(track, moving((0, 0, 0), [(0.1, 0, 0), (0.2, 0, 0)]))) == {"a": 2, "b": 0}
 
 
 def test_a_tie_gives_every_tied_object_one():
     track = tracker({"a": ((1, 1, 0), (9, 9, 9)), "b": ((1, -1, 0), (9, 9, 9)), "c": ((0, -0.3, 0), (9, 9, 9))})
-    assert chances(run(track, [(0, 0, 0), (0.1, 0, 0)])) == {"a": 1, "b": 1, "c": 0}
+    assert chances(run(track, moving((0, 0, 0), [(0.1, 0, 0)]))) == {"a": 1, "b": 1, "c": 0}
 
 
 def test_on_a_tie_the_previous_highest_gets_two():
     track = tracker({"a": ((1, 1, 0), (9, 9, 9)), "b": ((1, -1, 0), (9, 9, 9))})
     # first a frame towards a (a alone is highest), then one exactly between a and b
-    assert chances(run(track, [(0, 0, 0), (0.1, 0.05, 0), (0.2, 0, 0)])) == {"a": 1 + 2, "b": 1}
+    assert chances(run(track, moving((0, 0, 0), [(0.1, 0.05, 0), (0.2, 0, 0)]))) == {"a": 1 + 2, "b": 1}
 
 
 def test_the_tie_tolerance_makes_near_equal_scores_a_tie():
     objects = {"a": ((1, 0, 0), (9, 9, 9)), "b": ((1, 0.01, 0), (9, 9, 9))}
-    hands = [(0, 0, 0), (0.1, 0, 0)]
+    hands = moving((0, 0, 0), [(0.1, 0, 0)])
     assert chances(run(tracker(objects), hands)) == {"a": 1, "b": 0}
     assert chances(run(tracker(objects, tie_tolerance=0.01), hands)) == {"a": 1, "b": 1}
 
 
 def test_frames_without_a_hand_change_nothing():
     track = tracker({"a": ((1, 0, 0), (9, 9, 9)), "b": ((0, 1, 0), (9, 9, 9))})
-    before = run(track, [(0, 0, 0), (0.1, 0, 0)])
+    before = run(track, moving((0, 0, 0), [(0.1, 0, 0)]))
     assert track.update_hand(None, 1.0) == before
     assert chances(track.update_hand((0.2, 0, 0), 1.1)) == {"a": 2, "b": 0}
 
@@ -94,15 +108,15 @@ def test_frames_without_a_hand_change_nothing():
 
 def test_started_comes_when_the_leader_is_ahead_by_the_margin():
     track = tracker({"a": ((1, 0, 0), (9, 9, 9)), "b": ((0, 1, 0), (9, 9, 9))}, margin=3)
-    views = run(track, [(0, 0, 0), (0.1, 0, 0), (0.2, 0, 0)])
+    views = run(track, moving((0, 0, 0), [(0.1, 0, 0), (0.2, 0, 0)]))
     assert not any(v.started for v in views) and track.started is None
-    views = track.update_hand((0.3, 0, 0), 0.2)
+    views = track.update_hand((0.3, 0, 0), 1.0)
     assert [v.object for v in views if v.started] == ["a"] and track.started == "a"
 
 
 def test_the_margin_counts_against_the_runner_up():
     track = tracker({"a": ((1, 1, 0), (9, 9, 9)), "b": ((1, -1, 0), (9, 9, 9))}, margin=2)
-    run(track, [(0, 0, 0)] + [(0.1 * k, 0, 0) for k in range(1, 6)])   # a tie all along
+    run(track, moving((0, 0, 0), [(0.1 * k, 0, 0) for k in range(1, 6)]))   # a tie all along
     assert track.started is None
 
 
@@ -110,87 +124,73 @@ def test_the_margin_in_seconds_uses_the_frame_rate():
     assert IntentionConfig(margin=4, margin_s=0.1, frame_rate=30).margin_frames() == pytest.approx(3.0)
     assert IntentionConfig(margin=4, margin_s=None).margin_frames() == 4
     track = tracker({"a": ((1, 0, 0), (9, 9, 9)), "b": ((0, 1, 0), (9, 9, 9))}, margin_s=0.2, frame_rate=10)
-    run(track, [(0, 0, 0), (0.1, 0, 0)])
+    run(track, moving((0, 0, 0), [(0.1, 0, 0)]))
     assert track.started is None
-    track.update_hand((0.2, 0, 0), 0.2)
+    track.update_hand((0.2, 0, 0), 1.0)
     assert track.started == "a"
 
 
-def test_only_one_object_is_started_per_episode():
+def test_one_object_at_most_is_started():
     track = tracker({"a": ((1, 0, 0), (9, 9, 9)), "b": ((0, 1, 0), (9, 9, 9))}, margin=2)
-    run(track, [(0, 0, 0), (0.1, 0, 0), (0.2, 0, 0)])
-    assert track.started == "a"
-    views = run(track, [(0.1, 0.3, 0), (0.0, 0.6, 0), (0.0, 0.8, 0)], t0=1.0)   # now towards b
+    views = run(track, moving((0, 0, 0), [(0.1, 0, 0), (0.2, 0, 0), (0.1, 0.3, 0), (0.0, 0.6, 0)]))
     assert [v.object for v in views if v.started] == ["a"]
-    assert chances(views) == {"a": 2, "b": 0}                             # scoring stopped
 
 
-# --------------------------------------------------------------------------- home zone, displacement
+# --------------------------------------------------------------------------- no home zone
 
 
-HOME = dict(home_centre=(0.5, 0.0, 0.1), home_radius=0.05)
+def test_a_movement_starts_wherever_the_hand_rested():
+    track = tracker({"a": ((0, 0, 0), (9, 9, 9)), "b": ((0, 1, 0), (9, 9, 9))})
+    run(track, moving((0.5, 0.2, 0.1), [(0.45, 0.2, 0.1), (0.4, 0.2, 0.1)]))
+    assert track.h0 == pytest.approx((0.5, 0.2, 0.1), abs=1e-6)
+    # the hand comes to rest somewhere else, and moves again from there
+    run(track, [(0.3, -0.1, 0.1)] * 40 + [(0.28, -0.1, 0.1), (0.25, -0.1, 0.1)], t0=1.0)
+    assert track.h0 == pytest.approx((0.3, -0.1, 0.1), abs=1e-6)
 
 
-def test_the_episode_starts_where_the_hand_leaves_the_home_zone():
-    track = tracker({"a": ((0, 0, 0), (9, 9, 9)), "b": ((0, 1, 0), (9, 9, 9))}, **HOME)
-    views = run(track, [(0.5, 0, 0.1), (0.49, 0, 0.1), (0.47, 0.01, 0.1)])
-    assert track.h0 is None and chances(views) == {"a": 0, "b": 0}
-    track.update_hand((0.44, 0.0, 0.1), 1.0)                  # 6 cm from the centre: out
-    assert track.h0 == pytest.approx((0.44, 0.0, 0.1))
-    assert chances(track.update_hand((0.40, 0.0, 0.1), 1.1)) == {"a": 1, "b": 0}
+def test_a_hand_at_rest_starts_nothing_however_long():
+    track = tracker({"a": ((1, 0, 0), (9, 9, 9))})
+    views = run(track, [(0.5, 0.0, 0.1)] * 100)
+    assert track.h0 is None and chances(views) == {"a": 0}
 
 
-def test_no_episode_until_the_hand_has_been_home():
-    track = tracker({"a": ((0, 0, 0), (9, 9, 9)), "b": ((0, 1, 0), (9, 9, 9))}, **HOME)
-    views = run(track, [(0.3, 0, 0.1), (0.2, 0, 0.1), (0.1, 0, 0.1)])
-    assert track.h0 is None and chances(views) == {"a": 0, "b": 0}
-
-
-def test_back_home_before_started_abandons_the_episode():
-    track = tracker({"a": ((0, 0, 0), (9, 9, 9)), "b": ((0, 1, 0), (9, 9, 9))}, **HOME)
-    run(track, [(0.5, 0, 0.1), (0.4, 0, 0.1), (0.3, 0, 0.1)])
-    assert chances(track.status()) == {"a": 1, "b": 0}
-    views = track.update_hand((0.5, 0.0, 0.1), 1.0)
-    assert chances(views) == {"a": 0, "b": 0} and track.h0 is None
+def test_a_home_zone_if_given_keeps_movements_inside_it_from_counting():
+    objects = {"a": ((0, 0, 0), (9, 9, 9)), "b": ((0, 1, 0), (9, 9, 9))}
+    track = tracker(objects, home_centre=(0.5, 0.0, 0.1), home_radius=0.05)
+    run(track, moving((0.5, 0, 0.1), [(0.48, 0, 0.1), (0.47, 0.01, 0.1)]))
+    assert track.h0 is None                                   # still inside the zone
+    run(track, [(0.44, 0.0, 0.1), (0.40, 0.0, 0.1)], t0=1.0)
+    assert track.h0 is not None                               # left it
 
 
 def test_frames_closer_than_the_minimum_displacement_are_not_scored():
     track = tracker({"a": ((1, 0, 0), (9, 9, 9)), "b": ((0, 1, 0), (9, 9, 9))}, min_displacement=0.05)
-    assert chances(run(track, [(0, 0, 0), (0.02, 0, 0), (0.04, 0.01, 0)])) == {"a": 0, "b": 0}
+    assert chances(run(track, moving((0, 0, 0), [(0.02, 0, 0), (0.04, 0.01, 0)]))) == {"a": 0, "b": 0}
     assert chances(track.update_hand((0.06, 0, 0), 1.0)) == {"a": 1, "b": 0}
 
 
-# --------------------------------------------------------------------------- episodes, Done, objects
+def test_fidgeting_at_rest_names_no_object():
+    """Rule bayes: a hand that fidgets (slow drift and quick 1-3 cm excursions) where it rests."""
+    objects = load_tree(config_path("tea_table.yaml")).objects
+    track = IntentionTracker(objects, IntentionConfig())
+    rng = np.random.default_rng(3)
+    rest = np.array([0.5, 0.1, 0.12])
+    for k in range(300):                                      # 10 s
+        t = k * DT
+        fidget = 0.03 * np.sin(2 * math.pi * 0.7 * t) * np.array([1.0, 0.6, 0.2])
+        track.update_hand(rest + fidget + rng.normal(0.0, 0.008, 3), t)
+        assert track.started is None, "Started %s while fidgeting (t = %.2f)" % (track.started, t)
 
 
-def test_a_new_episode_drops_the_started_object_and_restarts_from_the_hand():
-    track = tracker({"a": ((1, 0, 0), (9, 9, 9)), "b": ((1, 0.5, 0), (9, 9, 9))}, margin=2)
-    run(track, [(0, 0, 0), (0.1, 0, 0), (0.2, 0, 0)])
-    assert track.started == "a"
-    track.new_episode(1.0)
-    assert track.started is None and track.h0 == pytest.approx((0.2, 0, 0))
-    assert chances(track.status()) == {"a": 0, "b": 0}
-    views = run(track, [(0.3, 0, 0), (0.4, 0, 0)], t0=1.1)   # still towards a: a is not a candidate
-    assert chances(views) == {"a": 0, "b": 2}
-    assert track.started == "b"
+def test_the_noise_is_measured_at_rest():
+    track = IntentionTracker({"a": ((0, 0, 0), (9, 9, 9))}, IntentionConfig())
+    rng = np.random.default_rng(1)
+    for k in range(120):
+        track.update_hand(np.array([0.5, 0.0, 0.1]) + rng.normal(0.0, 0.006, 3), k * DT)
+    assert track.noise == pytest.approx(0.006, rel=0.25)
 
 
-def test_a_new_episode_before_any_hand_starts_at_the_next_hand():
-    track = tracker({"a": ((1, 0, 0), (9, 9, 9)), "b": ((0, 1, 0), (9, 9, 9))})
-    track.new_episode(0.0)
-    track.update_hand((0.2, 0.0, 0.0), 0.1)
-    assert track.h0 == pytest.approx((0.2, 0.0, 0.0))
-
-
-def test_reset_forgets_everything():
-    objects = {"a": ((1, 0, 0), (0, 0, 5)), "b": ((0, 1, 0), (9, 9, 9))}
-    track = tracker(objects, margin=2)
-    run(track, [(0, 0, 0), (0.1, 0, 0), (0.2, 0, 0)])
-    track.update_objects({"a": (0, 0, 5)}, 1.0)
-    assert track.status()[0].done
-    track.reset()
-    assert track.status() == IntentionTracker(objects, track.config).status()
-    assert track.h0 is None and track.started is None
+# --------------------------------------------------------------------------- Done, objects
 
 
 def test_done_only_for_the_object_this_person_started():
@@ -198,39 +198,38 @@ def test_done_only_for_the_object_this_person_started():
                     margin=2)
     track.update_objects({"b": (2, 2, 0)}, 0.0)               # placed before anyone started anything
     assert not any(v.done for v in track.status())
-    run(track, [(0, 0, 0), (0.1, 0, 0), (0.2, 0, 0)])
+    run(track, moving((0, 0, 0), [(0.1, 0, 0), (0.2, 0, 0)]))
     assert track.started == "a"
     track.update_objects({"c": (3.01, 3.0, 0.0)}, 1.0)        # someone else placed c
-    assert [v.done for v in track.status()] == [False, False, False]
-    track.update_objects({"a": (0.7, 0.5, 0.1)}, 1.5)         # on the way
     assert [v.done for v in track.status()] == [False, False, False]
     track.update_objects({"a": (1.0, 0.98, 0.0)}, 2.0)        # within goal_tolerance
     views = track.status()
     assert [v.done for v in views] == [True, False, False] and not views[0].started
 
 
-def test_after_done_the_next_episode_waits_for_the_home_zone():
-    track = tracker({"a": ((0, 0, 0.1), (0, -1, 0.1)), "b": ((0, 1, 0.1), (9, 9, 9))}, margin=2, **HOME)
-    run(track, [(0.5, 0, 0.1), (0.4, 0, 0.1), (0.3, 0, 0.1), (0.2, 0, 0.1)])
-    assert track.started == "a"
-    track.update_objects({"a": (0, -1, 0.1)}, 1.0)
-    views = run(track, [(0.1, 0.3, 0.1), (0.1, 0.5, 0.1)], t0=1.1)
-    assert track.h0 is None and chances(views)["b"] == 0
-    run(track, [(0.5, 0, 0.1), (0.4, 0.1, 0.1), (0.3, 0.3, 0.1)], t0=2.0)
-    assert chances(track.status()) == {"a": 0, "b": 1}        # a is Done: not a candidate
-
-
 def test_an_object_resting_at_its_goal_is_not_a_candidate():
     track = tracker({"a": ((1, 0, 0), (1, 0, 0)), "b": ((1, 0.5, 0), (9, 9, 9))})
-    assert chances(run(track, [(0, 0, 0), (0.1, 0, 0)])) == {"a": 0, "b": 1}
+    assert chances(run(track, moving((0, 0, 0), [(0.1, 0, 0)]))) == {"a": 0, "b": 1}
 
 
 def test_object_positions_follow_the_pose_topic():
     track = tracker({"a": ((0, 1, 0), (9, 9, 9)), "b": ((0, -1, 0), (9, 9, 9))})
-    run(track, [(0, 0, 0), (0.1, 0, 0)])
+    run(track, moving((0, 0, 0), [(0.1, 0, 0)]))
     assert chances(track.status()) == {"a": 1, "b": 1}
-    track.update_objects({"a": (1.0, 0.0, 0.0), "stranger": (5, 5, 5)}, 0.1)   # a moved onto the way
-    assert chances(track.update_hand((0.2, 0, 0), 0.2)) == {"a": 2, "b": 1}
+    track.update_objects({"a": (1.0, 0.0, 0.0), "stranger": (5, 5, 5)}, 1.0)   # a moved onto the way
+    assert chances(track.update_hand((0.2, 0, 0), 1.1)) == {"a": 2, "b": 1}
+
+
+def test_reset_forgets_the_task_but_not_the_person():
+    objects = {"a": ((1, 0, 0), (0, 0, 5)), "b": ((0, 1, 0), (9, 9, 9))}
+    person = PersonModel()
+    track = IntentionTracker(objects, replace(PLAIN, margin=2), person)
+    run(track, moving((0, 0, 0), [(0.1, 0, 0), (0.2, 0, 0)]))
+    track.update_objects({"a": (0, 0, 5)}, 1.0)
+    assert track.status()[0].done
+    track.reset()
+    assert track.status() == IntentionTracker(objects, track.config).status()
+    assert track.h0 is None and track.started is None and track.person is person
 
 
 def test_bad_inputs_raise_value_errors():
@@ -240,70 +239,293 @@ def test_bad_inputs_raise_value_errors():
         tracker({"a": ((1, 0, 0), (9, 9, 9))}).update_objects({"a": (1, 2)}, 0.0)
     with pytest.raises(ValueError, match="rule"):
         IntentionConfig(rule="guess")
+    with pytest.raises(ValueError, match="bayes_profiles"):
+        IntentionConfig(bayes_profiles=())
     with pytest.raises(ValueError, match="at least one object"):
         IntentionTracker({})
+
+
+# --------------------------------------------------------------------------- reaches of a person
+
+TEA = load_tree(config_path("tea_table.yaml")).objects
+CUP, TEAPOT, APPLE = (np.array(TEA[n].start) for n in ("cup", "teapot", "apple"))
+
+
+def reach_track(rest, end, duration=1.2, rest_s=0.6, after_s=0.6, rate=30.0, curve=0.0, lift=0.08):
+    """Noise-free hand positions of a rest, a minimum-jerk reach with a lift arc (and a curve), and a
+    rest at its end: (times, positions), the reach's onset at t = 0."""
+    path = HandPath(np.asarray(rest, dtype=float), np.asarray(end, dtype=float), duration, lift, curve)
+    t = np.arange(-rest_s, duration + after_s, 1.0 / rate)
+    return t, path.at(np.maximum(t, 0.0))
+
+
+def feed(track, times, hands, stop=None):
+    """Feed frames; the first Started (object, t) and the tracker's Started at the end."""
+    first = (None, None)
+    for t, hand in zip(times, hands):
+        track.update_hand(hand, float(t))
+        if track.started and first[0] is None:
+            first = (track.started, float(t))
+        if stop is not None and t >= stop:
+            break
+    return first
+
+
+REST_AT = np.array([0.55, 0.0, 0.12])
+
+
+def test_the_bayes_rule_names_the_teapot_and_not_the_cup_behind_it():
+    times, hands = reach_track(REST_AT, TEAPOT + (0.04, 0.0, 0.05))     # stops 4 cm short of the teapot
+    started, at = feed(IntentionTracker(TEA, IntentionConfig()), times, hands)
+    assert started == "teapot" and at < 1.2
+
+
+def test_the_bayes_rule_names_the_cup_behind_the_teapot_by_the_reach_s_timing():
+    times, hands = reach_track(REST_AT, CUP + (0.04, 0.0, 0.05))
+    started, at = feed(IntentionTracker(TEA, IntentionConfig()), times, hands)
+    assert started == "cup" and at < 1.2 * 0.85
+
+
+def test_the_bayes_rule_follows_a_curved_reach():
+    times, hands = reach_track(REST_AT, APPLE + (0.04, -0.02, 0.05), curve=-0.07)
+    assert feed(IntentionTracker(TEA, IntentionConfig()), times, hands)[0] == "apple"
+
+
+def test_the_bayes_posterior_with_no_object_sums_to_one_and_ranks_by_its_log():
+    times, hands = reach_track(REST_AT, TEAPOT + (0.04, 0.0, 0.05))
+    track = [(float(t), h) for t, h in zip(times, hands) if t <= 0.5]
+    episode = Episode(track[:-1], REST_AT, 0.1, 0.005, PersonModel().priors((-0.04, 0.03), (0.0, 0.04),
+                                                                             (0.0, 0.045), (0.0, 0.1), 3))
+    rule = BayesRule(IntentionConfig(), episode)
+    rule.update(track[-1][1], track[-1][0])
+    objects = np.array([TEA[n].start for n in TEA])
+    posterior, rank, null = rule.score(track[-1][1], objects)
+    assert posterior.sum() + math.exp(null) == pytest.approx(1.0) and np.allclose(np.log(posterior), rank)
+    assert list(TEA)[int(np.argmax(posterior))] == "teapot" and rule.tolerance == pytest.approx(math.log(20))
+
+
+def test_a_movement_away_from_every_object_is_no_object():
+    """A return: from beside the teapot back to the person's side of the table."""
+    times, hands = reach_track(TEAPOT + (0.04, 0.0, 0.05), (0.6, 0.15, 0.12), duration=1.0)
+    track = IntentionTracker(TEA, IntentionConfig())
+    assert feed(track, times, hands)[0] is None
+
+
+def test_a_faster_camera_weighs_each_frame_less_in_the_bayes_rule():
+    sums = {}
+    priors = PersonModel().priors((-0.04, 0.03), (0.0, 0.04), (0.0, 0.045), (0.0, 0.1), 3)
+    for rate in (15.0, 30.0):
+        for noise_time in (1 / 15, 1e-6):
+            times, hands = reach_track(REST_AT, TEAPOT, rate=rate)
+            track = [(float(t), h) for t, h in zip(times, hands) if t <= 0.2]
+            rule = BayesRule(IntentionConfig(bayes_noise_time=noise_time), Episode(track, REST_AT, 0.2, 0.01, priors))
+            for t, h in zip(times, hands):
+                if 0.2 < t <= 0.6:
+                    rule.update(h, float(t))
+            sums[rate, noise_time] = float(rule._wss.max())         # Σ w·s², largest over the hypotheses
+    assert sums[30.0, 1 / 15] == pytest.approx(sums[15.0, 1 / 15], rel=0.1)     # the same evidence
+    assert sums[30.0, 1e-6] == pytest.approx(2 * sums[15.0, 1e-6], rel=0.1)     # unweighted: twice
+
+
+def test_velocity_profiles_peak_where_asked_and_0_5_is_minimum_jerk():
+    tables = velocity_profiles((0.5, 0.3))
+    tau = np.linspace(0.0, 1.0, tables.shape[1])
+    assert np.allclose(tables[0], min_jerk(tau), atol=1e-4)
+    speed = np.diff(tables[1])
+    assert tau[int(np.argmax(speed))] == pytest.approx(0.3, abs=0.01)
+    assert tables[1][0] == 0.0 and tables[1][-1] == pytest.approx(1.0)
+
+
+# --------------------------------------------------------------------------- Started withdrawn
+
+
+def test_a_re_aim_moves_the_started_to_the_new_target_and_withdraws_the_first():
+    """Heading for the burger from the right, then for the apple: the last Started is the apple."""
+    rest = np.array([0.55, 0.35, 0.12])
+    burger, apple = np.array(TEA["burger"].start), np.array(TEA["apple"].start)
+    first = HandPath(rest, burger + (0.04, 0.0, 0.05), 1.0, 0.06)
+    second = HandPath(burger + (0.04, 0.0, 0.05), apple + (0.04, 0.0, 0.05), 1.0, 0.04)
+    times = np.arange(-0.6, 2.6, DT)
+    switch = 0.55
+    hands = [first.at(max(t, 0.0)) + second.at(t - switch) - second.at(0.0) for t in times]
+    track = IntentionTracker(TEA, IntentionConfig())
+    started = []
+    for t, hand in zip(times, hands):
+        track.update_hand(hand, float(t))
+        if track.started and (not started or started[-1] != track.started):
+            started.append(track.started)
+    assert started[-1] == "apple" and started.count("apple") == 1
+    assert [v.object for v in track.status() if v.started] == ["apple"]
+
+
+def reached(objects=None):
+    """A tracker whose hand reached the teapot (Started) and rests beside it."""
+    track = IntentionTracker(objects or TEA, IntentionConfig())
+    times, hands = reach_track(REST_AT, TEAPOT + (0.04, 0.0, 0.05), after_s=0.8)
+    assert feed(track, times, hands)[0] == "teapot"
+    return track, float(times[-1]), hands[-1]
+
+
+def test_a_started_object_stays_started_while_the_hand_rests_at_it():
+    track, t, hand = reached()
+    run(track, [hand] * 90, t0=t + DT)                        # 3 s beside it
+    assert track.started == "teapot"
+
+
+def test_a_hand_that_leaves_a_started_object_without_it_withdraws_the_started():
+    track, t, hand = reached()
+    away = HandPath(hand, np.array([0.6, -0.25, 0.12]), 0.8)
+    for k in range(40):
+        track.update_hand(away.at(k * DT), t + (k + 1) * DT)
+    assert track.started is None and not any(v.started or v.done for v in track.status())
+
+
+def test_a_started_object_carried_by_the_hand_stays_started_until_it_is_done():
+    track, t, hand = reached()
+    goal = np.array(TEA["teapot"].goal)
+    offset = TEAPOT - hand
+    carry = HandPath(hand, goal - offset, 0.8)
+    for k in range(30):
+        h = carry.at(k * DT)
+        track.update_objects({"teapot": tuple(h + offset)}, t + (k + 1) * DT)
+        track.update_hand(h, t + (k + 1) * DT)
+        teapot = track.status()[list(TEA).index("teapot")]
+        assert teapot.started != teapot.done                  # Started on the way, then Done
+    assert teapot.done and not teapot.started and track.learned == 1 and track.person.reaches == 1
+
+
+def test_a_hand_that_stops_elsewhere_withdraws_the_started_after_withdraw_after():
+    track = IntentionTracker(TEA, IntentionConfig(withdraw_after=1.0))
+    times, hands = reach_track(REST_AT, TEAPOT + (0.04, 0.0, 0.05), after_s=0.0)
+    first, _ = feed(track, times, hands, stop=0.8)
+    assert first == "teapot"
+    stop = hands[int(np.searchsorted(times, 0.8))] + (0.12, 0.1, 0.0)      # it stops 20 cm away from it
+    run(track, [stop] * 20, t0=0.85)
+    assert track.started == "teapot"                          # a pause is not a change of mind
+    run(track, [stop] * 30, t0=0.85 + 20 * DT)
+    assert track.started is None
+
+
+def test_an_object_taken_by_the_hand_is_started_even_if_it_was_not_named():
+    track = IntentionTracker(TEA, IntentionConfig(bayes_odds=1e9))   # it names nothing itself
+    times, hands = reach_track(REST_AT, TEAPOT + (0.04, 0.0, 0.05), after_s=0.5)
+    assert feed(track, times, hands)[0] is None
+    t, hand = float(times[-1]), hands[-1]
+    for k in range(1, 10):
+        h = hand + (0.01 * k, 0.0, 0.01 * k)
+        track.update_objects({"teapot": tuple(TEAPOT + h - hand)}, t + k * DT)
+        track.update_hand(h, t + k * DT)
+    assert track.started == "teapot"
+
+
+def test_new_episode_withdraws_the_started_and_skips_it_in_this_movement_and_the_next():
+    objects = {"a": ((1, 0, 0), (9, 9, 9)), "b": ((1, 0.5, 0), (9, 9, 9))}
+    track = tracker(objects, margin=2)
+    run(track, moving((0, 0, 0), [(0.1, 0, 0), (0.2, 0, 0)]))
+    assert track.started == "a"
+    track.new_episode(1.0)
+    assert track.started is None and chances(track.status())["a"] == 0
+    views = run(track, [(0.3, 0, 0), (0.4, 0, 0)], t0=1.1)      # still towards a: a is not a candidate
+    assert chances(views)["a"] == 0 and track.started == "b"
+
+
+def test_new_episode_without_a_started_object_changes_nothing():
+    track = tracker({"a": ((1, 0, 0), (9, 9, 9))})
+    track.new_episode(0.0)
+    run(track, moving((0.2, 0, 0), [(0.3, 0, 0)]))
+    assert chances(track.status()) == {"a": 1}
+
+
+# --------------------------------------------------------------------------- learning the person
+
+
+def carried_reach(track, t0, rest, obj_name, stop=(0.05, 0.0, 0.05), duration=1.2):
+    """A reach from `rest` to `obj_name`, stopping `stop` from it, then carrying it to its goal."""
+    obj = np.array(track._start[track.names.index(obj_name)])
+    goal = np.array(TEA[obj_name].goal)
+    times, hands = reach_track(rest, obj + np.asarray(stop), duration=duration)
+    for t, h in zip(times, hands):
+        track.update_hand(h, t0 + float(t))
+    t, hand = t0 + float(times[-1]), hands[-1]
+    carry = HandPath(hand, goal - (obj - hand), 0.6)
+    for k in range(1, 19):
+        h = carry.at(k * DT)
+        track.update_objects({obj_name: tuple(h + obj - hand)}, t + k * DT)
+        track.update_hand(h, t + k * DT)
+    return t + 19 * DT
+
+
+def test_learning_the_person_narrows_the_priors_and_names_later_reaches_earlier():
+    person = PersonModel()
+    config = IntentionConfig()
+    stop = (0.06, 0.02, 0.05)
+    t = 0.0
+    for _ in range(4):                                         # four runs of the same two reaches
+        track = IntentionTracker(TEA, config, person)
+        t = carried_reach(track, t, REST_AT, "teapot", stop) + 1.0
+        t = carried_reach(track, t, REST_AT, "apple", stop) + 1.0
+    assert person.reaches == 8
+    wide = PersonModel().priors((-0.04, 0.03), (0.0, 0.04), (0.0, 0.045), (0.0, 0.1), 3)
+    learned = person.priors((-0.04, 0.03), (0.0, 0.04), (0.0, 0.045), (0.0, 0.1), 3)
+    assert learned.stop_along[1] < wide.stop_along[1] / 2 and learned.curve[1] < wide.curve[1] / 2
+    assert learned.log_duration[1] is not None
+    times, hands = reach_track(REST_AT, CUP + (0.06, 0.02, 0.05))
+    _, fresh_at = feed(IntentionTracker(TEA, config), times, hands)
+    _, learned_at = feed(IntentionTracker(TEA, config, person), times, hands)
+    assert learned_at < fresh_at
+
+
+def test_learning_can_be_switched_off_and_a_withdrawn_started_teaches_nothing():
+    person = PersonModel()
+    track = IntentionTracker(TEA, IntentionConfig(learn=False), person)
+    carried_reach(track, 0.0, REST_AT, "teapot")
+    assert person.reaches == 0 and track.learned == 0
+    track, t, hand = reached()
+    away = HandPath(hand, np.array([0.6, -0.25, 0.12]), 0.8)
+    for k in range(40):
+        track.update_hand(away.at(k * DT), t + (k + 1) * DT)
+    assert track.started is None and track.person.reaches == 0
 
 
 # --------------------------------------------------------------------------- the reach rule
 
 
-def straight_reach(rest, end, duration=1.2, rate=30.0, rest_s=0.5):
-    """Noise-free minimum-jerk hand positions from `rest` to `end`: (times, positions)."""
-    t = np.arange(-rest_s, duration + 0.3, 1.0 / rate)
-    s = min_jerk(t / duration)[:, None]
-    return t, np.asarray(rest) + s * (np.asarray(end) - np.asarray(rest))
-
-
 def first_started(config, objects, times, hands):
     track = IntentionTracker(objects, config)
-    for t, hand in zip(times, hands):
-        track.update_hand(hand, float(t))
-        if track.started:
-            return track.started, float(t)
-    return None, None
+    return feed(track, times, hands)
 
 
 IN_LINE = {"near": ((0.2, 0.0, 0.0), (9, 9, 9)), "far": ((-0.2, 0.0, 0.0), (9, 9, 9)),
            "aside": ((0.0, 0.4, 0.0), (9, 9, 9))}
-REACH = IntentionConfig(rule="reach", home_centre=(0.6, 0.0, 0.1), home_radius=0.04)
+REACH = IntentionConfig(rule="reach", margin_s=0.12)
 
 
 def test_the_reach_rule_takes_the_near_object_the_paper_takes_the_one_behind_it():
-    times, hands = straight_reach((0.6, 0.0, 0.1), (0.2, 0.0, 0.03))
+    times, hands = reach_track((0.6, 0.0, 0.1), (0.2, 0.0, 0.03), lift=0.0)
     assert first_started(REACH, IN_LINE, times, hands)[0] == "near"
     assert first_started(replace(REACH, rule="paper"), IN_LINE, times, hands)[0] == "far"
 
 
 def test_the_reach_rule_takes_the_far_object_once_the_hand_passes_the_near_one_at_speed():
-    times, hands = straight_reach((0.6, 0.0, 0.1), (-0.2, 0.0, 0.03))
+    times, hands = reach_track((0.6, 0.0, 0.1), (-0.2, 0.0, 0.03), lift=0.0)
     started, t = first_started(REACH, IN_LINE, times, hands)
-    assert started == "far" and t < 1.2 * 0.7
+    assert started == "far" and t < 1.2 * 0.8
 
 
 def test_the_reach_rule_measures_from_where_the_hand_rested():
     rest = np.array([0.6, 0.0, 0.1])
-    track = [(t, rest + (0.001 * k, 0.0, 0.0)) for k, t in enumerate(np.arange(0.0, 0.5, 1 / 30))]
-    track.append((0.5, np.array([0.56, 0.0, 0.1])))          # H0, where the hand left the home zone
-    assert ReachRule(REACH, track).origin == pytest.approx(rest[:2] + (0.004, 0.0), abs=0.002)
-    assert ReachRule(REACH, track[-1:]).origin == pytest.approx((0.56, 0.0))
-
-
-def test_the_tracker_gives_the_reach_rule_the_frames_seen_at_home():
-    times, hands = straight_reach((0.6, 0.0, 0.1), (0.2, 0.0, 0.03))
-    track = IntentionTracker(IN_LINE, REACH)
-    for t, hand in zip(times, hands):
-        track.update_hand(hand, float(t))
-        if track.h0 is not None:
-            break
-    assert np.linalg.norm(np.subtract(track.h0, (0.6, 0.0, 0.1))) > 0.04      # left the zone
-    assert track._rule.origin == pytest.approx((0.6, 0.0), abs=1e-4)         # but measures from rest
+    track = [(t, rest + (0.001 * k, 0.0, 0.0)) for k, t in enumerate(np.arange(0.0, 0.5, DT))]
+    priors = PersonModel().priors((-0.04, 0.03), (0.0, 0.04), (0.0, 0.045), (0.0, 0.1), 3)
+    assert ReachRule(REACH, Episode(track, rest, 0.5, 0.01, priors)).origin == pytest.approx(rest[:2])
 
 
 def test_the_reach_length_is_bounded_below_early_and_closes_in_as_the_hand_slows():
-    times, hands = straight_reach((0.6, 0.0, 0.1), (0.2, 0.0, 0.1))   # 0.4 m on the table plane
+    rest = np.array([0.6, 0.0, 0.1])
+    times, hands = reach_track(rest, (0.2, 0.0, 0.1), lift=0.0)      # 0.4 m on the table plane
     track = [(float(t), h) for t, h in zip(times, hands)]
     start = next(k for k, (t, _) in enumerate(track) if t >= 0.36)   # about a third of the reach
-    rule = ReachRule(REACH, track[:start + 1])
+    priors = PersonModel().priors((-0.04, 0.03), (0.0, 0.04), (0.0, 0.045), (0.0, 0.1), 3)
+    rule = ReachRule(REACH, Episode(track[:start + 1], rest, track[start][0], 0.01, priors))
     low, high = rule.reach_bounds()
     assert low < 0.4 < high and high > 0.8                          # still wide: D and T trade off
     for t, h in track[start + 1:]:
@@ -312,61 +534,15 @@ def test_the_reach_length_is_bounded_below_early_and_closes_in_as_the_hand_slows
     assert 0.38 < low <= high < 0.42                               # to within the grid's step
 
 
-BAYES = replace(REACH, rule="bayes")
-
-
-def test_the_bayes_rule_takes_the_near_object_and_the_one_behind_it_by_the_reach_s_timing():
-    near_t, near = straight_reach((0.6, 0.0, 0.1), (0.23, 0.0, 0.03))     # stops 3 cm short of "near"
-    assert first_started(BAYES, IN_LINE, near_t, near)[0] == "near"
-    far_t, far = straight_reach((0.6, 0.0, 0.1), (-0.17, 0.0, 0.03))
-    started, t = first_started(BAYES, IN_LINE, far_t, far)
-    assert started == "far" and t < 1.2 * 0.5                             # by half of the reach
-
-
-def test_the_bayes_rule_follows_a_curved_reach():
-    path = HandPath(np.array([0.6, 0.0, 0.1]), np.array([0.03, 0.37, 0.05]), 1.2, lift=0.1, curve=-0.04)
-    times = np.arange(-0.5, 1.5, 1 / 30)
-    hands = path.at(np.maximum(times, 0.0))
-    started, t = first_started(BAYES, IN_LINE, times, hands)
-    assert started == "aside" and t < 1.2 * 0.5
-
-
-def test_the_bayes_posterior_sums_to_one_and_ranks_by_its_log():
-    times, hands = straight_reach((0.6, 0.0, 0.1), (0.23, 0.0, 0.03))
-    track = [(float(t), h) for t, h in zip(times, hands) if t <= 0.4]
-    rule = BayesRule(BAYES, track)
-    objects = np.array([spec[0] for spec in IN_LINE.values()])
-    posterior, rank = rule.score(track[-1][1], objects)
-    assert posterior.sum() == pytest.approx(1.0) and np.allclose(np.log(posterior), rank)
-    assert int(np.argmax(posterior)) == 0 and rule.tolerance == pytest.approx(math.log(20))
-
-
-def test_a_faster_camera_weighs_each_frame_less_in_the_bayes_rule():
-    sums = {}
-    for rate in (15.0, 30.0):
-        for noise_time in (1 / 15, 1e-6):
-            times, hands = straight_reach((0.6, 0.0, 0.1), (0.23, 0.0, 0.03), rate=rate)
-            track = [(float(t), h) for t, h in zip(times, hands) if t <= 0.2]
-            rule = BayesRule(replace(BAYES, bayes_noise_time=noise_time), track)
-            for t, h in zip(times, hands):
-                if 0.2 < t <= 0.6:
-                    rule.update(h, float(t))
-            sums[rate, noise_time] = float(rule._ss.max())          # Σ s², largest over the hypotheses
-    assert sums[30.0, 1 / 15] == pytest.approx(sums[15.0, 1 / 15], rel=0.1)     # the same evidence
-    assert sums[30.0, 1e-6] == pytest.approx(2 * sums[15.0, 1e-6], rel=0.1)     # unweighted: twice
-
-
 # --------------------------------------------------------------------------- config file
 
 
-def test_the_shipped_config_loads_and_fits_the_tea_table():
+def test_the_shipped_config_loads_and_equals_the_defaults():
     config = load_intention_config(config_path("intention.yaml"))
-    assert config.rule == "bayes" and config.margin_frames() == pytest.approx(0.06 * 30)
     assert config == IntentionConfig()                         # the file and the defaults agree
-    assert config.home_centre == (0.55, 0.0, 0.15) and config.goal_tolerance == 0.03
-    assert config.reach_duration == (0.5, 3.0)
-    tree = load_tree(config_path("tea_table.yaml"))
-    track = IntentionTracker(tree.objects, config)
+    assert config.rule == "bayes" and config.home_centre is None and config.learn
+    assert config.bayes_duration == (0.6, 2.0) and config.margin_frames() == pytest.approx(0.06 * 30)
+    track = IntentionTracker(load_tree(config_path("tea_table.yaml")).objects, config)
     assert track.names == ["cup", "teapot", "apple", "burger"]
 
 
@@ -377,6 +553,9 @@ def test_the_shipped_config_loads_and_fits_the_tea_table():
     ("intention: {home_centre: [1, 2]}\n", "intention/home_centre: expected a list of 3"),
     ("intention: {rule: guess}\n", "intention/rule: expected one of paper, reach"),
     ("intention: {reach_duration: [2.0, 1.0]}\n", "intention: reach_duration"),
+    ("intention: {learn: 1}\n", "intention/learn: expected true or false"),
+    ("intention: {bayes_profiles: []}\n", "intention/bayes_profiles: expected a list of one or more"),
+    ("intention: {bayes_profiles: [0.5, 1.2]}\n", "intention/bayes_profiles: expected a finite number in"),
     ("intentions: {}\n", "unknown section(s) intentions"),
     ("intention: [1, 2]\n", "intention: expected a mapping"),
 ])
@@ -390,7 +569,8 @@ def test_config_mistakes_name_the_file_and_the_key(tmp_path, body, where):
 
 def test_missing_keys_keep_their_defaults(tmp_path):
     path = tmp_path / "some.yaml"
-    path.write_text("intention: {margin: 7, margin_s: null, rule: paper}\nhand: {min_area: 50}\n")
+    path.write_text("intention: {margin: 7, margin_s: null, rule: paper, bayes_profiles: [0.5]}\n"
+                    "hand: {min_area: 50}\n")
     config = load_intention_config(str(path))
-    assert config.margin_frames() == 7 and config.rule == "paper"
+    assert config.margin_frames() == 7 and config.rule == "paper" and config.bayes_profiles == (0.5,)
     assert config.goal_tolerance == IntentionConfig().goal_tolerance
