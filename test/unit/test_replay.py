@@ -93,3 +93,67 @@ def test_a_bad_config_exits_2(tmp_path, capsys):
     config.write_text("intention: {margin: -1}\n")
     assert replay.main(["--objects", TEA_TABLE, "--track", track, "--config", str(config)]) == 2
     assert "intention/margin" in capsys.readouterr().err
+
+
+def rostopic_track(path, rest=(0.4, 0.25, 0.1), end=(0.23, -0.09, 0.05), rate=15.0):
+    """The same kind of reach exported by `rostopic echo -p /hrc/hand`: stamps in nanoseconds, the
+    position in field.point.*, from a rest that is not the old home zone, at 15 Hz."""
+    rest, end = np.array(rest), np.array(end)
+    t = np.arange(0.0, 2.4, 1 / rate)
+    hands = rest + min_jerk((t - 0.6) / 1.2)[:, None] * (end - rest)
+    lines = ["%time,field.header.seq,field.header.stamp,field.header.frame_id,"
+             "field.point.x,field.point.y,field.point.z"]
+    for k, (time, hand) in enumerate(zip(t, hands)):
+        stamp = int(round((1.79e9 + time) * 1e9))
+        lines.append("%d,%d,%d,table,%.4f,%.4f,%.4f" % ((stamp + 1000, k, stamp) + tuple(hand)))
+    path.write_text("\n".join(lines) + "\n")
+    return str(path)
+
+
+def test_a_rostopic_export_from_anywhere_at_any_rate_is_read(tmp_path, capsys):
+    track = rostopic_track(tmp_path / "hand.csv")
+    frames = replay.read_track(track)
+    assert len(frames) == 36 and frames[0][1] == pytest.approx((0.4, 0.25, 0.1))
+    assert frames[1][0] - frames[0][0] == pytest.approx(1 / 15, abs=1e-6)
+    assert replay.track_rate(frames) == pytest.approx(15.0, rel=1e-3)
+    assert replay.main(["--objects", TEA_TABLE, "--track", track]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert "36 frames at 15 Hz" in out[0]
+    assert [line.split(None, 1)[1] for line in out if "Started" in line] == ["Started teapot"]
+
+
+def test_a_header_without_a_time_or_a_position_is_a_mistake(tmp_path, capsys):
+    track = tmp_path / "odd.csv"
+    track.write_text("when,x,y,z\n0.0,0.5,0.0,0.1\n")
+    assert replay.main(["--objects", TEA_TABLE, "--track", str(track)]) == 2
+    assert "line 1: the header names no time column" in capsys.readouterr().err
+
+
+def test_the_replay_learns_into_the_person_file(tmp_path, capsys):
+    """A reach that stops beside the teapot and carries it away teaches nothing without Done (the
+    objects stay put in a replay); the file is read and left alone."""
+    person = tmp_path / "ann.yaml"
+    person.write_text("reaches: 2\nrecent: {log_duration: [0.1, 0.2], stop_along: [-0.05, -0.06], "
+                      "stop_across: [0.0, 0.01], curve: [0.0, 0.01], skew: [0.0, 0.0]}\n")
+    track = teapot_track(tmp_path / "reach.csv")
+    assert replay.main(["--objects", TEA_TABLE, "--track", track, "--person", str(person), "--json"]) == 0
+    records = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
+    assert [r["object"] for r in records if r["type"] == "started"] == ["teapot"]
+    assert "reaches: 2" in person.read_text()
+    person.write_text("reaches: many\n")
+    assert replay.main(["--objects", TEA_TABLE, "--track", track, "--person", str(person)]) == 2
+    assert "reaches: expected a whole number" in capsys.readouterr().err
+
+
+def test_the_replay_reports_a_withdrawn_started(tmp_path, capsys):
+    """To the teapot, then back to the person's side without it: Started, then withdrawn."""
+    rest, end, back = np.array([0.55, 0.0, 0.15]), np.array([0.23, -0.09, 0.05]), np.array([0.6, 0.3, 0.12])
+    t = np.arange(0.0, 4.0, 1 / 30)
+    hands = (rest + min_jerk((t - 0.5) / 1.2)[:, None] * (end - rest)
+             + min_jerk((t - 2.4) / 1.0)[:, None] * (back - end))
+    path = tmp_path / "there_and_back.csv"
+    path.write_text("\n".join("%.4f,%.4f,%.4f,%.4f" % ((time,) + tuple(h)) for time, h in zip(t, hands)) + "\n")
+    assert replay.main(["--objects", TEA_TABLE, "--track", str(path), "--json"]) == 0
+    events = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
+    assert [(r["type"], r["object"]) for r in events if r["type"] != "frame"] == [
+        ("started", "teapot"), ("withdrawn", "teapot")]
