@@ -8,10 +8,12 @@ timer processes it, so a slow frame drops frames instead of queueing them. Bad f
 once per cause and skipped.
 
 Parameters: ~tree (objects; default config/tea_table.yaml), ~config (default config/intention.yaml),
-~frame (table), ~agent (human: whose Resolutions start a new episode), ~rate (30 Hz),
+~frame (table), ~agent (human: whose Resolutions withdraw their Started object), ~rate (30 Hz),
 ~rgb (/camera/rgb/image_color), ~depth (/camera/depth_registered/image_raw),
 ~camera_info (/camera/rgb/camera_info), ~object_poses (/hrc/object_poses), ~slop (0.02 s),
-~frame_rate (the camera's Hz, for margin_s; default the config's frame_rate).
+~frame_rate (the camera's Hz, for margin_s; default the config's frame_rate), ~person_file (""):
+a YAML file that keeps what was learned of the person's reaches (hrc_tree.person): read at start
+(a new person if it does not exist yet), written after every reach learned; "": nothing is kept.
 """
 
 import sys
@@ -30,6 +32,7 @@ from sensor_msgs.msg import CameraInfo, Image
 
 from hrc_tree import hand, intention
 from hrc_tree.msg import ObjectPoses, ObjectStatus, Resolution
+from hrc_tree.person import PersonModel
 from hrc_tree.ros import convert
 from hrc_tree.ros.task_tree import package_file
 from hrc_tree.tree import config_file, load_tree
@@ -59,7 +62,10 @@ class IntentionNode:
         settings = intention.load_intention_config(config) if config else intention.IntentionConfig()
         if rospy.has_param("~frame_rate"):          # the camera's rate: margin_s counts its frames
             settings = replace(settings, frame_rate=convert.number_param("~frame_rate", settings.frame_rate))
-        self.tracker = intention.IntentionTracker(tree.objects, settings)
+        self.person_file = rospy.get_param("~person_file", "")
+        person = PersonModel.load(self.person_file) if self.person_file else PersonModel()
+        self.tracker = intention.IntentionTracker(tree.objects, settings, person)
+        self.learned = 0
         self.positions = {name: spec.start for name, spec in tree.objects.items()}
         self.frame = rospy.get_param("~frame", "table")
         self.agent = rospy.get_param("~agent", "human")
@@ -88,8 +94,10 @@ class IntentionNode:
         rospy.Subscriber("/hrc/resolution", Resolution, self._resolution, queue_size=10)
         rate = convert.number_param("~rate", 30.0)
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), convert.timer_callback(self._process))
-        rospy.loginfo("intention: watching %s for %s", ", ".join(s.name for s in subscribers),
-                      ", ".join(self.tracker.names))
+        rospy.loginfo("intention: watching %s for %s (rule %s; %s)", ", ".join(s.name for s in subscribers),
+                      ", ".join(self.tracker.names), settings.rule,
+                      "person %s: %d reaches learned before" % (self.person_file, person.reaches)
+                      if self.person_file else "the person is not kept")
 
     # ---------------------------------------------------------------- callbacks: keep the newest only
 
@@ -148,6 +156,19 @@ class IntentionNode:
             self.status_pubs[view.object].publish(msg)
         if self.debug_pub.get_num_connections():
             self.debug_pub.publish(self._debug(bgr, seen, camera, rgb.header))
+        if self.tracker.learned != self.learned:
+            self.learned = self.tracker.learned
+            self._keep_person()
+
+    def _keep_person(self) -> None:
+        """Write what was learned of the person to ~person_file (a few hundred bytes, rarely)."""
+        if not self.person_file:
+            return
+        try:
+            self.tracker.person.save(self.person_file)
+        except OSError as err:
+            self.log.warn("person-file", "intention: cannot write ~person_file %s (%s): the person is not kept"
+                          % (self.person_file, err.strerror or err))
 
     def _update_objects(self, msg: ObjectPoses, now: float) -> None:
         positions = {name: (p.position.x, p.position.y, p.position.z) for name, p in zip(msg.names, msg.poses)
