@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
-"""rostest of the intention node on synthetic Kinect-like frames (until [C]'s renderer exists).
+"""rostest of the intention node on synthetic Kinect-like frames, with the human model's task_tree.
 
-Renders, at 30 Hz: the table top (depth from the camera's rays), a skin-coloured hand that rests at
-home for 1 s, then reaches for the cup with a minimum-jerk profile (1.3 s, lifted, ending beside
-it), and a red blob on the robot's side of the table (outside the workspace, like Baxter's arm).
-Checks from /hrc/hand and /hrc/objects/*/status: the hand is found where it is, never at the red
-blob, and Started names the cup, and nothing else, before the hand reaches it.
+Renders, at 30 Hz: the table top (depth from the camera's rays), a skin-coloured hand and a red blob
+on the robot's side of the table (outside the workspace, like Baxter's arm). (a) The hand rests for
+1 s at a place of its own (no home zone), then reaches for the cup with a minimum-jerk profile
+(1.3 s, lifted, ending beside it). Checks from /hrc/hand and /hrc/objects/*/status: the hand is found
+where it is, never at the red blob, and Started names the cup, and nothing else, before the hand
+reaches it. (b) The hand rests beside the cup, then leaves it (the cup stays where it is) for the
+teapot: the cup's Started is withdrawn (not Done), the teapot is Started, and the human model's tree
+(/hrc/human/tree_status) goes from the cup WORKING to the cup ACTIVE and the teapot WORKING.
 """
 
 import math
@@ -23,49 +26,69 @@ from geometry_msgs.msg import Pose, PointStamped, TransformStamped
 from sensor_msgs.msg import CameraInfo, Image
 
 from hrc_tree.hand import CameraModel, look_at
-from hrc_tree.msg import ObjectPoses, ObjectStatus
+from hrc_tree.msg import ObjectPoses, ObjectStatus, TreeStatus
 from hrc_tree.tree import config_file, load_tree
 
 W, H, F = 640, 480, 525.0                 # Kinect v1
 CAMERA_AT = np.array([1.3, 0.0, 0.9])            # on the human's side, above the table
-HOME = np.array([0.55, 0.0, 0.15])
+REST = np.array([0.5, 0.12, 0.13])               # where this person rests the hand (no home zone)
 RED_BLOB = np.array([-0.85, 0.25, 0.25])          # robot side: outside the workspace box
 REST_S, REACH_S = 1.0, 1.3
+HOLD_S, LEAVE_S = 1.0, 1.2                        # (b): beside the cup, then on to the teapot
+
+
+def min_jerk(s: float) -> float:
+    s = min(1.0, max(0.0, s))
+    return 10 * s ** 3 - 15 * s ** 4 + 6 * s ** 5
 
 
 def hand_at(t: float, cup: np.ndarray) -> np.ndarray:
-    """The hand's path: rest, then a lifted minimum-jerk reach ending 5 cm beside the cup."""
+    """(a): rest, then a lifted minimum-jerk reach ending 5 cm beside the cup."""
     end = cup + np.array([0.05, 0.0, 0.06])
-    s = min(1.0, max(0.0, (t - REST_S) / REACH_S))
-    m = 10 * s ** 3 - 15 * s ** 4 + 6 * s ** 5
-    return HOME + (end - HOME) * m + np.array([0.0, 0.03 * math.sin(math.pi * m), 0.12 * math.sin(math.pi * m)])
+    m = min_jerk((t - REST_S) / REACH_S)
+    return REST + (end - REST) * m + np.array([0.0, 0.03 * math.sin(math.pi * m), 0.12 * math.sin(math.pi * m)])
+
+
+def leaving_at(t: float, cup: np.ndarray, teapot: np.ndarray) -> np.ndarray:
+    """(b): beside the cup, then over to the teapot, stopping short of it (the cup stays)."""
+    start = cup + np.array([0.05, 0.0, 0.06])
+    end = teapot + np.array([-0.05, 0.0, 0.06])
+    m = min_jerk((t - HOLD_S) / LEAVE_S)
+    return start + (end - start) * m + np.array([0.0, 0.0, 0.08 * math.sin(math.pi * m)])
 
 
 class SyntheticCameraCheck(unittest.TestCase):
-    def test_started_names_the_cup_before_the_hand_reaches_it(self) -> None:
-        tree = load_tree(config_file("tea_table.yaml"))
-        cup = np.array(tree.objects["cup"].start)
-        pose = look_at(CAMERA_AT, np.array([0.1, 0.0, 0.0]))
-        camera = CameraModel(F, F, W / 2.0, H / 2.0, W, H, pose)
-        bridge = CvBridge()
-        seen: List[Tuple[float, np.ndarray]] = []
-        started: Dict[str, float] = {}
-        rospy.Subscriber("/hrc/hand", PointStamped, lambda m: seen.append(
+    """Both phases run in one node's life, (a) then (b)."""
+
+    @classmethod
+    def setUpClass(cls) -> None:
+        cls.tree = load_tree(config_file("tea_table.yaml"))
+        cls.pose = look_at(CAMERA_AT, np.array([0.1, 0.0, 0.0]))
+        cls.camera = CameraModel(F, F, W / 2.0, H / 2.0, W, H, cls.pose)
+        cls.bridge = CvBridge()
+        cls.seen: List[Tuple[float, np.ndarray]] = []
+        cls.events: List[Tuple[float, str, bool, bool]] = []     # (t, object, started, done) on changes
+        cls.last: Dict[str, ObjectStatus] = {}
+        cls.human: List[Tuple[float, Dict[str, str]]] = []       # the human model's leaf states
+        rospy.Subscriber("/hrc/hand", PointStamped, lambda m: cls.seen.append(
             (m.header.stamp.to_sec(), np.array([m.point.x, m.point.y, m.point.z]))))
 
-        last: Dict[str, ObjectStatus] = {}
-
         def status(msg: ObjectStatus) -> None:
-            last[msg.object] = msg
-            if msg.started and msg.object not in started:
-                started[msg.object] = msg.header.stamp.to_sec()
-        for name in tree.objects:
+            old = cls.last.get(msg.object)
+            if old is None or (old.started, old.done) != (msg.started, msg.done):
+                cls.events.append((msg.header.stamp.to_sec(), msg.object, msg.started, msg.done))
+            cls.last[msg.object] = msg
+        for name in cls.tree.objects:
             rospy.Subscriber("/hrc/objects/%s/status" % name, ObjectStatus, status)
-        rgb_pub = rospy.Publisher("/camera/rgb/image_color", Image, queue_size=5)
-        depth_pub = rospy.Publisher("/camera/depth_registered/image_raw", Image, queue_size=5)
-        info_pub = rospy.Publisher("/camera/rgb/camera_info", CameraInfo, queue_size=5)
-        poses_pub = rospy.Publisher("/hrc/object_poses", ObjectPoses, queue_size=5)
-        tf = tf2_ros.StaticTransformBroadcaster()
+        rospy.Subscriber("/hrc/human/tree_status", TreeStatus, lambda m: cls.human.append(
+            (rospy.get_time(), {n.name: n.state for n in m.nodes})))
+        cls.rgb_pub = rospy.Publisher("/camera/rgb/image_color", Image, queue_size=5)
+        cls.depth_pub = rospy.Publisher("/camera/depth_registered/image_raw", Image, queue_size=5)
+        cls.info_pub = rospy.Publisher("/camera/rgb/camera_info", CameraInfo, queue_size=5)
+        cls.poses_pub = rospy.Publisher("/hrc/object_poses", ObjectPoses, queue_size=5)
+        cls.tf = tf2_ros.StaticTransformBroadcaster()
+        pose = cls.pose
+        tf = cls.tf
         t = TransformStamped()
         t.header.frame_id, t.child_frame_id = "table", "camera_rgb_optical_frame"
         t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = pose[:3, 3]
@@ -75,17 +98,21 @@ class SyntheticCameraCheck(unittest.TestCase):
         t.transform.rotation.y = (pose[0, 2] - pose[2, 0]) / (4 * w)
         t.transform.rotation.z = (pose[1, 0] - pose[0, 1]) / (4 * w)
         tf.sendTransform(t)
-        coefficients = camera.table_coefficients()
-        table_depth = (-pose[2, 3] / coefficients[2]).astype(np.float32)     # rays hit z = 0
-        table_depth[~np.isfinite(table_depth) | (table_depth <= 0)] = 0.0
-        rospy.sleep(1.0)                                  # let the node connect (a test's wait)
+        coefficients = cls.camera.table_coefficients()
+        cls.table_depth = (-pose[2, 3] / coefficients[2]).astype(np.float32)     # rays hit z = 0
+        cls.table_depth[~np.isfinite(cls.table_depth) | (cls.table_depth <= 0)] = 0.0
+        rospy.sleep(1.0)                                  # let the nodes connect (a test's wait)
+
+    def play(self, path, seconds: float) -> float:
+        """Render and publish frames of the hand at path(t) for `seconds` at 30 Hz; the start time."""
+        camera, bridge, tree = self.camera, self.bridge, self.tree
         start = rospy.get_time()
         rate = rospy.Rate(30)
-        while not rospy.is_shutdown() and rospy.get_time() - start < REST_S + REACH_S + 1.0:
+        while not rospy.is_shutdown() and rospy.get_time() - start < seconds:
             now = rospy.get_time()
-            hand = hand_at(now - start, cup)
+            hand = path(now - start)
             bgr = np.full((H, W, 3), (90, 90, 90), np.uint8)
-            depth = table_depth.copy()
+            depth = self.table_depth.copy()
             for point, colour, radius in ((RED_BLOB, (0, 0, 200), 0.07), (hand, (90, 130, 200), 0.045)):
                 u, v = camera.project(point[None, :])
                 z = float(camera.to_camera(point[None, :])[0, 2])
@@ -104,20 +131,50 @@ class SyntheticCameraCheck(unittest.TestCase):
             for name, p in zip(poses.names, poses.poses):
                 p.position.x, p.position.y, p.position.z = tree.objects[name].start
                 p.orientation.w = 1.0
-            poses_pub.publish(poses)
-            rgb_pub.publish(images[0])
-            depth_pub.publish(images[1])
-            info_pub.publish(images[2])
+            self.poses_pub.publish(poses)
+            self.rgb_pub.publish(images[0])
+            self.depth_pub.publish(images[1])
+            self.info_pub.publish(images[2])
             rate.sleep()
+        return start
+
+    def human_state(self, leaf: str, since: float) -> List[str]:
+        """The human model's states of `leaf` since `since`, without repeats."""
+        out: List[str] = []
+        for t, states in self.human:
+            if t >= since and (not out or out[-1] != states.get(leaf)):
+                out.append(states.get(leaf, "?"))
+        return out
+
+    def test_a_started_names_the_cup_before_the_hand_reaches_it(self) -> None:
+        cup = np.array(self.tree.objects["cup"].start)
+        start = self.play(lambda t: hand_at(t, cup), REST_S + REACH_S + 1.0)
+        seen = self.seen
         self.assertGreater(len(seen), 30, "the hand was hardly seen")
         for stamp, position in seen:
             truth = hand_at(stamp - start, cup)
             self.assertLess(np.linalg.norm(position[:2] - truth[:2]), 0.04, "hand at %s, truly %s" % (position, truth))
             self.assertGreater(np.linalg.norm(position - RED_BLOB), 0.3, "the red blob was taken for the hand")
-        self.assertEqual(list(started), ["cup"], "Started: %r; last statuses %r; hand seen first at %s, last at %s" % (
-            started, {k: (v.chance, v.sim_score) for k, v in last.items()}, seen[0], seen[-1]))
-        self.assertLess(started["cup"] - start, REST_S + REACH_S, "Started came after the hand reached the cup")
-        print("Started(cup) at %.0f %% of the reach" % (100 * (started["cup"] - start - REST_S) / REACH_S))
+        started = [(t, obj) for t, obj, on, _ in self.events if on]
+        self.assertEqual([obj for _, obj in started], ["cup"], "Started: %r; last statuses %r" % (
+            started, {k: (v.chance, v.sim_score) for k, v in self.last.items()}))
+        self.assertLess(started[0][0] - start, REST_S + REACH_S, "Started came after the hand reached the cup")
+        print("Started(cup) at %.0f %% of the reach" % (100 * (started[0][0] - start - REST_S) / REACH_S))
+        rospy.sleep(0.3)
+        self.assertEqual(self.human_state("cup", start)[-1], "WORKING")
+
+    def test_b_leaving_the_cup_without_it_withdraws_it_and_the_teapot_is_started(self) -> None:
+        cup = np.array(self.tree.objects["cup"].start)
+        teapot = np.array(self.tree.objects["teapot"].start)
+        start = self.play(lambda t: leaving_at(t, cup, teapot), HOLD_S + LEAVE_S + 1.0)
+        rospy.sleep(0.3)
+        events = [(obj, on, done) for t, obj, on, done in self.events if t >= start]
+        self.assertIn(("cup", False, False), events, "the cup's Started was not withdrawn: %r" % events)
+        self.assertIn(("teapot", True, False), events, "the teapot was not Started: %r" % events)
+        self.assertLess(events.index(("cup", False, False)), events.index(("teapot", True, False)))
+        self.assertFalse(self.last["cup"].started or self.last["cup"].done)
+        self.assertEqual(self.human_state("cup", start)[-1], "ACTIVE")
+        self.assertEqual(self.human_state("teapot", start)[-1], "WORKING")
 
 
 if __name__ == "__main__":
