@@ -8,10 +8,13 @@ on the robot's side of the table (outside the workspace, like Baxter's arm). (a)
 where it is, never at the red blob, and Started names the cup, and nothing else, before the hand
 reaches it. (b) The hand rests beside the cup, then leaves it (the cup stays where it is) for the
 teapot: the cup's Started is withdrawn (not Done), the teapot is Started, and the human model's tree
-(/hrc/human/tree_status) goes from the cup WORKING to the cup ACTIVE and the teapot WORKING.
+(/hrc/human/tree_status) goes from the cup WORKING to the cup ACTIVE and the teapot WORKING. (c) The
+hand carries the teapot to its goal (its pose on /hrc/object_poses moves with the hand): Done, the
+human model's teapot DONE, and the node's ~person_file holds the reach it learned.
 """
 
 import math
+import os
 import sys
 import unittest
 from typing import Dict, List, Tuple
@@ -27,6 +30,7 @@ from sensor_msgs.msg import CameraInfo, Image
 
 from hrc_tree.hand import CameraModel, look_at
 from hrc_tree.msg import ObjectPoses, ObjectStatus, TreeStatus
+from hrc_tree.person import PersonModel
 from hrc_tree.tree import config_file, load_tree
 
 W, H, F = 640, 480, 525.0                 # Kinect v1
@@ -35,6 +39,7 @@ REST = np.array([0.5, 0.12, 0.13])               # where this person rests the h
 RED_BLOB = np.array([-0.85, 0.25, 0.25])          # robot side: outside the workspace box
 REST_S, REACH_S = 1.0, 1.3
 HOLD_S, LEAVE_S = 1.0, 1.2                        # (b): beside the cup, then on to the teapot
+CARRY_S = 1.0                                     # (c): the teapot to its goal
 
 
 def min_jerk(s: float) -> float:
@@ -55,6 +60,13 @@ def leaving_at(t: float, cup: np.ndarray, teapot: np.ndarray) -> np.ndarray:
     end = teapot + np.array([-0.05, 0.0, 0.06])
     m = min_jerk((t - HOLD_S) / LEAVE_S)
     return start + (end - start) * m + np.array([0.0, 0.0, 0.08 * math.sin(math.pi * m)])
+
+
+def carrying_at(t: float, teapot: np.ndarray, goal: np.ndarray) -> np.ndarray:
+    """(c): from beside the teapot (where (b) ended) to beside its goal, holding it."""
+    start = teapot + np.array([-0.05, 0.0, 0.06])
+    m = min_jerk((t - 0.3) / CARRY_S)
+    return start + (goal - teapot) * m + np.array([0.0, 0.0, 0.06 * math.sin(math.pi * m)])
 
 
 class SyntheticCameraCheck(unittest.TestCase):
@@ -103,8 +115,9 @@ class SyntheticCameraCheck(unittest.TestCase):
         cls.table_depth[~np.isfinite(cls.table_depth) | (cls.table_depth <= 0)] = 0.0
         rospy.sleep(1.0)                                  # let the nodes connect (a test's wait)
 
-    def play(self, path, seconds: float) -> float:
-        """Render and publish frames of the hand at path(t) for `seconds` at 30 Hz; the start time."""
+    def play(self, path, seconds: float, moved=None) -> float:
+        """Render and publish frames of the hand at path(t) for `seconds` at 30 Hz, the objects at
+        their starts but those moved(t) returns; the start time."""
         camera, bridge, tree = self.camera, self.bridge, self.tree
         start = rospy.get_time()
         rate = rospy.Rate(30)
@@ -128,8 +141,9 @@ class SyntheticCameraCheck(unittest.TestCase):
                 msg.header.stamp, msg.header.frame_id = stamp, "camera_rgb_optical_frame"
             poses = ObjectPoses(names=sorted(tree.objects))
             poses.poses = [Pose() for _ in poses.names]
+            where = moved(now - start) if moved is not None else {}
             for name, p in zip(poses.names, poses.poses):
-                p.position.x, p.position.y, p.position.z = tree.objects[name].start
+                p.position.x, p.position.y, p.position.z = where.get(name, tree.objects[name].start)
                 p.orientation.w = 1.0
             self.poses_pub.publish(poses)
             self.rgb_pub.publish(images[0])
@@ -175,6 +189,22 @@ class SyntheticCameraCheck(unittest.TestCase):
         self.assertFalse(self.last["cup"].started or self.last["cup"].done)
         self.assertEqual(self.human_state("cup", start)[-1], "ACTIVE")
         self.assertEqual(self.human_state("teapot", start)[-1], "WORKING")
+
+
+    def test_c_carrying_the_teapot_to_its_goal_is_done_and_the_person_is_learned(self) -> None:
+        teapot = np.array(self.tree.objects["teapot"].start)
+        goal = np.array(self.tree.objects["teapot"].goal)
+        offset = teapot - carrying_at(0.0, teapot, goal)
+        start = self.play(lambda t: carrying_at(t, teapot, goal), 0.3 + CARRY_S + 0.8,
+                          moved=lambda t: {"teapot": tuple(carrying_at(t, teapot, goal) + offset)})
+        rospy.sleep(0.3)
+        events = [(obj, on, done) for t, obj, on, done in self.events if t >= start]
+        self.assertIn(("teapot", False, True), events, "the teapot was not Done: %r" % events)
+        self.assertEqual(self.human_state("teapot", start)[-1], "DONE")
+        path = rospy.get_param("/intention/person_file")
+        self.assertTrue(os.path.exists(path), "%s was not written" % path)
+        self.assertEqual(PersonModel.load(path).reaches, 1)
+        os.unlink(path)
 
 
 if __name__ == "__main__":
