@@ -1,22 +1,30 @@
 #!/usr/bin/env python3
-"""Benchmark of human-intention recognition: hand-detection speed, intention earliness and accuracy.
+"""Benchmark of human-intention recognition: hand-detection speed, and the intention rules against a
+Bayes-limit oracle on reach models that no rule is built from.
 
 Prints figures; measures, asserts nothing. Usage:
-    tools/with-env python bench/intention.py [--quick] [--json] [--reaches N] [--config FILE]
+    tools/with-env python bench/intention.py [--quick] [--json] [--persons N] [--seed S] [--config FILE]
+        [--models a,b,..] [--layouts ..] [--rates 15,30] [--rules bayes,reach,paper] [--jobs N] [--oracle-check]
 
-(a) hrc_tree.hand.detect_hand: frames per second at 640×480 on one core (cv2.setNumThreads(1)), on
-    synthetic RGB-D frames, for 16UC1 and 32FC1 depth. (b) hrc_tree.intention.IntentionTracker on
-    simulated reaches shaped like a person's, for both rules × 2 layouts × 2 noise levels × 2 rates:
-    how often Started names the right object, a wrong one or none, and how early.
+(1) hrc_tree.hand.detect_hand: frames per second at 640×480 on one core (cv2.setNumThreads(1)), on
+    synthetic RGB-D frames, for 16UC1 and 32FC1 depth.
+(2) hrc_tree.intention.IntentionTracker, each rule, on simulated persons of five reach models
+    (bench/persons.py: (a) hrc_tree.reach, (b) a lognormal velocity profile, (c) via points round
+    another object, (d) hesitations, (e) re-aims), each person with hyperparameters of their own,
+    resting at varying places and fidgeting, 5-15 mm of noise, dropouts of 1-5 frames, at 15 and 30 Hz,
+    on three layouts (the tea table, a row, a tight cluster). Beside each rule, the oracle of
+    bench/oracle.py: the Bayes limit of each model. Per tenth of the reach: the share of reaches whose
+    leading object (highest SimScore) is the target, and whose target is Started; wrong Started;
+    the rule's shares as ratios to the oracle's.
 """
 
 import argparse
 import json
 import math
 import os
-import statistics
 import sys
 import time
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence, Tuple
@@ -30,23 +38,25 @@ try:
     import hrc_tree  # noqa: F401
 except ImportError:  # run from a checkout: use src/ next to bench/
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "src"))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import oracle  # noqa: E402
+import persons  # noqa: E402
 from hrc_tree.hand import CameraModel, HandDetectorConfig, detect_hand, load_hand_config, look_at  # noqa: E402
 from hrc_tree.intention import (RULES, IntentionConfig, IntentionTracker, default_config_path,  # noqa: E402
                                 load_intention_config)
-from hrc_tree.reach import random_reach  # noqa: E402
+from hrc_tree.person import PersonModel  # noqa: E402
 from hrc_tree.tree import objects_from_data, read_yaml  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
-SHARES = tuple(round(0.1 * k, 1) for k in range(1, 11))
-TIGHT_SCALE = 0.5        # the tight layout: the tea table's positions pulled halfway to their centre
-REST_S = 0.5             # s the hand rests before a reach
-HOME_JITTER = 0.015      # m between the home zone's centre and where the hand rests
-IN_LINE = 0.10           # m: another object this close to the target's line (seen from the rest) is "in line"
+TENTHS = tuple(round(0.1 * k, 1) for k in range(1, 11))
+HALF = TENTHS.index(0.5)
+CONFIDENT = 0.95         # the oracle's posterior of the target that counts as sure
+DECIDE = 0.98            # the oracle decides (its Started) once its posterior of an object is this high
 SKIN = (120, 160, 220)   # BGR of the synthetic hand (HSV 9, 116, 220)
 RED = (0, 0, 200)        # BGR of Baxter's arm: skin for the HSV range, outside the workspace
 
 
-# --------------------------------------------------------------------------- (a) hand detection
+# --------------------------------------------------------------------------- (1) hand detection
 
 
 def bench_camera() -> CameraModel:
@@ -102,180 +112,361 @@ def hand_bench(config: HandDetectorConfig, frames: int, repeats: int) -> Dict[st
     return result
 
 
-# --------------------------------------------------------------------------- (b) intention
 
 
-def simulate_reach(rng: np.random.Generator, objects: np.ndarray, rate: float,
-                   noise: float) -> Tuple[int, float, np.ndarray, np.ndarray, np.ndarray]:
-    """One reach: (target index, duration T, frame times, hand positions n×3, rest position).
+# --------------------------------------------------------------------------- (2) intention
 
-    The onset is at t = 0. The hand rests (0.5 s) at a random spot on the person's side of the
-    table, then moves as hrc_tree.reach.random_reach draws it (minimum-jerk over 1-1.5 s, a lift
-    arc of 3-12 cm, a lateral curve of up to ±4 cm, to a grasp point 3-6 cm beside the object and
-    2-6 cm above it); it rests there 0.3 s. Every position gets Gaussian noise of `noise` m per axis.
-    """
-    target = int(rng.integers(len(objects)))
-    start = np.array([rng.uniform(0.45, 0.65), rng.uniform(-0.30, 0.30), rng.uniform(0.05, 0.20)])
-    path = random_reach(rng, start, objects[target])
-    t = np.arange(-REST_S + rng.uniform(0.0, 1.0 / rate), path.duration + 0.3, 1.0 / rate)
-    hands = path.at(t)
-    return target, path.duration, t, hands + rng.normal(0.0, noise, hands.shape), start
+MODEL_KEYS = {"a": "reach", "b": "lognormal", "c": "via", "d": "hesitant", "e": "reaim"}
+TARGET_MODELS = ("reach", "lognormal", "via", "hesitant")     # the targets of (a)-(d)
+TARGETS = {"leading": 0.95, "started": 0.85, "wrong": 0.02}
 
 
-def geometry(objects: np.ndarray, target: int, rest: np.ndarray) -> str:
-    """'apart', or, when another object lies within IN_LINE of the target's line from the rest,
-    'target in front' (the target is the nearer of the two) or 'target behind'."""
-    gaps = objects[:, :2] - rest[:2]
-    lengths = np.linalg.norm(gaps, axis=1)
-    angles = np.arctan2(gaps[:, 1], gaps[:, 0])
-    apart = np.abs((angles - angles[target] + math.pi) % (2 * math.pi) - math.pi)
-    lateral = np.minimum(lengths, lengths[target]) * np.sin(np.minimum(apart, math.pi / 2))
-    lateral[target] = math.inf
-    other = int(np.argmin(lateral))
-    if lateral[other] > IN_LINE:
-        return "apart"
-    return "target in front" if lengths[target] < lengths[other] else "target behind"
+def tea_table() -> Dict[str, Tuple[Any, Any]]:
+    path = str(ROOT / "config" / "tea_table.yaml")
+    return {name: (o.start, o.goal) for name, o in objects_from_data(read_yaml(path).get("objects"), path).items()}
 
 
-GEOMETRIES = ("apart", "target in front", "target behind")
-LEADER_AT = (1 / 3, 0.5)     # shares of the reach at which the leading SimScore is read
+def run_tracker(tracker: IntentionTracker, session: persons.Session, times: np.ndarray, seen: np.ndarray,
+                missing: np.ndarray, names: List[str]) -> Tuple[np.ndarray, np.ndarray]:
+    """Feed a session's frames (and the carried objects' poses) to the tracker: per frame, the leading
+    object (the highest SimScore, alone and above 0; -1: none) and the Started object (-1: none)."""
+    leader = np.full(times.size, -1)
+    started = np.full(times.size, -1)
+    index = {name: i for i, name in enumerate(names)}
+    for k, t in enumerate(times):
+        for carry in session.carries:
+            if carry.begin <= t <= carry.begin + carry.seconds + 0.5:
+                where = carry.at(np.array([min(t - carry.begin, carry.seconds)]))[0]
+                tracker.update_objects({names[carry.target]: tuple(where)}, float(t))
+        views = tracker.update_hand(None if missing[k] else seen[k], float(t))
+        scores = np.array([v.sim_score for v in views])
+        best = scores.max()
+        if best > 0 and np.count_nonzero(scores == best) == 1:
+            leader[k] = int(np.argmax(scores))
+        if tracker.started is not None:
+            started[k] = index[tracker.started]
+    return leader, started
 
 
-def is_leader(views: Sequence[Any], target: int) -> bool:
-    """Does the target have the highest SimScore of the frame, alone and above 0? (After Started,
-    the Started object counts.)"""
-    scores = [v.sim_score for v in views]
-    best = max(scores)
-    return best > 0 and scores[target] == best and scores.count(best) == 1
+def reach_outcome(reach: persons.Reach, onset: float, window_end: float, times: np.ndarray, leader: np.ndarray,
+                  started: np.ndarray) -> Dict[str, Any]:
+    """One rule on one reach: leading and Started by each tenth; Started events in the reach's window
+    (its onset to the target's placement)."""
+    T = reach.duration
+    lead, by = [], []
+    for f in TENTHS:
+        upto = np.nonzero(times <= onset + f * T + 1e-9)[0]
+        k = upto[-1] if upto.size else -1
+        lead.append(bool(k >= 0 and times[k] >= onset and leader[k] == reach.target))
+        inside = (times >= onset) & (times <= onset + f * T + 1e-9)
+        by.append(bool(np.any(started[inside] == reach.target)))
+    inside = np.nonzero((times >= onset) & (times < window_end))[0]
+    events = [int(started[k]) for k in inside if started[k] >= 0 and (k == 0 or started[k] != started[k - 1])]
+    end_state = int(started[inside[-1]]) if inside.size else -1
+    return {"lead": lead, "by": by, "events": events, "end_state": end_state,
+            "wrong": any(e != reach.target and e != reach.first for e in events),
+            "first_started": reach.first >= 0 and reach.first in events}
 
 
-def run_reaches(config: IntentionConfig, objects: Dict[str, Tuple[Any, Any]], count: int, rate: float,
-                noise: float, seed: int) -> Dict[str, Any]:
-    """`count` simulated reaches, a fresh tracker each: the shares of right / wrong / no Started, and
-    the share right by each share of the reach elapsed (time since the onset / duration)."""
-    rng = np.random.default_rng(seed)
+def oracle_posteriors(model: persons.Model, person: persons.Person, draws: persons.Draws, noise: float,
+                      reach: persons.Reach, onset: float, positions: np.ndarray, candidates: List[int],
+                      times: np.ndarray, seen: np.ndarray, missing: np.ndarray) -> np.ndarray:
+    """An oracle's posterior of each candidate at each tenth of one reach."""
+    T = reach.duration
+    mask = (times >= onset) & (times <= onset + T + 1e-9) & ~missing
+    rel = times[mask] - onset
+    counts = [int(np.sum(rel <= f * T + 1e-9)) for f in TENTHS]
+    return oracle.posterior(model, person, draws, reach.start, positions, candidates, rel, seen[mask, :2], counts,
+                            noise)
+
+
+def _oracle_tally() -> Dict[str, Any]:
+    return {"map": np.zeros(10), "sure": np.zeros(10), "decided": np.zeros(10), "decided_wrong": 0, "by_reach": {}}
+
+
+def _add_oracle(tally: Dict[str, Any], post: np.ndarray, j: int, number: int) -> None:
+    """One reach's posterior (tenths × candidates; the target is column j) into the tally."""
+    best = np.argmax(post, axis=1)
+    tally["map"] += best == j
+    tally["sure"] += post[:, j] >= CONFIDENT
+    decided = np.nonzero(post.max(axis=1) >= DECIDE)[0]
+    if decided.size:
+        k = int(decided[0])
+        if best[k] == j:
+            tally["decided"][k:] += 1
+        else:
+            tally["decided_wrong"] += 1
+    slot = tally["by_reach"].setdefault(number, [0, 0])
+    slot[0] += 1
+    slot[1] += int(best[HALF] == j)
+
+
+def _oracle_row(tally: Dict[str, Any], n: int) -> Dict[str, Any]:
+    return {"map": list(tally["map"] / n), "sure": list(tally["sure"] / n), "decided": list(tally["decided"] / n),
+            "decided_wrong": tally["decided_wrong"] / n,
+            "by_reach": {str(k): v[1] / v[0] for k, v in sorted(tally["by_reach"].items())}}
+
+
+def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
+    """One model × layout × rate: `persons` persons × `sessions` sessions × `reaches` reaches, every
+    rule on the same frames, and the oracle."""
+    started_at = time.perf_counter()
+    model = persons.MODELS[task["model"]]
+    objects = task["objects"]
     names = list(objects)
     positions = np.array([objects[n][0] for n in names], dtype=float)
-    right_at: List[float] = []
-    wrong = 0
-    by_geometry = {g: [0, 0] for g in GEOMETRIES}    # reaches, right by half of the reach
-    leader = {share: 0 for share in LEADER_AT}        # reaches whose leading SimScore names the target
-    for _ in range(count):
-        target, duration, times, hands, rest = simulate_reach(rng, positions, rate, noise)
-        offset = rng.normal(size=3)
-        home = rest + offset * (HOME_JITTER * rng.uniform() ** (1 / 3) / np.linalg.norm(offset))
-        tracker = IntentionTracker(objects, replace(config, home_centre=tuple(home), frame_rate=rate))
-        started, at = None, math.inf
-        due = list(LEADER_AT)                          # shares at which the leading SimScore is read
-        for t, hand in zip(times, hands):
-            views = tracker.update_hand(hand, float(t))
-            while due and t >= due[0] * duration:
-                leader[due.pop(0)] += is_leader(views, target) if started is None else started == names[target]
-            if tracker.started is not None and started is None:
-                started, at = tracker.started, float(t) / duration
-            if started is not None and not due:
-                break
-        for share in due:
-            leader[share] += started == names[target]
-        kind = by_geometry[geometry(positions, target, rest)]
-        kind[0] += 1
-        if started == names[target]:
-            right_at.append(at)
-            kind[1] += at <= 0.5
-        elif started is not None:
-            wrong += 1
-    return {
-        "reaches": count,
-        "right": len(right_at) / count,
-        "wrong": wrong / count,
-        "none": (count - len(right_at) - wrong) / count,
-        "median_share": statistics.median(right_at) if right_at else None,
-        "by_share": {"%.1f" % s: sum(1 for a in right_at if a <= s + 1e-9) / count for s in SHARES},
-        "right_by_third": sum(1 for a in right_at if a <= 1 / 3) / count,
-        "leader_right": {"%.2f" % share: k / count for share, k in leader.items()},
-        "geometry": {g: {"share": n / count, "right_by_half": (k / n if n else None)}
-                     for g, (n, k) in by_geometry.items()},
-    }
+    goals = np.array([objects[n][1] for n in names], dtype=float)
+    rate = task["rate"]
+    rng = np.random.default_rng(task["seed"])
+    rules = task["rules"]
+    count = 0
+    tally: Dict[str, Dict[str, Any]] = {rule: {"lead": np.zeros(10), "by": np.zeros(10), "wrong": 0,
+                                               "first_started": 0, "withdrawn": 0, "last_right": 0,
+                                               "spurious": 0, "by_reach": {}} for rule in rules}
+    oracles = {"model": _oracle_tally(), "person": _oracle_tally()}
+    crowd_rng = np.random.default_rng(list(task["seed"]) + [7])
+    size = int(round(model.population * task["population"]))
+    crowd = persons.stack([model.draw_person(crowd_rng) for _ in range(size)])
+    crowd_draws = model.draws(size, crowd_rng)
+    own_draws = model.draws(max(4, int(round(model.quadrature * task["quality"]))), None)
+    rest_seconds = 0.0
+    for _ in range(task["persons"]):
+        person = model.draw_person(rng)
+        trackers = {rule: IntentionTracker(objects, replace(task["config"], rule=rule, frame_rate=rate),
+                                           PersonModel()) for rule in rules}
+        number = 0
+        for _ in range(task["sessions"]):
+            session = persons.build_session(rng, model, person, positions, goals, task["reaches"])
+            times, seen, missing = persons.observe(rng, session, person, rate)
+            windows = []
+            placed_at = {c.target: c.begin for c in session.carries}
+            for seg in session.segments:
+                if seg.reach is not None:
+                    windows.append((seg.reach, seg.begin, placed_at[seg.reach.target]))
+            outside = np.ones(times.size, dtype=bool)             # neither reaching nor carrying
+            for _, onset, end in windows:
+                outside &= ~((times >= onset) & (times < end))
+            carrying = np.full(times.size, -1)
+            for c in session.carries:
+                carrying[(times >= c.begin) & (times <= c.begin + c.seconds + 0.5)] = c.target
+            rest_seconds += float(outside.sum()) / rate
+            for i, (reach, onset, _) in enumerate(windows):
+                candidates = [j for j in range(len(names)) if placed_at.get(j, math.inf) > onset]
+                j = candidates.index(reach.target)
+                for key, (who, draws) in (("model", (crowd, crowd_draws)), ("person", (person, own_draws))):
+                    post = oracle_posteriors(model, who, draws, person["noise"], reach, onset, positions, candidates,
+                                             times, seen, missing)
+                    _add_oracle(oracles[key], post, j, number + i)
+            for rule in rules:
+                trackers[rule].reset()
+                leader, started = run_tracker(trackers[rule], session, times, seen, missing, names)
+                t = tally[rule]
+                for k in np.nonzero(outside)[0]:
+                    if started[k] >= 0 and started[k] != carrying[k] and (k == 0 or started[k] != started[k - 1]):
+                        t["spurious"] += 1
+                for i, (reach, onset, end) in enumerate(windows):
+                    out = reach_outcome(reach, onset, end, times, leader, started)
+                    t["lead"] += out["lead"]
+                    t["by"] += out["by"]
+                    t["wrong"] += out["wrong"]
+                    t["first_started"] += out["first_started"]
+                    t["withdrawn"] += out["first_started"] and out["end_state"] != reach.first
+                    t["last_right"] += bool(out["events"]) and out["events"][-1] == reach.target
+                    slot = t["by_reach"].setdefault(number + i, [0, 0, 0])
+                    slot[0] += 1
+                    slot[1] += out["lead"][HALF]
+                    slot[2] += out["by"][HALF]
+            number += len(windows)
+            count += len(windows)
+    n = max(count, 1)
+    row: Dict[str, Any] = {
+        "model": task["model"], "layout": task["layout"], "rate_hz": rate, "reaches": count,
+        "rest_minutes": rest_seconds / 60.0, "seconds": time.perf_counter() - started_at,
+        "oracle": _oracle_row(oracles["model"], n), "oracle_person": _oracle_row(oracles["person"], n),
+        "rules": {}}
+    for rule, t in tally.items():
+        row["rules"][rule] = {
+            "lead": list(t["lead"] / n), "started": list(t["by"] / n), "wrong": t["wrong"] / n,
+            "first_started": t["first_started"] / n, "withdrawn": t["withdrawn"] / max(t["first_started"], 1),
+            "last_right": t["last_right"] / n, "spurious": t["spurious"],
+            "by_reach": {str(k): {"lead": v[1] / v[0], "started": v[2] / v[0]}
+                         for k, v in sorted(t["by_reach"].items())}}
+    return row
 
 
-def layouts(task_file: str) -> Dict[str, Dict[str, Tuple[Any, Any]]]:
-    """The objects of `task_file` at their start positions, and the tight layout."""
-    objects = objects_from_data(read_yaml(task_file).get("objects"), task_file)
-    starts = np.array([o.start for o in objects.values()])
-    centre = starts.mean(axis=0)
-    tight = {name: (tuple(centre + TIGHT_SCALE * (np.array(o.start) - centre)), o.goal)
-             for name, o in objects.items()}
-    return {"tea_table": {name: (o.start, o.goal) for name, o in objects.items()}, "tight": tight}
+def intention_bench(config: IntentionConfig, models: Sequence[str], layout_names: Sequence[str],
+                    rates: Sequence[float], rules: Sequence[str], persons_per_row: int, sessions: int,
+                    seed: int, jobs: int, population: int, quality: float = 1.0) -> List[Dict[str, Any]]:
+    """Every model × layout × rate (the same persons and frames for every rule)."""
+    all_layouts = persons.layouts(tea_table())
+    tasks = []
+    for m, model in enumerate(models):
+        for l, layout in enumerate(layout_names):
+            for rate in rates:
+                tasks.append({"model": model, "layout": layout, "objects": all_layouts[layout], "rate": rate,
+                              "persons": persons_per_row, "sessions": sessions, "reaches": 2,
+                              "seed": [seed, m, l, int(rate)], "config": config, "rules": list(rules),
+                              "quality": quality, "population": population})
+    if jobs > 1:
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            return list(pool.map(run_row, tasks))
+    return [run_row(task) for task in tasks]
 
 
-def intention_bench(config: IntentionConfig, count: int) -> List[Dict[str, Any]]:
-    """Every rule × layout × noise × rate, `count` reaches each (the same reaches for both rules)."""
-    rows = []
-    for rule in [config.rule] + [r for r in RULES if r != config.rule]:
-        for layout, objects in layouts(str(ROOT / "config" / "tea_table.yaml")).items():
-            for noise in (0.005, 0.010):
-                for rate in (15.0, 30.0):
-                    row = run_reaches(replace(config, rule=rule), objects, count, rate, noise, seed=1)
-                    row.update(rule=rule, layout=layout, noise_mm=noise * 1000, rate_hz=rate)
-                    rows.append(row)
-    return rows
+def pooled(rows: List[Dict[str, Any]], model: str, layout: Optional[str], key: str, rule: str = "oracle") -> Any:
+    """A share pooled over the rates (and layouts if layout is None), weighted by reaches. `rule`: a
+    rule's name, "oracle" (the model oracle) or "oracle_person"."""
+    chosen = [r for r in rows if r["model"] == model and (layout is None or r["layout"] == layout)]
+    total = sum(r["reaches"] for r in chosen) or 1
+    values = [(r[rule] if rule.startswith("oracle") else r["rules"][rule])[key] for r in chosen]
+    weights = [r["reaches"] / total for r in chosen]
+    if isinstance(values[0], list):
+        return [sum(w * v[k] for w, v in zip(weights, values)) for k in range(len(values[0]))]
+    return sum(w * v for w, v in zip(weights, values))
 
 
-def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name: str) -> str:
+def ratio(rule_share: float, oracle_share: float) -> float:
+    return rule_share / oracle_share if oracle_share > 0 else math.nan
+
+
+def _met(value: float, target: float, below: bool = False) -> str:
+    return "met" if (value <= target if below else value >= target) else "NOT"
+
+
+def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name: str, args: Dict[str, Any]) -> str:
     """The figures as text."""
-    lines = ["(a) hand detection, 640×480, one core, best of %d × %d frames (load average %.1f): "
+    lines = ["(1) hand detection, 640×480, one core, best of %d × %d frames (load average %.1f): "
              "%.0f frames/s with 32FC1 depth, %.0f frames/s with 16UC1; hand found in %s scenes"
              % (hand["repeats"], hand["frames"], hand["load"], hand["fps_32FC1"], hand["fps_16UC1"],
-                hand["detected"]),
-             "",
-             "(b) intention, %d simulated reaches per row, settings of %s (rule varied): share of reaches "
-             "whose Started names the right object by each share of the reach elapsed"
-             % (rows[0]["reaches"], config_name)]
-    head = "%-6s %-9s %5s %4s | %s | %6s %6s %6s %6s | %s" % (
-        "rule", "layout", "noise", "Hz", " ".join("%4d%%" % (s * 100) for s in SHARES),
-        "right", "wrong", "none", "median", "right by half, of the reaches: apart / target in front / target behind")
+                hand["detected"]), ""]
+    models = list(dict.fromkeys(r["model"] for r in rows))
+    layout_names = list(dict.fromkeys(r["layout"] for r in rows))
+    rules = list(rows[0]["rules"])
+    reaches = sum(r["reaches"] for r in rows)
+    labels = {m.name: m.label for m in persons.MODELS.values()}
+    lines.append("(2) intention: %d reaches, about %d per model × layout (%s Hz pooled), settings of %s, seed %d, "
+                 "%.0f s of computing" % (reaches, reaches / max(len(models) * len(layout_names), 1),
+                                          " and ".join("%g" % r for r in sorted({r["rate_hz"] for r in rows})),
+                                          config_name, args["seed"], sum(r["seconds"] for r in rows)))
+    lines.append("leading: the object with the highest SimScore is the target; the oracles: their most likely target "
+                 "is. Shares of the reaches at each tenth of the reach: rule / model oracle [person oracle]")
+    for rule in rules:
+        lines.append("")
+        head = "%-6s %-20s %-9s | %s" % ("rule", "model", "layout", " ".join("%7.1f" % f for f in TENTHS))
+        lines += [head, "-" * len(head)]
+        for model in models:
+            for layout in layout_names:
+                lead = pooled(rows, model, layout, "lead", rule)
+                orc = pooled(rows, model, layout, "map")
+                lines.append("%-6s %-20s %-9s | %s" % (rule, labels[model], layout, " ".join(
+                    "%3.0f/%-3.0f" % (100 * a, 100 * b) for a, b in zip(lead, orc))))
+                if rule == rules[0]:
+                    lines.append("%-6s %-20s %-9s | %s" % ("", "", "", " ".join(
+                        "   [%3.0f]" % (100 * b) for b in pooled(rows, model, layout, "map", "oracle_person"))))
+    lines += ["", "targets at half of the reach, on (a)-(d): leading >= %.0f %% of the model oracle's share, "
+              "a Started on the target >= %.0f %% of it, wrong Started <= %.0f %% of the reaches. Beside them: the model oracle "
+              "deciding (Started once its posterior of an object reaches %.2f: right by half, and wrong in all), "
+              "and the person oracle's share" % (100 * TARGETS["leading"], 100 * TARGETS["started"],
+                                                  100 * TARGETS["wrong"], DECIDE)]
+    head = "%-6s %-20s %-9s | %-20s | %-20s | %-10s | %-16s | %s" % (
+        "rule", "model", "layout", "leading rule/oracle", "Started rule/oracle", "wrong", "oracle decides", "person")
     lines += [head, "-" * len(head)]
-    for r in rows:
-        geo = " / ".join("%3.0f%% of %2.0f%%" % (100 * (g["right_by_half"] or 0), 100 * g["share"])
-                         for g in r["geometry"].values())
-        lines.append("%-6s %-9s %3.0fmm %4.0f | %s | %5.1f%% %5.1f%% %5.1f%% %6s | %s" % (
-            r["rule"], r["layout"], r["noise_mm"], r["rate_hz"],
-            " ".join("%4.0f%%" % (100 * r["by_share"]["%.1f" % s]) for s in SHARES),
-            100 * r["right"], 100 * r["wrong"], 100 * r["none"],
-            "%.2f" % r["median_share"] if r["median_share"] is not None else "-", geo))
-    lines.append("")
-    lines.append("anchor: >= 70% right within the first third of the reach; aim: >= 90% right by half "
-                 "and <= 2% wrong Started. 'leading': the object with the highest SimScore at a third / at "
-                 "half of the reach is the target (a classification read off the status topics, before Started)")
-    for r in rows:
-        lines.append("  %-6s %-9s %3.0fmm %4.0fHz: Started by a third %5.1f%% (%s), by half %5.1f%%, wrong %4.1f%% "
-                     "(%s); leading at a third %5.1f%% (%s), at half %5.1f%%" % (
-                         r["rule"], r["layout"], r["noise_mm"], r["rate_hz"], 100 * r["right_by_third"],
-                         "met" if r["right_by_third"] >= 0.7 else "not met", 100 * r["by_share"]["0.5"],
-                         100 * r["wrong"],
-                         "aim met" if r["by_share"]["0.5"] >= 0.9 and r["wrong"] <= 0.02 else "aim not met",
-                         100 * r["leader_right"]["0.33"],
-                         "met" if r["leader_right"]["0.33"] >= 0.7 else "not met", 100 * r["leader_right"]["0.50"]))
+    for rule in rules:
+        for model in [m for m in models if m in TARGET_MODELS]:
+            for layout in layout_names:
+                lead = pooled(rows, model, layout, "lead", rule)[HALF]
+                started = pooled(rows, model, layout, "started", rule)[HALF]
+                orc = pooled(rows, model, layout, "map")[HALF]
+                decided = pooled(rows, model, layout, "decided")[HALF]
+                decided_wrong = pooled(rows, model, layout, "decided_wrong")
+                person = pooled(rows, model, layout, "map", "oracle_person")[HALF]
+                wrong = pooled(rows, model, layout, "wrong", rule)
+                rl, rs = ratio(lead, orc), ratio(started, orc)
+                lines.append("%-6s %-20s %-9s | %3.0f/%3.0f %% %4.2f %s | %3.0f/%3.0f %% %4.2f %s | %4.1f %% %s | "
+                             "%3.0f %%, %4.1f %% | %3.0f %%" % (
+                                 rule, labels[model], layout, 100 * lead, 100 * orc, rl, _met(rl, TARGETS["leading"]),
+                                 100 * started, 100 * orc, rs, _met(rs, TARGETS["started"]), 100 * wrong,
+                                 _met(wrong, TARGETS["wrong"], below=True), 100 * decided, 100 * decided_wrong,
+                                 100 * person))
+    if "reaim" in models:
+        lines += ["", "(e) re-aims: the last Started names the final target; of the reaches with a Started of "
+                  "the object first headed for, the share in which it was withdrawn before the target was placed; Started of a "
+                  "third object"]
+        head = "%-6s %-9s | %-12s | %-14s | %-10s | %s" % ("rule", "layout", "last right", "first Started",
+                                                           "withdrawn", "third object")
+        lines += [head, "-" * len(head)]
+        for rule in rules:
+            for layout in layout_names:
+                lines.append("%-6s %-9s | %10.1f %% | %12.1f %% | %8.1f %% | %5.1f %%" % (
+                    rule, layout, 100 * pooled(rows, "reaim", layout, "last_right", rule),
+                    100 * pooled(rows, "reaim", layout, "first_started", rule),
+                    100 * pooled(rows, "reaim", layout, "withdrawn", rule),
+                    100 * pooled(rows, "reaim", layout, "wrong", rule)))
+    chosen = [r for r in rows if r["model"] in TARGET_MODELS]
+    if "bayes" in rules and chosen:
+        lines += ["", "learning (rule bayes, models (a)-(d), all layouts): at half of the reach, by the person's "
+                  "reach number: leading, Started; the model oracle and the person oracle (both know nothing learned)"]
+        numbers = sorted({int(k) for r in chosen for k in r["oracle"]["by_reach"]})
+        for k in numbers:
+            key = str(k)
+            have = [r for r in chosen if key in r["oracle"]["by_reach"]]
+            lines.append("  reach %d: leading %3.0f %%, Started %3.0f %%; oracles %3.0f %%, %3.0f %%" % (
+                k + 1, 100 * np.mean([r["rules"]["bayes"]["by_reach"][key]["lead"] for r in have]),
+                100 * np.mean([r["rules"]["bayes"]["by_reach"][key]["started"] for r in have]),
+                100 * np.mean([r["oracle"]["by_reach"][key] for r in have]),
+                100 * np.mean([r["oracle_person"]["by_reach"][key] for r in have])))
+    minutes = sum(r["rest_minutes"] for r in rows)
+    for rule in rules:
+        spurious = sum(r["rules"][rule]["spurious"] for r in rows)
+        lines.append("%s: %d Started while the hand rested or returned (in %.1f minutes of it)"
+                     % (rule, spurious, minutes))
     return "\n".join(lines)
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Run the bench and print its figures."""
     parser = argparse.ArgumentParser(description=(__doc__ or "").split("\n")[0])
-    parser.add_argument("--quick", action="store_true", help="a short smoke run (few frames and reaches)")
+    parser.add_argument("--quick", action="store_true", help="a short smoke run (one person per row)")
     parser.add_argument("--json", action="store_true", help="one JSON object instead of text")
-    parser.add_argument("--reaches", type=int, default=None, help="reaches per row (default 500; 8 quick)")
+    parser.add_argument("--persons", type=int, default=None, help="persons per row (default 25; 1 quick)")
+    parser.add_argument("--sessions", type=int, default=None, help="sessions of 2 reaches per person (default 4)")
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--models", default="a,b,c,d,e", help="of a (reach), b (lognormal), c (via), d "
+                        "(hesitant), e (reaim)")
+    parser.add_argument("--layouts", default="tea_table,row,cluster")
+    parser.add_argument("--rates", default="15,30")
+    parser.add_argument("--rules", default=",".join(("bayes", "reach", "paper")))
+    parser.add_argument("--jobs", type=int, default=1, help="rows computed in parallel processes")
+    parser.add_argument("--population", type=float, default=None,
+                        help="scale of the model oracle's points (a person each; default 1, 1/16 quick)")
+    parser.add_argument("--quadrature", type=float, default=1.0, help="scale of the person oracle's quadrature")
     parser.add_argument("--config", default=None, help="settings (default config/intention.yaml)")
+    parser.add_argument("--report", default=None, metavar="JSON", help="print the report of a saved --json run")
     args = parser.parse_args(argv)
+    if args.report:
+        with open(args.report, "r", encoding="utf-8") as stream:
+            saved = json.load(stream)
+        print(format_report(saved["hand"], saved["intention"], saved["config"], saved.get("args", vars(args))))
+        return 0
     config_path = args.config or default_config_path()
     hand_config = load_hand_config(config_path) if config_path else HandDetectorConfig()
     config = load_intention_config(config_path) if config_path else IntentionConfig()
+    models = [MODEL_KEYS.get(m.strip(), m.strip()) for m in args.models.split(",") if m.strip()]
+    layout_names = [x.strip() for x in args.layouts.split(",") if x.strip()]
+    rules = [x.strip() for x in args.rules.split(",") if x.strip()]
+    unknown = ([m for m in models if m not in persons.MODELS] + [x for x in rules if x not in RULES]
+               + [x for x in layout_names if x not in ("tea_table", "row", "cluster")])
+    if unknown:
+        parser.error("unknown model, layout or rule: %s" % ", ".join(unknown))
+    rates = [float(x) for x in args.rates.split(",") if x.strip()]
     hand = hand_bench(hand_config, frames=40 if args.quick else 600, repeats=1 if args.quick else 5)
-    rows = intention_bench(config, args.reaches or (8 if args.quick else 500))
+    rows = intention_bench(config, models, layout_names, rates, rules,
+                           args.persons or (1 if args.quick else 25), args.sessions or (1 if args.quick else 4),
+                           args.seed, args.jobs, args.population or (1 / 16 if args.quick else 1.0), args.quadrature)
     if args.json:
-        print(json.dumps({"hand": hand, "intention": rows, "config": config_path or "defaults"}))
+        print(json.dumps({"hand": hand, "intention": rows, "config": config_path or "defaults", "args": vars(args)}))
     else:
-        print(format_report(hand, rows, config_path or "the defaults"))
+        print(format_report(hand, rows, config_path or "the defaults", vars(args)))
     return 0
 
 
