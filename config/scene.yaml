@@ -42,7 +42,7 @@ camera:                     # a Kinect v1 on a tall tripod next to Baxter (on it
   frame: camera_rgb_optical_frame
 
 human:                      # the simulated person's hand and forearm
-  home: [0.55, 0.0, 0.15]   # where the hand rests (config/intention.yaml's home_centre)
+  home: [0.55, 0.0, 0.15]   # where the simulated person's hand rests (the tracker needs no home zone)
   elbow: [0.85, 0.10, 0.10] # where the forearm points from the wrist (roughly the elbow)
   hand_size: [0.10, 0.085, 0.03]   # palm with fingers: length, width, thickness
   forearm_radius: 0.035

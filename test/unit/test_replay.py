@@ -13,7 +13,7 @@ TEA_TABLE = config_path("tea_table.yaml")
 
 
 def teapot_track(path, header=True, gap=False):
-    """A noise-free reach from the configured home zone to beside the teapot (the cup is in line
+    """A noise-free reach from a rest at (0.55, 0, 0.15) to beside the teapot (the cup is in line
     behind it), written as a track CSV; returns the path as a string."""
     rest, end = np.array([0.55, 0.0, 0.15]), np.array([0.23, -0.09, 0.05])
     t = np.arange(0.0, 2.0, 1 / 30)
