@@ -356,6 +356,7 @@ class BayesRule:
     _T0_LEAD = 0.6      # s: onsets considered before the movement was detected
     _T0_AFTER = 1.0     # s: and after
     _T_RATIO = 1.08     # successive durations of the grid
+    _PRUNE = 25.0       # nats below the best: an onset that far behind is dropped
     cumulative = False  # the posterior already sums the evidence: Started goes by it alone
 
     def __init__(self, config: IntentionConfig, episode: Episode) -> None:
@@ -378,6 +379,7 @@ class BayesRule:
         onsets = np.arange(episode.detected - self._T0_LEAD, episode.detected + self._T0_AFTER + 1e-9,
                            self._T0_STEP)
         self.onsets = onsets
+        self._alive = np.ones(onsets.size, dtype=bool)
         grid_t0, grid_t, grid_k = np.meshgrid(onsets, durations, np.arange(n_profiles), indexing="ij")
         self._t0 = grid_t0.ravel()
         self._inv_t = 1.0 / grid_t.ravel()
@@ -428,14 +430,24 @@ class BayesRule:
         self._wsz += ws[:, None] * z[None, :]
         self._wbz += wb[:, None] * z[None, :]
 
-    def _active(self) -> int:
-        """How many hypotheses have their onset at or before the last sample (a prefix)."""
+    def _active(self) -> np.ndarray:
+        """The hypotheses scored: their onset at or before the last sample, and not pruned."""
         if self._last_t is None:
-            return 0
-        onsets = int(np.searchsorted(self.onsets, self._last_t, side="right"))
-        return max(1, onsets) * self._per_onset
+            return np.zeros(0, dtype=np.int64)
+        onsets = max(1, int(np.searchsorted(self.onsets, self._last_t, side="right")))
+        alive = np.nonzero(self._alive[:onsets])[0]
+        return (alive[:, None] * self._per_onset + np.arange(self._per_onset)[None, :]).ravel()
 
-    def _object_evidence(self, objects: np.ndarray, active: int) -> Dict[str, np.ndarray]:
+    def _prune(self, rows: np.ndarray, best: np.ndarray) -> None:
+        """Onsets whose every hypothesis is _PRUNE below the best one are dropped for good: their
+        misfit only grows with more samples."""
+        onset = rows // self._per_onset
+        top = np.full(self._alive.size, -np.inf)
+        np.maximum.at(top, onset, best)
+        scored = np.unique(onset)
+        self._alive[scored] &= top[scored] >= float(best.max()) - self._PRUNE
+
+    def _object_evidence(self, objects: np.ndarray, rows: np.ndarray) -> Dict[str, np.ndarray]:
         """For each active hypothesis × object: χ² of the best fit (with its prior's penalty) and the
         log normaliser (log evidence = −χ²/2 + normaliser), and the posterior means of the stop
         (along, across), the curve and the skew."""
@@ -447,9 +459,8 @@ class BayesRule:
         length = np.linalg.norm(path, axis=1)
         u = np.where(length[:, None] > _EPS, path / np.maximum(length, _EPS)[:, None], np.array([1.0, 0.0]))
         normal = np.stack([-u[:, 1], u[:, 0]], axis=1)
-        sl = slice(0, active)
-        ws, wss, wb, wsb, wbb = (x[sl, None] for x in (self._ws, self._wss, self._wb, self._wsb, self._wbb))
-        wsz, wbz = self._wsz[sl], self._wbz[sl]
+        ws, wss, wb, wsb, wbb = (x[rows, None] for x in (self._ws, self._wss, self._wb, self._wsb, self._wbb))
+        wsz, wbz = self._wsz[rows], self._wbz[rows]
         sw = self._sw
         s_mm = sw - 2.0 * ws + wss
         s_ms = ws - wss
@@ -481,27 +492,26 @@ class BayesRule:
         return {"chi2": chi2, "log_norm": log_norm, "along": post_a, "across": post_q, "curve": post_c,
                 "skew": post_k / np.maximum(L, _EPS)}
 
-    def _null_evidence(self, active: int) -> Tuple[np.ndarray, np.ndarray]:
+    def _null_evidence(self, rows: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
         """χ² and log normaliser of *no object* per active hypothesis: per axis z = (1 − s)·δ + s·E
         + sin(π s)·C."""
         w = self._inv_noise2
         pr, pe, pc = self._prior_rest, self._prior_null_end, self.priors.curve[1] ** -2
-        sl = slice(0, active)
-        ws, wss, wb, wsb, wbb = (x[sl] for x in (self._ws, self._wss, self._wb, self._wsb, self._wbb))
+        ws, wss, wb, wsb, wbb = (x[rows] for x in (self._ws, self._wss, self._wb, self._wsb, self._wbb))
         s_mm, s_ms, s_mb = self._sw - 2.0 * ws + wss, ws - wss, wb - wsb
-        chi2 = np.zeros(active)
-        log_norm = np.zeros(active)
+        chi2 = np.zeros(rows.size)
+        log_norm = np.zeros(rows.size)
         for axis in (0, 1):
-            ys, yb = self._wsz[sl, axis], self._wbz[sl, axis]
+            ys, yb = self._wsz[rows, axis], self._wbz[rows, axis]
             quad, det, _, _ = _gauss3(w * s_mm + pr, w * s_ms, w * s_mb, w * wss + pe, w * wsb, w * wbb + pc,
                                       w * (self._wz[axis] - ys), w * ys, w * yb)
             chi2 += w * self._wzz[axis, axis] - quad
             log_norm += -0.5 * det + 0.5 * math.log(pr * pe * pc)
         return chi2, log_norm
 
-    def _tempered(self, chi2: np.ndarray, log_norm: np.ndarray, kappa: float, sl: slice) -> np.ndarray:
+    def _tempered(self, chi2: np.ndarray, log_norm: np.ndarray, kappa: float, rows: np.ndarray) -> np.ndarray:
         """log evidence + log prior of each hypothesis, the likelihood tempered by 1/kappa."""
-        log_prior = self._log_prior[sl]
+        log_prior = self._log_prior[rows]
         return (-0.5 * chi2 + log_norm) / kappa + (log_prior[:, None] if chi2.ndim == 2 else log_prior)
 
     def misfit(self, chi2_min: float) -> float:
@@ -513,22 +523,24 @@ class BayesRule:
 
     def score(self, hand: np.ndarray, objects: np.ndarray) -> Tuple[np.ndarray, np.ndarray, float]:
         """(SimScore, rank) of each object and the rank of *no object*."""
-        active = self._active()
-        if active == 0:
+        rows = self._active()
+        if rows.size == 0:
             flat = np.full(len(objects), 1.0 / len(objects))
             return flat, np.log(flat), -math.inf
         self._objects = objects.copy()
-        fit = self._object_evidence(objects, active)
-        null_chi2, null_norm = self._null_evidence(active)
+        fit = self._object_evidence(objects, rows)
+        null_chi2, null_norm = self._null_evidence(rows)
         kappa = self.misfit(min(float(fit["chi2"].min()), float(null_chi2.min())))
         self.kappa = kappa
-        sl = slice(0, active)
-        per_object = _logsumexp(self._tempered(fit["chi2"], fit["log_norm"], kappa, sl), axis=0)
+        each = self._tempered(fit["chi2"], fit["log_norm"], kappa, rows)
+        null_each = self._tempered(null_chi2, null_norm, kappa, rows)
+        self._prune(rows, np.maximum(each.max(axis=1), null_each))
+        per_object = _logsumexp(each, axis=0)
         if self._object_prior is not None and len(self._object_prior) == len(objects):
             per_object += self._log_object + np.log(np.maximum(self._object_prior, 1e-12))
         else:
             per_object += self._log_object - math.log(len(objects))
-        null = float(_logsumexp(self._tempered(null_chi2, null_norm, kappa, sl))) + self._log_null
+        null = float(_logsumexp(null_each)) + self._log_null
         everything = np.append(per_object, null)
         log_post = everything - float(_logsumexp(everything))
         return np.exp(log_post[:-1]), log_post[:-1], float(log_post[-1])
@@ -538,12 +550,12 @@ class BayesRule:
         the objects of the last score) was its goal; None before any score."""
         if self._objects is None:
             return None
-        active = self._active()
-        fit = self._object_evidence(self._objects, active)
-        log_ev = self._tempered(fit["chi2"][:, target], fit["log_norm"][:, target], self.kappa, slice(0, active))
+        rows = self._active()
+        fit = self._object_evidence(self._objects, rows)
+        log_ev = self._tempered(fit["chi2"][:, target], fit["log_norm"][:, target], self.kappa, rows)
         p = np.exp(log_ev - float(_logsumexp(log_ev)))
-        profiles = np.bincount(self._k[:active], weights=p, minlength=self._tables.shape[0])
-        return ReachEstimate(duration=float(math.exp(p @ self._log_t[:active])),
+        profiles = np.bincount(self._k[rows], weights=p, minlength=self._tables.shape[0])
+        return ReachEstimate(duration=float(math.exp(p @ self._log_t[rows])),
                              stop_along=float(p @ fit["along"][:, target]),
                              stop_across=float(p @ fit["across"][:, target]),
                              curve=float(p @ fit["curve"][:, target]),
