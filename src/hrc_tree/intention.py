@@ -838,7 +838,8 @@ class IntentionTracker:
         self._anchor[away] = self._pos[away]
         moved = np.linalg.norm(self._pos - self._anchor, axis=1) > self.config.goal_tolerance
         taken = moved & (distance <= self.config.reach_radius) & ~self._done & ~self._at_goal()
-        taken[self._claim if self._claim >= 0 and self._phase == _WITH else []] = False
+        if self._phase == _WITH:
+            taken[self._claim] = False         # the object the hand is with: carried, as expected
         if not taken.any():
             return
         i = int(np.argmax(taken))
