@@ -163,7 +163,10 @@ def reach_outcome(reach: persons.Reach, onset: float, window_end: float, times: 
     inside = np.nonzero((times >= onset) & (times < window_end))[0]
     events = [int(started[k]) for k in inside if started[k] >= 0 and (k == 0 or started[k] != started[k - 1])]
     end_state = int(started[inside[-1]]) if inside.size else -1
+    taking = np.nonzero((times >= onset) & (times <= window_end + 0.5))[0]     # and 0.5 s of the carry
+    taken = [int(started[k]) for k in taking if started[k] >= 0 and (k == 0 or started[k] != started[k - 1])]
     return {"lead": lead, "by": by, "events": events, "end_state": end_state,
+            "taken_right": bool(taken) and taken[-1] == reach.target,
             "wrong": any(e != reach.target and e != reach.first for e in events),
             "first_started": reach.first >= 0 and reach.first in events}
 
@@ -221,7 +224,7 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
     rules = task["rules"]
     count = 0
     tally: Dict[str, Dict[str, Any]] = {rule: {"lead": np.zeros(10), "by": np.zeros(10), "wrong": 0,
-                                               "first_started": 0, "withdrawn": 0, "last_right": 0,
+                                               "first_started": 0, "withdrawn": 0, "last_right": 0, "taken_right": 0,
                                                "spurious": 0, "by_reach": {}} for rule in rules}
     oracles = {"model": _oracle_tally(), "person": _oracle_tally()}
     crowd_rng = np.random.default_rng(list(task["seed"]) + [7])
@@ -272,6 +275,7 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
                     t["first_started"] += out["first_started"]
                     t["withdrawn"] += out["first_started"] and out["end_state"] != reach.first
                     t["last_right"] += bool(out["events"]) and out["events"][-1] == reach.target
+                    t["taken_right"] += out["taken_right"]
                     slot = t["by_reach"].setdefault(number + i, [0, 0, 0])
                     slot[0] += 1
                     slot[1] += out["lead"][HALF]
@@ -288,7 +292,7 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
         row["rules"][rule] = {
             "lead": list(t["lead"] / n), "started": list(t["by"] / n), "wrong": t["wrong"] / n,
             "first_started": t["first_started"] / n, "withdrawn": t["withdrawn"] / max(t["first_started"], 1),
-            "last_right": t["last_right"] / n, "spurious": t["spurious"],
+            "last_right": t["last_right"] / n, "taken_right": t["taken_right"] / n, "spurious": t["spurious"],
             "by_reach": {str(k): {"lead": v[1] / v[0], "started": v[2] / v[0]}
                          for k, v in sorted(t["by_reach"].items())}}
     return row
@@ -366,10 +370,11 @@ def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name:
     lines += ["", "targets at half of the reach, on (a)-(d): leading >= %.0f %% of the model oracle's share, "
               "a Started on the target >= %.0f %% of it, wrong Started <= %.0f %% of the reaches. Beside them: the model oracle "
               "deciding (Started once its posterior of an object reaches %.2f: right by half, and wrong in all), "
-              "and the person oracle's share" % (100 * TARGETS["leading"], 100 * TARGETS["started"],
+              "the person oracle's share, and the rule's last Started by 0.5 s into the target's carry names it" % (100 * TARGETS["leading"], 100 * TARGETS["started"],
                                                   100 * TARGETS["wrong"], DECIDE)]
-    head = "%-6s %-20s %-9s | %-20s | %-20s | %-10s | %-16s | %s" % (
-        "rule", "model", "layout", "leading rule/oracle", "Started rule/oracle", "wrong", "oracle decides", "person")
+    head = "%-6s %-20s %-9s | %-20s | %-20s | %-10s | %-16s | %-6s | %s" % (
+        "rule", "model", "layout", "leading rule/oracle", "Started rule/oracle", "wrong", "oracle decides", "person",
+        "once taken")
     lines += [head, "-" * len(head)]
     for rule in rules:
         for model in [m for m in models if m in TARGET_MODELS]:
@@ -383,22 +388,23 @@ def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name:
                 wrong = pooled(rows, model, layout, "wrong", rule)
                 rl, rs = ratio(lead, orc), ratio(started, orc)
                 lines.append("%-6s %-20s %-9s | %3.0f/%3.0f %% %4.2f %s | %3.0f/%3.0f %% %4.2f %s | %4.1f %% %s | "
-                             "%3.0f %%, %4.1f %% | %3.0f %%" % (
+                             "%3.0f %%, %4.1f %% | %3.0f %% | %3.0f %%" % (
                                  rule, labels[model], layout, 100 * lead, 100 * orc, rl, _met(rl, TARGETS["leading"]),
                                  100 * started, 100 * orc, rs, _met(rs, TARGETS["started"]), 100 * wrong,
                                  _met(wrong, TARGETS["wrong"], below=True), 100 * decided, 100 * decided_wrong,
-                                 100 * person))
+                                 100 * person, 100 * pooled(rows, model, layout, "taken_right", rule)))
     if "reaim" in models:
-        lines += ["", "(e) re-aims: the last Started names the final target; of the reaches with a Started of "
-                  "the object first headed for, the share in which it was withdrawn before the target was placed; Started of a "
-                  "third object"]
-        head = "%-6s %-9s | %-12s | %-14s | %-10s | %s" % ("rule", "layout", "last right", "first Started",
-                                                           "withdrawn", "third object")
+        lines += ["", "(e) re-aims: the last Started before the target is taken names it; and by 0.5 s into its carry; "
+                  "of the reaches with a Started of the object first headed for, the share in which it was withdrawn "
+                  "before the target was taken; Started of a third object"]
+        head = "%-6s %-9s | %-12s | %-12s | %-14s | %-10s | %s" % (
+            "rule", "layout", "last right", "once taken", "first Started", "withdrawn", "third object")
         lines += [head, "-" * len(head)]
         for rule in rules:
             for layout in layout_names:
-                lines.append("%-6s %-9s | %10.1f %% | %12.1f %% | %8.1f %% | %5.1f %%" % (
+                lines.append("%-6s %-9s | %10.1f %% | %10.1f %% | %12.1f %% | %8.1f %% | %5.1f %%" % (
                     rule, layout, 100 * pooled(rows, "reaim", layout, "last_right", rule),
+                    100 * pooled(rows, "reaim", layout, "taken_right", rule),
                     100 * pooled(rows, "reaim", layout, "first_started", rule),
                     100 * pooled(rows, "reaim", layout, "withdrawn", rule),
                     100 * pooled(rows, "reaim", layout, "wrong", rule)))

@@ -21,8 +21,10 @@ later frame at least ``min_displacement`` from H0 is *scored* by the rule:
   memory, go by the Chance votes: the leading Chance beats the runner-up by the margin.
   ``rule: bayes`` is a posterior that already sums the evidence of the whole movement: an object is
   Started once it is ``bayes_odds`` times as likely as everything else together (no object
-  included) for the margin (``margin_s``). An object the hand takes (it leaves where it lay while
-  the hand is at it) is Started whatever the rule said: the person carries it;
+  included) for the margin (``margin_s``), or, when the hand comes to rest, if where it rests alone
+  names an object with those odds (:meth:`BayesRule.stop_posterior`: a path no hypothesis follows,
+  such as a re-aim, still ends at its object). An object the hand takes (it leaves where it lay
+  while the hand is at it) is Started whatever the rule said: the person carries it;
 - Done: the Started object rests at its goal (within ``goal_tolerance``): this person placed it.
 
 What happens to a Started object (the human model's WORKING follows it, hrc_tree.engine):
@@ -30,8 +32,9 @@ What happens to a Started object (the human model's WORKING follows it, hrc_tree
 - it stays Started while the hand moves on towards it, once the hand has *reached* it (the hand
   came to rest within ``reach_radius`` of it), and while the hand is with it (carrying it);
 - it is *withdrawn* (Started back to false, not Done) when the Started proves wrong: another
-  object is the rule's sole most likely object for ``reaim_s`` while the hand is still on its way
-  (a re-aim: that object is Started in the same frame), the hand rests elsewhere for
+  object is the rule's sole most likely object for ``reaim_s`` while the hand is still on its way,
+  or where the hand comes to rest names another object (a re-aim: that object is Started in the
+  same frame), the hand rests elsewhere for
   ``withdraw_after`` seconds, the hand leaves it (``release_distance``) without it, or
   :meth:`IntentionTracker.new_episode` (the person lost it in a dialogue);
 - it stops being Started when it is Done. Then, if the rule learns, the reach that reached it is
@@ -545,6 +548,32 @@ class BayesRule:
         log_post = everything - float(_logsumexp(everything))
         return np.exp(log_post[:-1]), log_post[:-1], float(log_post[-1])
 
+    def stop_posterior(self, stop: np.ndarray, objects: np.ndarray, candidates: np.ndarray) -> np.ndarray:
+        """P(object | where the hand came to rest) for each object (0 for non-candidates), whatever
+        the path was: the stop against each object's stop prior (along and across the way from the
+        rest), *no object* ending anywhere (``bayes_null_spread``). For a path no hypothesis follows
+        (a re-aim: first for one object, then another), where the hand stopped still tells."""
+        priors = self.priors
+        (mean_a, sd_a), (mean_q, sd_q) = priors.stop_along, priors.stop_across
+        noise2 = 1.0 / self._inv_noise2
+        path = objects[:, :2] - self.origin
+        length = np.maximum(np.linalg.norm(path, axis=1), _EPS)
+        u = path / length[:, None]
+        n = np.stack([-u[:, 1], u[:, 0]], axis=1)
+        off = stop[:2] - objects[:, :2]
+        var_a, var_q = sd_a ** 2 + noise2, sd_q ** 2 + noise2
+        along, across = np.einsum("ij,ij->i", off, u), np.einsum("ij,ij->i", off, n)
+        log_p = (-0.5 * (along - mean_a) ** 2 / var_a - 0.5 * math.log(2 * math.pi * var_a)
+                 - 0.5 * (across - mean_q) ** 2 / var_q - 0.5 * math.log(2 * math.pi * var_q))
+        count = int(np.count_nonzero(candidates))
+        log_p = np.where(candidates, log_p + self._log_object - math.log(max(count, 1)), -np.inf)
+        var_e = self._prior_null_end ** -1 + noise2
+        gap = stop[:2] - self.origin
+        log_null = self._log_null - float(gap @ gap) / (2 * var_e) - math.log(2 * math.pi * var_e)
+        top = max(float(log_p.max()), log_null)
+        p = np.exp(log_p - top)
+        return p / (p.sum() + math.exp(log_null - top))
+
     def estimate(self, target: int) -> Optional[ReachEstimate]:
         """The reach's duration, stop, curve and profiles, given that object `target` (an index into
         the objects of the last score) was its goal; None before any score."""
@@ -619,6 +648,7 @@ class IntentionTracker:
         self._rule: Any = None
         self._reaimed = False
         self._lesson: Optional[ReachEstimate] = None
+        self._stop_seen: Optional[float] = None     # the stop (its start) already looked at
         self._heading: Optional[Tuple[float, np.ndarray]] = None   # (t, objects' posterior) while moving
         self._motion.reset()
         self._excluded = np.zeros(len(self.names), dtype=bool)
@@ -725,22 +755,46 @@ class IntentionTracker:
         self._rule = self._rule_class(c, episode)
         self._reaimed = False
         self._lesson = None
+        self._stop_seen = motion.still_since
         self._phase = _MOVING
 
     def _at_rest(self, hand: np.ndarray, t: float) -> None:
         """The hand is still during an episode: the reach is over, paused, or was not one."""
         still = self._motion.still_for(t)
         claim = self._claim
-        if claim < 0:
-            if still >= _SETTLE_S:
-                self._end_episode()
-            return
-        if self._plane_distance(hand, claim) <= self.config.reach_radius:
+        stopped = self._motion.still_since
+        if stopped != self._stop_seen:         # once per stop: where the hand rests may tell
+            self._stop_seen = stopped
+            at = self._stop_object()
+            if at >= 0 and at != claim:
+                self._reaimed = self._reaimed or claim >= 0
+                self._claim = at               # (a Started elsewhere is withdrawn: it moves here)
+                self._phase = _WITH
+                agreed = self._sim[at] >= self._sim.max()   # the path's posterior led to it too
+                self._lesson = self._estimate(at) if agreed else None
+                return
+        if claim >= 0 and self._plane_distance(hand, claim) <= self.config.reach_radius:
             self._phase = _WITH                # reached: what it teaches counts once it is Done
             self._lesson = self._estimate(claim)
+        elif claim < 0:
+            if still >= _SETTLE_S:
+                self._end_episode()
         elif still >= self.config.withdraw_after:
             self._claim = -1                   # stopped elsewhere: the Started proved wrong
             self._end_episode()
+
+    def _stop_object(self) -> int:
+        """The object the hand came to rest at, if the rule tells it from the stop alone with the
+        odds a Started needs; else -1."""
+        if not isinstance(self._rule, BayesRule) or self._motion.rest is None:
+            return -1
+        candidates = ~(self._done | self._excluded | self._at_goal())
+        if not candidates.any():
+            return -1
+        p = self._rule.stop_posterior(self._motion.rest, self._pos, candidates)
+        best = int(np.argmax(p))
+        odds = self.config.bayes_odds
+        return best if p[best] >= odds / (1.0 + odds) else -1
 
     def _check_with(self, hand: np.ndarray, t: float) -> None:
         """The hand was with the Started object: has it left it (without it)?"""

@@ -304,6 +304,21 @@ def test_the_bayes_posterior_with_no_object_sums_to_one_and_ranks_by_its_log():
     assert list(TEA)[int(np.argmax(posterior))] == "teapot" and rule.tolerance == pytest.approx(math.log(20))
 
 
+def test_where_the_hand_stops_names_the_object_there_and_nothing_between_two_or_far_from_all():
+    priors = PersonModel().priors((-0.04, 0.03), (0.0, 0.04), (0.0, 0.045), (0.0, 0.1), 3)
+    rule = BayesRule(IntentionConfig(), Episode([], REST_AT, 0.0, 0.005, priors))
+    objects = np.array([TEA[n].start for n in TEA])
+    every = np.ones(len(objects), dtype=bool)
+    at_teapot = rule.stop_posterior(TEAPOT + (0.04, 0.0, 0.05), objects, every)
+    assert list(TEA)[int(np.argmax(at_teapot))] == "teapot" and at_teapot.max() > 0.95
+    between = rule.stop_posterior(np.array([0.1, 0.2, 0.05]), np.array([[0.05, 0.16, 0.0], [0.05, 0.24, 0.0]]),
+                                  np.ones(2, dtype=bool))
+    assert between.max() < 0.9                                 # two objects 8 cm apart: not sure
+    nowhere = rule.stop_posterior(np.array([0.4, -0.45, 0.1]), objects, every)
+    assert nowhere.sum() < 0.5                                 # far from all: no object
+    assert rule.stop_posterior(TEAPOT + (0.04, 0.0, 0.05), objects, ~(np.arange(4) == 1))[1] == 0.0
+
+
 def test_a_movement_away_from_every_object_is_no_object():
     """A return: from beside the teapot back to the person's side of the table."""
     times, hands = reach_track(TEAPOT + (0.04, 0.0, 0.05), (0.6, 0.15, 0.12), duration=1.0)
