@@ -42,6 +42,7 @@ catkin_install_python(PROGRAMS
   scripts/human_script
   scripts/intention
   scripts/launch_check
+  scripts/microphone
   scripts/pick_place
   scripts/run_report
   scripts/sim_human

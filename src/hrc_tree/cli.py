@@ -6,8 +6,8 @@ import logging
 import sys
 from typing import Any, Dict, List, Optional, Sequence
 
-from hrc_tree import dryrun, replay, unr
-from hrc_tree.engine import HUMAN
+from hrc_tree import dryrun, listen, replay, simulated, unr
+from hrc_tree.common import AgentKind, State
 from hrc_tree.tree import Tree, TreeError, config_file, read_yaml, tree_from_data
 
 
@@ -66,10 +66,10 @@ def dry_run_main(argv: Sequence[str]) -> int:
         config = dryrun.load_config(config_path) if config_path else dryrun.DryRunConfig()
         steps = None
         if args.human_script:
-            steps, person = dryrun.load_script(args.human_script, tree)
+            steps, person = simulated.load_script(args.human_script, tree)
             if person:
                 config = dryrun.with_person(config, person, args.human_script)
-        if (steps is not None or args.human == "random") and not any(a.kind == HUMAN for a in agents):
+        if (steps is not None or args.human == "random") and not any(a.kind == AgentKind.HUMAN for a in agents):
             raise ValueError("a human script or --human random needs a human agent in --agents")
     except (TreeError, ValueError) as err:
         return _prog_error(str(err))
@@ -91,7 +91,7 @@ def format_timeline(events: List[Dict[str, Any]], tree: Tree, args: Any) -> str:
         "%s (%s)" % item for item in events[-1]["agents"].items()))]
     for e in events[:-1]:
         t = "%7.2f s  " % e["t"]
-        if e["type"] == "state" and (e["leaf"] or (e["node"] == tree.root.name and e["state"] == "DONE")):
+        if e["type"] == "state" and (e["leaf"] or (e["node"] == tree.root.name and e["state"] == State.DONE)):
             lines.append(t + "%-*s  %-10s %s -> %s" % (width, e["agent"], e["node"], e["old"], e["state"]))
         elif e["type"] == "issue":
             lines.append(t + "%-*s  COLLISION %s: %s and %s both on %s" % (
@@ -120,7 +120,7 @@ def format_timeline(events: List[Dict[str, Any]], tree: Tree, args: Any) -> str:
     return "\n".join(lines)
 
 
-COMMANDS = {"dry-run": dry_run_main, "intention-replay": replay.main}
+COMMANDS = {"dry-run": dry_run_main, "intention-replay": replay.main, "listen": listen.main}
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:

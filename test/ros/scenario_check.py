@@ -23,6 +23,7 @@ import rostest
 from std_srvs.srv import Trigger
 
 import rosgraph
+from hrc_tree import dialogue
 from hrc_tree.msg import Issue, NodeStatus, ObjectPoses, ObjectStatus, Resolution, TreeStatus
 from rosgraph_msgs.msg import Log
 from hrc_tree.tree import config_file, load_tree
@@ -124,8 +125,10 @@ class ScenarioCheck(unittest.TestCase):
         self.assertEqual([(i.node, i.agents) for i in rec.issues], [("cup", ["robot", "human"]),
                                                                      ("apple", ["robot", "human"])])
         asked = {i.id for i in rec.issues}
-        self.assertEqual([(r.node, r.heard, r.winner) for r in rec.resolutions if r.issue_id in asked],
-                         [("cup", "yes", "robot"), ("apple", "no", "human")])
+        answers = dialogue.load_config(dialogue.default_config_path()).answers   # heard "yes", "uh no", ...
+        self.assertEqual([(r.node, dialogue.classify(r.heard, answers), r.winner) for r in rec.resolutions
+                          if r.issue_id in asked], [("cup", "yes", "robot"), ("apple", "no", "human")],
+                         [r.heard for r in rec.resolutions])
         for agent in ("robot", "human"):
             drinks_done = max(rec.first(agent, "cup", "DONE"), rec.first(agent, "teapot", "DONE"))
             for food in ("apple", "burger"):
@@ -256,11 +259,13 @@ class ScenarioCheck(unittest.TestCase):
                            ("/human_tree", "/hrc/objects/cup/status from /forger_allowed: it names 'teapot'"),
                            ("/human_tree", "/hrc/issue from /forger_allowed: node 'spoon'"),
                            ("/dialogue", "/hrc/issue from /forger:"),
-                           ("/dialogue", "agent 'bob' is not in this run")):
+                           ("/dialogue", "agent 'bob' is not in this run"),
+                           ("/robot_tree", "/hrc/object_poses from /forger:"),
+                           ("/robot_tree", "/hrc/object_poses from /forger_allowed: poses in frame")):
             self.assertTrue(any(name == node and what in text for name, text in drops),
                             "%s logged no drop of %r: %r (of %d lines from %s)" % (
                                 node, what, [t for n, t in drops if n == node], len(logs), sorted({n for n, _ in logs})))
-        self.assertLess(len(drops), 60, drops)
+        self.assertLess(len(drops), 80, drops)          # the forgers' ~65 distinct causes, each once
 
     def check_peer_lost(self) -> None:
         """The person and the human model vanish while the robot's question is open: the robot

@@ -1,4 +1,4 @@
-"""`dialogue` node: the collision negotiation over ROS (paper §3.4, DESIGN §6).
+"""`dialogue` node: the collision negotiation over ROS (paper §3.4, docs/DESIGN.md §7).
 
 Subscribes /hrc/issue and the object statuses; publishes /hrc/resolution and every line said and
 heard on /hrc/dialogue; holds and releases the robot's executor through `<action>/hold`. Speech
@@ -49,10 +49,14 @@ class DialogueNode:
         try:
             self.tts: Any = (speech.EspeakTTS(voice.voice, voice.speed, voice.pitch, warn=rospy.logwarn)
                              if tts == "espeak" else speech.PrintTTS(prefix="dialogue: robot says: "))
-            self.recognizer = speech.YesNoRecognizer(self.config.asr) if asr == "speech" else None
+            self.recognizer = speech.YesNoRecognizer(self.config.asr, self.config.answers) if asr == "speech" else None
         except speech.SpeechError as err:
             raise ValueError(str(err)) from None
         self.listening = False
+        # The robot's own voice can reach the microphone only when it speaks aloud (~tts espeak): only
+        # then are its words a path of the recogniser's grammars (they cost a yes some of its margin).
+        self.echoes = self.recognizer is not None and tts == "espeak"
+        self.echo_until = 0.0       # when the recogniser stops expecting the robot's voice (0: not now)
         # Issues are latched: one raised while this node was starting still reaches it. One raised
         # longer than ~late_issue before it started (a restart mid-run) has been settled: not asked.
         late = convert.number_param("~late_issue", 5.0, zero_ok=True)
@@ -122,8 +126,14 @@ class DialogueNode:
                     n.on_heard(item, now)
             elif what == "audio":
                 self._hear(item, now)
-        for _ in range(self.tts.poll()):
+        said = self.tts.poll()
+        for _ in range(said):
             n.on_speech_done(now)
+        if said and self.echoes and not getattr(self.tts, "busy", False):
+            self.echo_until = now + self.config.echo_tail     # then the robot's voice has died away
+        if self.echo_until and now >= self.echo_until:
+            self.recognizer.robot_says("")
+            self.echo_until = 0.0
         for action in n.tick(now):
             self._act(action, now)
 
@@ -158,6 +168,9 @@ class DialogueNode:
     def _act(self, action: Any, now: float) -> None:
         if isinstance(action, dialogue.Say):
             self.tts.say(action.text)
+            if self.echoes:
+                self.recognizer.robot_says(action.text)     # its voice in the microphone is not an answer
+                self.echo_until = 0.0
         elif isinstance(action, dialogue.Listen):
             self.listening = action.on
             if action.on and self.recognizer is not None:

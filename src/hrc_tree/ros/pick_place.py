@@ -57,7 +57,7 @@ from std_srvs.srv import SetBool, SetBoolResponse
 from hrc_tree import pick_place
 from hrc_tree.msg import ArmState, ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
 from hrc_tree.pick_place import AT_PLACE, ARMS, CANCELLED, GRIP, ArmReading, GripperReading, Job, Planner, joint_names
-from hrc_tree.ros import convert
+from hrc_tree.ros import checks, convert
 from hrc_tree.ros.goal_client import ClientWatch, goal_client
 from hrc_tree.ros.task_tree import package_file
 from hrc_tree.tree import load_tree
@@ -140,6 +140,8 @@ class PickPlaceNode:
         self.ik = ServiceIK(self.base_frame, convert.number_param("~ik_timeout", 2.0))
         self.planner = Planner(self.config, self.ik)
         self.log = convert.LogOnce()
+        self.inbound = checks.Inbound("pick_place")
+        self.pose_senders = checks.senders("object_poses")
         self.inbox: "queue.SimpleQueue[Tuple[str, Any]]" = queue.SimpleQueue()
         self.plans: "queue.SimpleQueue[pick_place.Request]" = queue.SimpleQueue()
         self.arms = Arms()
@@ -153,7 +155,7 @@ class PickPlaceNode:
         self.held = False
         self.stop_when_released = False              # an orphan held before its grasp: home once released
         self.finishing = False                       # cancelled at its place pose: the place is finished
-        self.placed: set = set()                     # objects this node placed (a goal for one succeeds)
+        self.placed: set = set()                     # objects placed for a client that died (a goal for one succeeds)
         self.state: Optional[Tuple[Any, ...]] = None
         self.next_state = 0.0
         self.started = False
@@ -293,9 +295,11 @@ class PickPlaceNode:
                 self.arms.joints[name] = position
 
     def _on_poses(self, msg: ObjectPoses) -> None:
-        if msg.header.frame_id and msg.header.frame_id != self.frame:
-            self.log.warn("poses-frame", "pick_place: object poses in frame %r dropped (expected %r)"
-                          % (msg.header.frame_id, self.frame))
+        topic = rospy.resolve_name(rospy.get_param("~object_poses", "/hrc/object_poses"))
+        if not self.inbound.allowed(topic, msg, self.pose_senders):
+            return
+        if msg.header.frame_id and msg.header.frame_id.lstrip("/") != self.frame:
+            self.inbound.drop(topic, msg, "frame", "poses in frame %r, not %r" % (msg.header.frame_id, self.frame))
             return
         stamp = msg.header.stamp.to_sec() or rospy.get_time()
         for name, pose in zip(msg.names, msg.poses):
@@ -501,8 +505,8 @@ class PickPlaceNode:
         self.clients.watch("")
         if job is None:
             return
-        if not why and job.grasped:
-            self.placed.add(job.name)
+        if not why and job.grasped and handle is None:
+            self.placed.add(job.name)                    # placed for a client that died: its successor's goal succeeds
         result = PickPlaceResult(not why, why, job.arm)
         if not why:
             rospy.loginfo("pick_place: %s placed%s", job.name, "" if handle else " (its client is gone)")
@@ -575,7 +579,8 @@ class PickPlaceNode:
     def _publish_state(self, now: float) -> None:
         """`<action>/state` on every change, and every 0.5 s."""
         job = self.job
-        grasped = job is not None and self._gripper_reading(job.arm).gripping
+        # grasped: the gripper holds the object, or held it in this goal (it moved with the arm)
+        grasped = job is not None and (job.grasped or self._gripper_reading(job.arm).gripping)
         state = (job.name if job else "", job.phase if job else "idle", grasped, self.held,
                  goal_client(self.handle.get_goal_id().id) if job and self.handle is not None else "")
         if state == self.state and now < self.next_state:

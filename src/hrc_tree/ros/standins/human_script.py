@@ -27,8 +27,9 @@ import numpy as np
 import rospy
 from std_msgs.msg import String
 
-from hrc_tree import dryrun, speech
-from hrc_tree.engine import DONE, WORKING, Resolution
+from hrc_tree import dryrun, simulated, speech
+from hrc_tree.common import State
+from hrc_tree.engine import Resolution
 from hrc_tree.msg import Audio, Issue, ObjectPoses, ObjectStatus, Resolution as ResolutionMsg, TreeStatus
 from hrc_tree.ros import checks, convert
 from hrc_tree.ros.task_tree import list_param, package_file
@@ -36,14 +37,14 @@ from hrc_tree.tree import Node, load_tree
 
 
 class RobotView:
-    """What the person sees of one robot: the leaf it is going for (duck-types dryrun.SimArm)."""
+    """What the person sees of one robot: the leaf it is going for (duck-types simulated.SimArm)."""
 
     def __init__(self) -> None:
         self.leaf: Optional[Node] = None
 
 
 class HumanScript:
-    """A dryrun.SimPerson and dryrun.SimTalk driven by ROS topics."""
+    """A simulated.SimPerson and dryrun.SimTalk driven by ROS topics."""
 
     def __init__(self) -> None:
         self.agent = rospy.get_param("~agent", "human")
@@ -55,10 +56,10 @@ class HumanScript:
             rng = random.Random(convert.int_param("~seed", 0))
         else:
             script = rospy.get_param("~scenario", "") or package_file("config", "scenarios", "paper.yaml")
-            steps, person = dryrun.load_script(script, self.tree)
+            steps, person = simulated.load_script(script, self.tree)
             if person:
                 config = dryrun.with_person(config, person, script)
-        self.world = dryrun.World(self.tree)
+        self.world = simulated.World(self.tree)
         self.robots = {name: RobotView() for name in list_param("~robots", ["robot"])}
         self.waiting = set(self.robots) if rospy.get_param("~wait_for_robots", True) else set()
         self.inbound = checks.Inbound(rospy.get_name().lstrip("/"))
@@ -66,7 +67,7 @@ class HumanScript:
         self.run_agents = checks.run_agents()
         self.book = checks.IssueBook()
         self.action = ""
-        self.person = dryrun.SimPerson(self.agent, config.person, self.world, steps, rng, list(self.robots.values()),
+        self.person = simulated.SimPerson(self.agent, config.person, self.world, steps, rng, list(self.robots.values()),
                                        self._motion())
         self.talk = dryrun.SimTalk(config.talk)
         self.asked: Dict[str, str] = {}                 # issue id -> object
@@ -134,7 +135,7 @@ class HumanScript:
 
     # ------------------------------------------------------------- what the person shows (hooks)
 
-    def _motion(self) -> Optional[dryrun.Motion]:
+    def _motion(self) -> Optional[simulated.Motion]:
         """How the hand moves (None: the dry run's straight lines)."""
         return None
 
@@ -240,16 +241,16 @@ class HumanScript:
         view = self.robots.get(msg.agent)
         if view is None:
             return
-        if msg.nodes and msg.nodes[0].state != "INACTIVE":
+        if msg.nodes and msg.nodes[0].state != State.INACTIVE:
             self.waiting.discard(msg.agent)
         view.leaf = None
         for node in msg.nodes:
             leaf = self.tree.by_name.get(node.name)
             if leaf is None or not leaf.is_leaf:
                 continue
-            if node.state == DONE and leaf.name not in self.world.placed_by:
+            if node.state == State.DONE and leaf.name not in self.world.placed_by:
                 self.world.place(leaf, msg.agent, now)      # a robot placed it (the person saw it)
-            elif node.state == WORKING:
+            elif node.state == State.WORKING:
                 view.leaf = leaf
         for obj, holder in list(self.world.holder.items()):   # a robot "holds" what it goes for
             if holder == msg.agent:
