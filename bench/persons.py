@@ -32,7 +32,7 @@ from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from hrc_tree.intention import min_jerk
+from hrc_tree.geometry import min_jerk
 from hrc_tree.reach import ReachStyle, random_reach
 
 DURATION_RANGE = (0.6, 2.0)       # s: every person's reaches stay in it (the wide prior)

@@ -22,7 +22,8 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import yaml
 
-from hrc_tree.tree import TreeError, read_yaml
+from hrc_tree.files import read_yaml
+from hrc_tree.tree import TreeError
 
 KEPT = 30               # reaches kept: a person's habits drift, the oldest go first
 WIDE_SHARE = 0.05       # share of the duration prior kept flat over the whole range once learned

@@ -8,11 +8,13 @@ import numpy as np
 import pytest
 
 from conftest import config_path
+from hrc_tree.geometry import min_jerk
 from hrc_tree.intention import (BayesRule, Episode, IntentionConfig, IntentionTracker, ReachRule,
-                                load_intention_config, min_jerk, paper_scores, velocity_profiles)
+                                load_intention_config, paper_scores, velocity_profiles)
 from hrc_tree.person import PersonModel
 from hrc_tree.reach import HandPath
-from hrc_tree.tree import TreeError, load_tree
+from hrc_tree.task_file import load_tree
+from hrc_tree.tree import TreeError
 
 DT = 1 / 30
 # The paper's rule; a movement starts 1 cm from where the hand rested; every frame after that is
