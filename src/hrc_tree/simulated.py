@@ -297,7 +297,7 @@ class SimPerson:
         self.elapsed = 0.0
         self.path: Any = None                   # the motion's path of the phase, if any
         self.wait_until = 0.0
-        self.asked: Set[str] = set()           # issue ids whose question this person is listening to
+        self.still: Set[str] = set()           # open issues raised with this person (it stands still)
         self.plans: Dict[str, List[str]] = {}  # issue id -> the answers still to say when asked
         self.settled: Set[str] = set()         # issue ids answered (an open one is published again)
         self.reported: Dict[str, ObjectObservation] = {}
@@ -347,10 +347,11 @@ class SimPerson:
     def hear_issue(self, issue: Issue) -> None:
         """The robot raised `issue` with this person: know the answers to give, from what the person is
         doing now (each issue once: one published again while open, or after it was settled, changes
-        nothing). The person stands still from the issue's first question until it is settled."""
+        nothing). The person stands still, listening, until it is settled."""
         if self.agent not in issue.agents or issue.id in self.plans or issue.id in self.settled:
             return
         self.plans[issue.id] = list(self.answers_for(issue))
+        self.still.add(issue.id)
 
     def answer(self, issue_id: str) -> str:
         """The words for the robot's next question about an issue this person heard ('' is silence):
@@ -358,7 +359,6 @@ class SimPerson:
         plan = self.plans.get(issue_id)
         if not plan:
             return ""
-        self.asked.add(issue_id)                     # listening: still until the answer is settled
         return plan.pop(0) if len(plan) > 1 else plan[0]
 
     def on_resolution(self, resolution: Resolution, t: float) -> None:
@@ -367,7 +367,7 @@ class SimPerson:
         if self.plans.pop(resolution.issue_id, None) is None:
             return
         self.settled.add(resolution.issue_id)
-        self.asked.discard(resolution.issue_id)
+        self.still.discard(resolution.issue_id)
         if resolution.winner == self.agent or self.target is None:
             return
         self._abandon(t)
@@ -389,7 +389,7 @@ class SimPerson:
 
     def update(self, dt: float, t: float) -> None:
         """Advance by dt."""
-        if self.asked:
+        if self.still:
             return                                   # a person listening to the robot's question
         if self.phase in ("idle", "return") and self.target is None:
             if self.phase == "return":

@@ -95,10 +95,11 @@ def test_the_person_plans_its_answers_once_per_issue_and_forgets_them_when_settl
     person.update(0.0, 0.0)
     person.hear_issue(CUP)
     person.hear_issue(CUP)
-    assert not person.asked                                      # raised, not asked yet: still moving
+    assert person.still == {"robot-1"}                           # listening: standing still
     assert [person.answer("robot-1") for _ in range(3)] == ["maybe", "no", "no"]   # the last one again
-    assert person.asked == {"robot-1"}                           # asked: standing still, listening
     person.on_resolution(Resolution("robot-1", "cup", "human", "no"), 1.0)
-    assert not person.asked and person.answer("robot-1") == ""
+    assert not person.still and person.answer("robot-1") == ""
     person.hear_issue(CUP)                                       # the open issue's last publication
-    assert not person.asked and person.answer("robot-1") == ""
+    assert not person.still and person.answer("robot-1") == ""
+    person.hear_issue(RIVALS)                                    # an OR collision: listening too
+    assert person.still == {"robot-2"} and person.answer("robot-2") == "maybe"
