@@ -17,6 +17,7 @@ person:             # the simulated human, and an ideal intention tracker
   place_time: 0.5
   return_time: 1.0
   started_after: 0.4         # share of a reach after which the tracker says Started
+  patience: 2.0              # s the hand waits at an object a robot has or goes for, then gives it up
 talk:               # simulated speech (the dialogue's own timings, retries and follow-up: config/dialogue.yaml's defaults)
   question_time: 3.0         # s to say a line (the question, a reply)
   reply_time: 1.0            # s from the question's end to the answer's end

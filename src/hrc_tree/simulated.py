@@ -43,6 +43,7 @@ class PersonConfig:
     place_time: float = 0.5
     return_time: float = 1.0
     started_after: float = 0.4       # share of a reach after which the tracker says Started
+    patience: float = 2.0            # s the hand waits at an object someone else has or goes for
 
 
 @dataclass
@@ -413,9 +414,13 @@ class SimPerson:
         if self.elapsed < self.phase_time:
             return
         if self.phase == "reach":
-            if target.name in self.world.placed_by or not self.world.allows(target.name) \
-                    or self.world.grasp(target, self.agent):
-                self._abandon(t)                     # gone, taken, or no longer allowed
+            if target.name in self.world.placed_by or not self.world.allows(target.name):
+                self._abandon(t)                     # gone, or no longer allowed
+                return
+            if self.world.grasp(target, self.agent):
+                if self.elapsed < self.phase_time + self.config.patience:
+                    return                           # someone has it or goes for it: wait at it a moment
+                self._abandon(t)
                 return
             self._go("grasp", self.position, self.config.grasp_time)
         elif not self.world.allows(target.name):
