@@ -15,6 +15,7 @@ node started is still asked; /hrc/issue is latched).
 
 import sys
 import threading
+from dataclasses import replace
 from typing import Any, List, Optional
 
 import numpy as np
@@ -42,6 +43,8 @@ class DialogueNode:
             raise ValueError("parameter ~asr must be one of %s, got %r" % (", ".join(ASR_KINDS), asr))
         path = rospy.get_param("~config", "") or config_file("dialogue.yaml")
         self.config = dialogue.load_config(path) if path else dialogue.DialogueConfig()
+        if rospy.has_param("~retries"):             # how often it asks again, over the config file's
+            self.config = replace(self.config, retries=plumbing.int_param("~retries", self.config.retries))
         self.negotiator = dialogue.Negotiator(self.config)
         voice = self.config.tts
         try:
