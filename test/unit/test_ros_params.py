@@ -34,3 +34,11 @@ def test_a_parameter_that_may_be_zero(params):
     params["~late_issue"] = -0.5
     with pytest.raises(ValueError, match=r"/node/late_issue must be a number >= 0, got -0.5"):
         plumbing.number_param("~late_issue", 5.0, zero_ok=True)
+
+
+def test_a_count_parameter_refuses_a_negative_count(params):
+    params["~retries"] = 3
+    assert plumbing.int_param("~retries", 1, minimum=0) == 3
+    params["~retries"] = -1
+    with pytest.raises(ValueError, match=r"parameter /node/retries must be an integer >= 0, got -1"):
+        plumbing.int_param("~retries", 1, minimum=0)

@@ -44,7 +44,7 @@ class DialogueNode:
         path = rospy.get_param("~config", "") or config_file("dialogue.yaml")
         self.config = dialogue.load_config(path) if path else dialogue.DialogueConfig()
         if rospy.has_param("~retries"):             # how often it asks again, over the config file's
-            self.config = replace(self.config, retries=plumbing.int_param("~retries", self.config.retries))
+            self.config = replace(self.config, retries=plumbing.int_param("~retries", self.config.retries, minimum=0))
         self.negotiator = dialogue.Negotiator(self.config)
         voice = self.config.tts
         try:

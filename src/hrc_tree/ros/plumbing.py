@@ -150,11 +150,13 @@ def number_param(name: str, default: float, zero_ok: bool = False) -> float:
     return float(value)
 
 
-def int_param(name: str, default: int) -> int:
-    """An integer parameter (a seed, an index); ValueError naming the parameter otherwise."""
+def int_param(name: str, default: int, minimum: Optional[int] = None) -> int:
+    """An integer parameter (a seed, an index, a count >= `minimum`); ValueError naming the parameter
+    otherwise."""
     value = rospy.get_param(name, default)
-    if isinstance(value, bool) or not isinstance(value, int):
-        raise ValueError("parameter %s must be an integer, got %r" % (rospy.resolve_name(name), value))
+    if isinstance(value, bool) or not isinstance(value, int) or (minimum is not None and value < minimum):
+        raise ValueError("parameter %s must be an integer%s, got %r"
+                         % (rospy.resolve_name(name), "" if minimum is None else " >= %d" % minimum, value))
     return value
 
 
