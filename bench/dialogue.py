@@ -271,7 +271,8 @@ def summarize(rows: List[Dict[str, Any]], oov: List[Dict[str, Any]], barge: Dict
         return {k: _tally([r for r in rows if r[key] == k]) for k in sorted({r[key] for r in rows})}
     return {
         "quick": args.quick, "split": args.split, "seed": args.seed, "conditions_per_answer": args.conditions,
-        "rows": [{k: r[k] for k in ("text", "truth", "voice", "variant", "condition", "heard", "answer")} for r in rows]
+        "rows": [{k: r[k] for k in ("text", "truth", "voice", "variant", "condition", "heard", "answer",
+                                    "held_out_voice", "held_out_phrasing")} for r in rows]
         + [{"text": r["text"], "truth": None, "voice": r["voice"], "variant": r["variant"], "condition": r["condition"],
             "heard": r["heard"], "answer": r["answer"]} for r in oov],
         "set": {"voices": sorted({r["voice"] for r in rows}), "variants": len({r["variant"] for r in rows}),
@@ -298,7 +299,7 @@ def summarize(rows: List[Dict[str, Any]], oov: List[Dict[str, Any]], barge: Dict
         "compute_ms": _quantiles([1000 * r["compute_s"] for r in resolved]),
         "synthesis_ms": _quantiles([1000 * s for s in synth_s]),
         "aim_ms": AIM_MS,
-        "end_silence_s": config.asr.end_silence, "live": config.asr.live,
+        "end_silence_s": config.asr.end_silence,
     }
 
 
@@ -359,8 +360,8 @@ def report(res: Dict[str, Any]) -> None:
                       ("compute_ms", "  detection + decode + Negotiator tick")):
         q = res[key]
         print("  %-40s median %6s  p95 %6s  max %6s" % (what, q["median"], q["p95"], q["max"]))
-    print("  (end_silence %.2f s, live decoding %s; espeak-ng synthesis of a line: median %s ms)"
-          % (res["end_silence_s"], res["live"], res["synthesis_ms"]["median"]))
+    print("  (end_silence %.2f s; espeak-ng synthesis of a line: median %s ms)"
+          % (res["end_silence_s"], res["synthesis_ms"]["median"]))
     o_rate = o["taken"] / max(1, o["utterances"])
     median = res["latency_ms"]["median"]
     for name, met in (("right >= 96 %", (res["rate"] or 0) >= 0.96), ("0 yes for a no", res["yes_for_no"] == 0),

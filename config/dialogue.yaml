@@ -26,16 +26,17 @@ asr:                       # the yes/no recogniser (hrc_tree.speech.YesNoRecogni
   pre_roll: 0.2            # s of audio kept before the onset
   noise_floor: 10.0        # std dev in LSB of the noise mixed in before decoding (digital silence
                            #     from a synthesiser or a muted microphone upsets the recogniser)
-  live: true               # decode while the person speaks (only the end is left when it ends)
-                           # The answer's polarity: the grammar of the yes phrasings, the one of the
-                           # no phrasings and a free phone loop decode the utterance side by side;
-                           # scores are pocketsphinx's per 10 ms frame (about 0.1 nat). Tuned on the
-                           # bench's tune split (bench/README.md); a yes must be clear, a no less so
+  beam: 1.0e-60            # pocketsphinx's beams for the answer grammars (pruning of HMM states, of word
+  word_beam: 1.0e-40       #     exits); wider than its defaults (1e-48, 7e-29): +2 points right on the bench
+                           # The answer's polarity: the grammar of the yes phrasings and the one of the
+                           # no phrasings decode the whole utterance, a free phone loop decodes it as
+                           # it is spoken; scores are pocketsphinx's per 10 ms frame. Tuned on a run of
+                           # the bench's tune split (bench/README.md); a yes must be clear, a no less so
                            # (a no yields the object to the person, as an unanswered question does).
-  yes_margin: 18.0         # a yes beats the best no path by at least this ...
-  yes_free: 2.0            # ... and the phone loop beats it by at most this
-  no_margin: 0.5           # a no beats the best yes path by at least this ...
-  no_free: 100.0           # ... and the phone loop beats it by at most this
+  yes_margin: 12.0         # a yes beats the best no path by at least this ...
+  yes_free: 12.0           # ... and the phone loop beats it by at most this
+  no_margin: 0.1           # a no beats the best yes path by at least this ...
+  no_free: 100.0           # ... and the phone loop beats it by at most this (in effect off)
 
 answers:                   # what the person may answer (hrc_tree.dialogue.Vocabulary); add your own.
                            # The whole utterance must split into these phrasings and fillers, all of

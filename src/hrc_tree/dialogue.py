@@ -255,11 +255,12 @@ class ASRConfig:
     max_speech: float = 5.0       # s after which an utterance is cut and decoded
     pre_roll: float = 0.2         # s of audio kept before the onset
     noise_floor: float = 10.0     # std dev (LSB) of the noise mixed in before decoding
-    live: bool = True             # decode an utterance while it is spoken (else once it has ended)
+    beam: float = 1e-60           # pocketsphinx's beams for the answer grammars (pruning of HMM states and
+    word_beam: float = 1e-40      # ... of word exits); wider than its defaults (1e-48, 7e-29)
     # Scores: pocketsphinx's path scores per 10 ms frame (about 0.1 nat), on the same audio.
-    yes_margin: float = 18.0      # a yes: its best path beats the best no path by at least this ...
-    yes_free: float = 2.0         # ... and the free phone loop beats it by at most this (it takes the object)
-    no_margin: float = 0.5        # a no: its best path beats the best yes path by at least this ...
+    yes_margin: float = 12.0      # a yes: its best path beats the best no path by at least this ...
+    yes_free: float = 12.0        # ... and the free phone loop beats it by at most this (it takes the object)
+    no_margin: float = 0.1        # a no: its best path beats the best yes path by at least this ...
     no_free: float = 100.0        # ... and the free phone loop beats it by at most this
 
 

@@ -9,10 +9,10 @@ recogniser. No ROS; a node feeds them and polls them from its loop, nothing here
   a JSGF grammar per polarity of the answers (hrc_tree.dialogue.Vocabulary: a phrasing, with a filler
   before and after) and a free phone loop, side by side; the robot's own line is a path of its own
   (`robot_says`). `decode(samples)` takes one utterance; `feed(chunk)` + `end_of_utterance()` take a
-  16 kHz stream in chunks, find the utterances with `EnergyEndpointer` and decode each while it is
-  spoken (only the end is left when it ends). A polarity that does not clearly beat the other one and
-  the phone loop comes back as UNCLEAR (the dialogue asks again) rather than as a guess; the robot's
-  own words heard back are nothing heard.
+  16 kHz stream in chunks and find the utterances with `EnergyEndpointer`: the phone loop decodes
+  each while it is spoken, the grammars take it whole at a pause (little is left when it ends). A
+  polarity that does not clearly beat the other one and the phone loop comes back as UNCLEAR (the
+  dialogue asks again) rather than as a guess; the robot's own words heard back are nothing heard.
 """
 
 import math
@@ -31,7 +31,6 @@ from hrc_tree.dialogue import DEFAULT_VOCABULARY, NO, YES, ASRConfig, Vocabulary
 RATE = 16000            # Hz of every audio buffer here
 FRAME = RATE // 100     # samples in a 10 ms frame (also pocketsphinx's frame)
 UNCLEAR = "<unclear>"   # words of a low-confidence recognition; classify() reads neither yes nor no
-VOICED_RANGE_DB = 30.0  # frames this far below an utterance's loudest frame are not voiced
 
 Audio = Union[bytes, np.ndarray]
 
@@ -286,6 +285,12 @@ class EnergyEndpointer:
         """The frames of the utterance in progress (pre-roll first); [] between utterances."""
         return self._frames
 
+    @property
+    def silence(self) -> int:
+        """Frames of non-speech since the last speech frame of the utterance in progress (0 between
+        utterances); it ends at round(end_silence * 100)."""
+        return self._silence if self._frames else 0
+
     def flush(self) -> Optional[np.ndarray]:
         """End the utterance in progress now (None if there is none, or it is too short)."""
         if not self._frames:
@@ -380,13 +385,27 @@ def grammar(vocabulary: Vocabulary = DEFAULT_VOCABULARY, robot_words: Tuple[str,
     return "#JSGF V1.0;\ngrammar answer;\npublic <utterance> = %s;\n%s\n" % (top, "\n".join(rules))
 
 
+@dataclass(frozen=True)
+class _GrammarScores:
+    """What the polarity grammars made of the first `samples` of an utterance."""
+
+    samples: int
+    scores: Dict[str, Optional[float]]
+    hypotheses: Dict[str, str]
+
+
 class YesNoRecognizer:
     """Yes/no answers from 16 kHz int16 audio: pocketsphinx 5 (en-us model of the wheel) decodes each
     utterance three times, side by side: with a grammar of the yes phrasings, with one of the no
     phrasings, and with a free phone loop. The polarity whose grammar explains the audio best is the
     answer if it beats the other polarity by `yes_margin` / `no_margin` and the phone loop does not
     beat it by more than `yes_free` / `no_free` (per frame); otherwise the answer is unclear. Its
-    words must also read as that polarity as a whole (hrc_tree.dialogue.classify)."""
+    words must also read as that polarity as a whole (hrc_tree.dialogue.classify).
+
+    The grammars take the whole utterance at once (its own cepstral mean: +9 points right on the
+    bench against decoding it as it comes, with the last voice's mean); in a stream they decode it as
+    soon as half of `end_silence` has passed, so that little is left when it ends, and again only if
+    the person speaks on. The phone loop decodes as the person speaks."""
 
     def __init__(self, config: Optional[ASRConfig] = None, vocabulary: Vocabulary = DEFAULT_VOCABULARY) -> None:
         try:
@@ -400,22 +419,25 @@ class YesNoRecognizer:
 
         # bestpath off: its lattice search returned paths that end inside the grammar ("no need thank")
         # and took ten times as long (bench/README.md).
-        def decoder() -> "pocketsphinx.Decoder":
-            return pocketsphinx.Decoder(lm=None, samprate=RATE, loglevel="FATAL", bestpath=False)
-        self._polarity = {YES: decoder(), NO: decoder()}
+        def decoder(**beams: float) -> "pocketsphinx.Decoder":
+            return pocketsphinx.Decoder(lm=None, samprate=RATE, loglevel="FATAL", bestpath=False, **beams)
+        self._polarity = {YES: decoder(beam=self.config.beam, pbeam=self.config.beam, wbeam=self.config.word_beam),
+                          NO: decoder(beam=self.config.beam, pbeam=self.config.beam, wbeam=self.config.word_beam)}
         self._free = decoder()
         model = self._free.get_config()["hmm"]
         phone_lm = os.path.join(os.path.dirname(model), "en-us-phone.lm.bin")
         self._free.add_allphone_file("free", phone_lm)
         self._free.activate_search("free")
-        self._decoders = [self._polarity[YES], self._polarity[NO], self._free]
         missing = [w for w in vocabulary.words if self._free.lookup_word(w) is None]
         if missing:
             raise SpeechError("the pocketsphinx dictionary lacks %s: take them out of the answers "
                               "(config/dialogue.yaml answers:)" % ", ".join(missing))
         self._robot_words: Tuple[str, ...] = ()
         self._grammar_words: Optional[Tuple[str, ...]] = None      # the robot's words in the grammars
-        self._decoding = 0                  # samples of the utterance in progress given to the decoders
+        self._decoding = 0                  # samples of the utterance in progress given to the phone loop
+        self._early: Optional[_GrammarScores] = None    # the grammars on the utterance so far, at a pause ...
+        self._early_end = 0                             # ... the samples of the utterance if that pause ends it
+        self._end_frames = int(round(self.config.end_silence * 100))
         self._use_grammars()
         self._endpointer = EnergyEndpointer(self.config)
         self._rng = np.random.default_rng(0)
@@ -426,8 +448,7 @@ class YesNoRecognizer:
         """The robot is saying `text`: its words, heard back through the microphone, are its own and
         not an answer (words the dictionary lacks are left out)."""
         self._robot_words = tuple(w for w in dict.fromkeys(words_of(text)) if self._free.lookup_word(w) is not None)
-        if not self._decoding:                  # (a search cannot change inside an utterance: at its end)
-            self._use_grammars()
+        self._use_grammars()
 
     def _use_grammars(self) -> None:
         if self._robot_words == self._grammar_words:
@@ -454,31 +475,41 @@ class YesNoRecognizer:
         x = _samples(samples)
         if len(x) < FRAME:
             return Recognition("", None, "")
-        self._start()
-        self._process(x, whole=True)
-        return self._finish(len(x))
+        self._free.start_utt()
+        self._listen(x)
+        return self._finish(x)
 
-    def _start(self) -> None:
-        for d in self._decoders:
-            d.start_utt()
-
-    def _process(self, x: np.ndarray, whole: bool = False) -> None:
-        if not len(x):
-            return
+    def _dither(self, x: np.ndarray) -> bytes:
         noisy = x + self._rng.normal(0.0, self.config.noise_floor, len(x))
-        data = np.clip(np.round(noisy), -32768, 32767).astype(np.int16).tobytes()
-        for d in self._decoders:
-            d.process_raw(data, full_utt=whole)
+        return np.clip(np.round(noisy), -32768, 32767).astype(np.int16).tobytes()
 
-    def _finish(self, samples: int) -> Recognition:
+    def _listen(self, x: np.ndarray) -> None:
+        """More of the utterance in progress for the phone loop, which decodes it as it is spoken."""
+        if len(x):
+            self._free.process_raw(self._dither(x), full_utt=False)
+
+    def _grammars(self, utterance: np.ndarray) -> _GrammarScores:
+        """Each polarity's grammar on the whole `utterance` at once."""
+        data = self._dither(utterance)
         scores: Dict[str, Optional[float]] = {}
         hypotheses: Dict[str, str] = {}
-        for polarity, d in list(self._polarity.items()) + [("free", self._free)]:
+        for polarity, d in self._polarity.items():
+            d.start_utt()
+            d.process_raw(data, full_utt=True)
             d.end_utt()
             hyp = d.hyp()
             hypotheses[polarity] = hyp.hypstr if hyp is not None else ""
             scores[polarity] = d.get_logmath().log(hyp.score) if hyp is not None and hyp.score > 0 else None
-        self._use_grammars()                    # the robot's words given during the utterance
+        return _GrammarScores(len(utterance), scores, hypotheses)
+
+    def _finish(self, utterance: np.ndarray, early: Optional[_GrammarScores] = None) -> Recognition:
+        """End the phone loop's decoding of `utterance`, decode it with the grammars (unless `early`
+        holds them: its speech, without the last of the ending silence), and judge."""
+        self._free.end_utt()
+        hyp = self._free.hyp()
+        free_score = self._free.get_logmath().log(hyp.score) if hyp is not None and hyp.score > 0 else None
+        g = early or self._grammars(utterance)
+        scores, hypotheses = g.scores, g.hypotheses
         found: Dict[str, float] = {}                # the polarities that recognised something, in order
         for p in (YES, NO):
             score = scores[p]
@@ -491,11 +522,10 @@ class YesNoRecognizer:
         heard = " ".join(w for w in hypothesis.split() if not w.startswith(ECHO))
         if not heard:
             return Recognition("", None, hypothesis)            # only the robot's own words
-        frames = max(1, samples // FRAME)
+        frames = max(1, len(utterance) // FRAME)         # (the ending silence adds as much to both polarities)
         other = scores[NO if best == YES else YES]
         margin = (found[best] - other) / frames if other is not None else math.inf
-        free_score = scores["free"]
-        free = (free_score - found[best]) / frames if free_score is not None else 0.0
+        free = free_score / frames - found[best] / max(1, g.samples // FRAME) if free_score is not None else 0.0
         answer = classify(heard, self.vocabulary)
         c = self.config
         trusted = answer == best and (margin >= c.yes_margin and free <= c.yes_free if best == YES
@@ -513,26 +543,39 @@ class YesNoRecognizer:
 
     def feed(self, chunk: Audio) -> bool:
         """Take a chunk of the 16 kHz stream; True when an utterance has ended (see end_of_utterance).
-        With `live`, the utterance in progress is decoded as it comes, so little is left at its end."""
+        The phone loop decodes the utterance in progress as it comes; the grammars take it when it ends."""
         for utterance in self._endpointer.push(_samples(chunk)):
-            if self._decoding:                              # the one being decoded: its rest, then the end
-                self._process(utterance[self._decoding:])
-                self._decoding = 0
-                self._ready.append(self._finish(len(utterance)))
-            else:
-                self._ready.append(self.recognize(utterance))
+            if not self._decoding:
+                self._free.start_utt()
+            self._listen(utterance[self._decoding:])
+            self._decoding = 0
+            early, self._early = self._early, None
+            if len(utterance) != self._early_end:
+                early = None                                # the person spoke on after the pause
+            self._ready.append(self._finish(utterance, early))
         if self._decoding and not self._endpointer.in_speech:   # dropped (too short): forget it
             self._stop()
         frames = self._endpointer.progress()
-        if frames and self.config.live:
+        if frames:
             if not self._decoding:
-                self._start()
+                self._free.start_utt()
             fresh = np.concatenate(frames[self._decoding // FRAME:]) if len(frames) * FRAME > self._decoding \
                 else np.zeros(0, np.int16)
-            if len(fresh):
-                self._process(fresh)
-                self._decoding += len(fresh)
+            self._listen(fresh)
+            self._decoding += len(fresh)
+            self._decode_at_pause(frames)
         return bool(self._ready)
+
+    def _decode_at_pause(self, frames: List[np.ndarray]) -> None:
+        """Half of end_silence into a pause, decode the utterance so far with the grammars: if the pause
+        ends it, only the judging is left (and the phone loop's last frames)."""
+        silence = self._endpointer.silence
+        if silence < max(1, self._end_frames // 2):
+            return
+        end = (len(frames) + self._end_frames - silence) * FRAME     # the utterance's length if the pause ends it
+        if self._early is None or self._early_end != end:             # (else this pause is decoded already)
+            self._early = self._grammars(np.concatenate(frames))
+            self._early_end = end
 
     def end_of_utterance(self) -> str:
         """The words of the oldest ended utterance, or of the one in progress (ended now); '' if none."""
@@ -540,28 +583,27 @@ class YesNoRecognizer:
             self.last = self._ready.popleft()
             return self.last.words
         utterance = self._endpointer.flush()
-        if self._decoding:
-            if utterance is None:
-                self._stop()
-                return ""
-            self._process(utterance[self._decoding:])
-            self._decoding = 0
-            self.last = self._finish(len(utterance))
-            return self.last.words
+        self._early = None
         if utterance is None:
+            if self._decoding:
+                self._stop()
             return ""
-        return self.decode(utterance)[0]
+        if not self._decoding:
+            self._free.start_utt()
+        self._listen(utterance[self._decoding:])
+        self._decoding = 0
+        self.last = self._finish(utterance)
+        return self.last.words
 
     def reset(self, noise: bool = False) -> None:
         """Forget the audio so far (call when listening starts); the noise estimate stays unless
         `noise` (a new audio source)."""
         self._ready.clear()
+        self._early = None
         self._endpointer.reset(noise)
         if self._decoding:
             self._stop()
 
     def _stop(self) -> None:
-        for d in self._decoders:
-            d.end_utt()
+        self._free.end_utt()
         self._decoding = 0
-        self._use_grammars()

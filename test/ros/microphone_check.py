@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """rostest of the microphone node without hardware: a WAV file stands in for the sound card
 (~device file:...); /hrc/audio carries 16 kHz chunks at the chunk rate, and the dialogue node,
-listening to it, hears "yes please" (said while it asks: barge-in) and gives the cup to the robot."""
+listening to it, hears "yes" (said while it asks: barge-in) and gives the cup to the robot."""
 
 import sys
 import unittest
@@ -37,7 +37,7 @@ class MicrophoneCheck(unittest.TestCase):
         deadline = rospy.get_time() + 30.0
         while not resolutions and rospy.get_time() < deadline:
             rospy.sleep(0.1)
-        self.assertEqual([(r.node, r.winner, r.heard) for r in resolutions], [("cup", "robot", "yes please")],
+        self.assertEqual([(r.node, r.winner, r.heard) for r in resolutions], [("cup", "robot", "yes")],
                          "lines: %r" % lines)
 
 

@@ -392,7 +392,7 @@ def test_the_shipped_config_holds_the_defaults_and_natural_answers():
     ("retries: 1.5", "retries: expected a whole number"),
     ("follow_up: 1", "follow_up: expected true or false"),
     ("asr: {end_silence: fast}", "asr/end_silence: expected a finite number"),
-    ("asr: {beam: 1}", "asr/beam: unknown key"),
+    ("asr: {live: true}", "asr/live: unknown key"),            # (gone: the grammars take the whole utterance)
     ("tts: {voice: ''}", "tts/voice: expected a non-empty string"),
     ("tts: 3", "tts: expected a mapping"),
     ("[1, 2]", "expected a mapping"),

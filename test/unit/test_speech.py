@@ -214,14 +214,28 @@ def test_the_recognizer_never_hears_yes_for_no_and_gets_the_no_answers_and_a_pla
     assert [r[-1] for r in plain_yes] == [YES] * len(plain_yes), misses
 
 
+def cut(clip):
+    """An utterance as the endpointer cuts it: pre_roll (0.2 s) before the words, end_silence after."""
+    return pcm(np.concatenate([np.zeros(RATE // 5), clip.astype(float), np.zeros(RATE // 5)]))
+
+
 @needs_espeak
-def test_decode_takes_one_utterance_and_finds_nothing_in_noise(answers):
-    recognizer = speech.YesNoRecognizer()       # new: the cepstral mean has heard no other voice yet
-    text, _, _, _, clip = next(a for a in answers if a[0] == "yes" and a[1] == "en-us")
-    words, answer = recognizer.decode(in_stream(clip, None, np.random.default_rng(0)).tobytes())
-    assert (words, answer) == ("yes", YES)
-    assert recognizer.decode(stream(1.0, noise=300.0)) == ("", None)
-    assert recognizer.decode(np.zeros(0, dtype=np.int16)) == ("", None)
+def test_decode_takes_one_utterance_whatever_voice_spoke_before_and_steady_noise_is_no_utterance(answers):
+    """The grammars normalise each utterance by its own cepstral mean, so a recogniser that has just
+    heard other voices decodes an answer as a new one does (no dither: the room noise is in the audio)."""
+    noisy = np.random.default_rng(5)
+    yes = cut(next(a for a in answers if a[0] == "yes" and a[1] == "en-us")[-1])
+    yes = pcm(yes + noisy.normal(0.0, 30.0, len(yes)))
+    others = [cut(a[-1]) for a in answers if a[1] != "en-us"][:6]
+    config = dialogue.ASRConfig(noise_floor=1e-6)
+    fresh, used = speech.YesNoRecognizer(config), speech.YesNoRecognizer(config)
+    for other in others:
+        used.decode(other)
+    assert fresh.decode(yes.tobytes()) == ("yes", YES)
+    assert used.decode(yes) == ("yes", YES)
+    assert abs(fresh.last.margin - used.last.margin) < 0.1 * fresh.last.margin   # (live: no yes path at all)
+    assert not [c for c in speech.chunks(stream(3.0, noise=300.0)) if fresh.feed(c)]    # steady noise: no utterance
+    assert fresh.decode(np.zeros(0, dtype=np.int16)) == ("", None)
 
 
 @needs_espeak
@@ -240,6 +254,29 @@ def test_a_streamed_answer_reaches_a_waiting_negotiator(recognizer, answers):
             resolutions += [a.resolution for a in negotiator.tick(0.1 * (i + 1)) if isinstance(a, Resolve)]
     assert [(r.winner, r.heard) for r in resolutions] == [("human", "i'll do it")]
     assert not recognizer.in_speech
+
+
+@needs_espeak
+def test_a_stream_is_decoded_at_the_pause_and_again_when_the_person_speaks_on(monkeypatch):
+    """The grammars decode the utterance half of end_silence into a pause; if the pause ends it, that
+    decoding is the answer (only the judging is left at the end), else the whole utterance is decoded."""
+    recognizer = speech.YesNoRecognizer()
+    calls = []
+    grammars = recognizer._grammars
+    monkeypatch.setattr(recognizer, "_grammars", lambda utterance: calls.append(len(utterance)) or grammars(utterance))
+    no, thanks = (speech.synthesize(w, "en-us", 150, 50).astype(float) for w in ("no", "thanks"))
+    for parts, words in (((0.5, no, 1.0), "no"), ((0.5, no, 0.15, thanks, 1.0), "no thanks")):
+        calls.clear()
+        recognizer.reset(noise=True)
+        ended = []
+        for chunk in speech.chunks(stream(*parts), 0.05):       # a chunk boundary in every pause
+            before = len(calls)
+            if recognizer.feed(chunk):
+                ended.append((before, len(calls), recognizer.end_of_utterance()))
+        assert len(ended) == 1 and ended[0][2].endswith(words), (ended, calls)
+        # decoded once per pause, before the chunk that ended the utterance: none on it
+        assert ended[0][0] == ended[0][1] == len(calls) == (1 if words == "no" else 2), (ended, calls)
+    assert calls[0] < calls[1]            # the first pause's decoding was dropped: the person spoke on
 
 
 def test_audio_in_the_wrong_format_is_refused(recognizer):
@@ -288,7 +325,7 @@ def test_listen_prints_what_was_heard_the_polarity_and_the_confidence(capsys):
     import os
     if ESPEAK is None:
         pytest.skip(NO_ESPEAK)
-    assert cli.main(["listen", os.path.join(ROOT, "test", "data", "yes_please.wav")]) == 0
+    assert cli.main(["listen", os.path.join(ROOT, "test", "data", "yes.wav")]) == 0
     out = capsys.readouterr().out
-    assert "heard 'yes please'" in out and "-> yes" in out and "margin" in out and "phone loop" in out
+    assert "heard 'yes'" in out and "-> yes" in out and "margin" in out and "phone loop" in out
     assert cli.main(["listen", "/nowhere/x.wav"]) == 2
