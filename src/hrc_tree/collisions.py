@@ -22,6 +22,7 @@ class OpenIssue:
     leaf: int
     peer: str
     raised: float
+    theirs: int = -1            # the person's leaf: the robot's, or an OR rival of it (-1: not known)
 
 
 class Verdict(NamedTuple):
@@ -82,7 +83,7 @@ class CollisionBook:
                                 % (issue.issue.id, issue_timeout, self.tree.names[issue.leaf], issue.peer))
             self._agreed.add((issue.leaf, issue.peer))
             self._settled[issue.issue.id] = (issue.leaf, issue.peer)
-            self.yielded[issue.leaf] = now + yield_hold
+            self._yield(issue, now + yield_hold)
             self.open = None
             return Verdict(hold, issue.leaf == leaf)
         return Verdict(True, False) if hold else _CARRY_ON
@@ -92,8 +93,16 @@ class CollisionBook:
         names, objects = self.tree.names, self.tree.objects
         issue = Issue(id="%s-%d" % (self.issue_prefix, self._count), node=names[leaf], object=objects[leaf],
                       other_node=names[theirs], other_object=objects[theirs], agents=(self.agent, peer))
-        self.open = OpenIssue(issue, leaf, peer, now)
+        self.open = OpenIssue(issue, leaf, peer, now, theirs)
         return issue
+
+    def _yield(self, issue: OpenIssue, until: float) -> None:
+        """The person keeps their leaf: stay off the robot's, and after an OR collision off every leaf
+        the person's alternative rules out (the robot's siblings too: else it asks about each in turn)."""
+        self.yielded[issue.leaf] = until
+        if issue.theirs >= 0 and issue.theirs != issue.leaf:
+            for rival in self.tree.rivals.get(issue.theirs, []):
+                self.yielded[rival] = max(until, self.yielded.get(rival, until))
 
     def inherit(self, leaf: int, peer: str, now: float) -> None:
         """A previous incarnation asked about `leaf` with `peer` (its id is not known here): wait for
@@ -129,15 +138,15 @@ class CollisionBook:
         self.open = None
         if resolution.winner == self.agent:
             return Action.RESUME if issue.leaf == executing else None
-        self.yielded[issue.leaf] = now + yield_hold
+        self._yield(issue, now + yield_hold)
         return Action.CANCEL if issue.leaf == executing else None
 
     def refresh_yields(self, peer_working: Dict[int, List[Peer]], now: float, yield_hold: float) -> None:
-        """Stay off a yielded leaf while a peer works on it, and `yield_hold` s after; forget the rest
-        once they expire."""
-        yielded = self.yielded
+        """Stay off a yielded leaf while a peer works on it or on a leaf that rules it out (an OR
+        rival), and `yield_hold` s after; forget the rest once they expire."""
+        yielded, rivals = self.yielded, self.tree.rivals
         for i, until in list(yielded.items()):
-            if i in peer_working:
+            if i in peer_working or any(r in peer_working for r in rivals.get(i, ())):
                 yielded[i] = max(until, now + yield_hold)
             elif until < now:
                 del yielded[i]

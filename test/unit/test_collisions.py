@@ -78,3 +78,34 @@ def test_a_yield_lasts_while_a_peer_works_on_the_leaf_and_a_hold_after():
     assert b.yielded[CUP] == 25.0
     b.refresh_yields({}, 26.0, 15.0)
     assert b.yielded == {}
+
+
+SNACK = ("OR", "snack", [("THEN", "sandwich", [("LEAF", "bread"), ("LEAF", "ham")]), ("LEAF", "apple")])
+SNACK_TREE = TreeArrays.of(build_tree(SNACK))
+BREAD, HAM, APPLE = (SNACK_TREE.index_of[n] for n in ("bread", "ham", "apple"))
+
+
+def on_apple() -> Peer:
+    n = len(SNACK_TREE.names)
+    states = [State.WORKING if i == APPLE else State.ACTIVE for i in range(n)]
+    return Peer("human", "human", 1, 1, 0.0, states, [0.5] * n, [APPLE])
+
+
+def test_a_no_to_an_or_collision_keeps_the_robot_off_the_whole_alternative_the_person_ruled_out():
+    """The person took the apple, the robot was on the bread: after the person's "no" the robot stays
+    off the ham as well (before, it went for the ham and asked again, one sibling after another)."""
+    for answer in ("no", "silence"):
+        b = CollisionBook(SNACK_TREE, "robot", "robot-7")
+        o = out()
+        assert b.check(BREAD, [on_apple()], (0.5, 0), 1.0, 60.0, 15.0, o).hold
+        assert (o.issues[0].node, o.issues[0].other_node) == ("bread", "apple")
+        if answer == "no":
+            assert b.resolve(Resolution("robot-7-1", "bread", "human"), BREAD, BREAD, 2.0, 15.0) == Action.CANCEL
+            assert b.yielded == {BREAD: 17.0, HAM: 17.0}
+        else:
+            assert b.check(BREAD, [on_apple()], (0.5, 0), 61.5, 60.0, 15.0, out()).give_up
+            assert b.yielded == {BREAD: 76.5, HAM: 76.5}
+        b.refresh_yields({APPLE: [on_apple()]}, 100.0, 15.0)          # the person still on the apple
+        assert b.yielded == {BREAD: 115.0, HAM: 115.0}
+        b.refresh_yields({}, 116.0, 15.0)
+        assert b.yielded == {}
