@@ -29,6 +29,8 @@ intention:                     # SimScore / Chance / Started / Done (hrc_tree.in
   reach_radius: 0.12           # m on the table plane: a rest this close to the Started object reached it
   release_distance: 0.20       # m on the table plane: the hand this far from that object has left it
   withdraw_after: 1.5          # s at rest away from the Started object: the Started is withdrawn
+  hand_lost_after: 0.2         # s without the hand seen (camera dark, hand out of view): where it is
+                               # is unknown, so an object that moves meanwhile is not taken by it
   reaim_s: 0.1                 # s another object must be the sole most likely to take the Started
   min_displacement: 0.02       # m from H0 before a frame is scored
   margin: 4                    # Chance units (about frames) the leader must be ahead by to be Started

@@ -24,7 +24,9 @@ later frame at least ``min_displacement`` from H0 is *scored* by the rule:
   included) for the margin (``margin_s``), or, when the hand comes to rest, if where it rests alone
   names an object with those odds (:meth:`BayesRule.stop_posterior`: a path no hypothesis follows,
   such as a re-aim, still ends at its object). An object the hand takes (it leaves where it lay
-  while the hand is at it) is Started whatever the rule said: the person carries it;
+  while the hand is at it) is Started whatever the rule said: the person carries it. While the hand
+  has not been seen for ``hand_lost_after`` (a dark camera), nothing is taken: an object that moves
+  then is taken only if the hand is seen with it again;
 - Done: the Started object rests at its goal (within ``goal_tolerance``): this person placed it.
 
 What happens to a Started object (the human model's WORKING follows it, hrc_tree.engine):
@@ -86,6 +88,7 @@ class IntentionConfig:
     reach_radius: float = 0.12         # m on the table plane: a rest this close has reached the object
     release_distance: float = 0.20     # m on the table plane: the hand this far has left the object
     withdraw_after: float = 1.5        # s at rest away from the Started object: withdrawn
+    hand_lost_after: float = 0.2       # s without the hand seen: where it is is unknown (no object taken)
     reaim_s: float = 0.1               # s another object must be the sole top to take the Started
     min_displacement: float = 0.02     # m from H0 before a frame is scored
     margin: float = 4.0                # Chance units (about frames) the leader must be ahead by
@@ -641,6 +644,8 @@ class IntentionTracker:
         self._claim = -1
         self._lost = -1
         self._hand: Optional[np.ndarray] = None
+        self._seen_at = -math.inf                  # when the hand was last seen
+        self._hand_lost = False                    # objects moved while it was not seen (_check_taken)
         self._h0: Optional[np.ndarray] = None
         self._rule: Any = None
         self._reaimed = False
@@ -653,13 +658,14 @@ class IntentionTracker:
         self._phase = _REST
 
     def update_objects(self, positions: Mapping[str, Sequence[float]], t: float) -> None:
-        """New object positions (table frame) from the pose topic, stamped t (the rules do not use the
-        stamp). Names not in the task are ignored: the topic may carry other things."""
+        """New object positions (table frame) from the pose topic, stamped t (on the frames' clock: it
+        tells whether the hand is still seen, see _check_taken). Names not in the task are ignored:
+        the topic may carry other things."""
         for name, position in positions.items():
             i = self._index.get(name)
             if i is not None:
                 self._pos[i] = _point(position, "position of %s" % name)
-        self._check_taken()
+        self._check_taken(t)
         self._check_done()
 
     def update_hand(self, position: Optional[Sequence[float]], t: float) -> List[ObjectStatusView]:
@@ -668,6 +674,12 @@ class IntentionTracker:
             return self.status()
         hand = np.array(_point(position, "hand position"))
         self._hand = hand
+        self._seen_at = t
+        if self._hand_lost:                    # seen again: what is not at the hand now lies where it is,
+            self._hand_lost = False            # and what moved meanwhile and is at it was taken (now: a
+            far = np.linalg.norm(self._pos[:, :2] - hand[None, :2], axis=1) > self.config.reach_radius
+            self._anchor[far] = self._pos[far]
+            self._check_taken(t)               # carry may be fast, and the next poses see this hand late)
         event = self._motion.update(t, hand)
         if self._phase == _WITH:
             self._check_with(hand, t)
@@ -877,13 +889,21 @@ class IntentionTracker:
             self._claim, self._reaimed = sole, True
             self._run_object, self._run = -1, 0
 
-    def _check_taken(self) -> None:
+    def _check_taken(self, t: float) -> None:
         """An object that left where it lay while the hand is at it (reach_radius) has been taken by
         this person: it is Started (the person carries it), whatever was Started before. Where an
-        object lies is where it was last seen with the hand away from it (release_distance)."""
+        object lies is where it was last seen with the hand away from it (release_distance).
+
+        While the hand has not been seen for ``hand_lost_after`` (the camera is dark, or the hand
+        out of its view), where it is is unknown: nothing is taken and no object is re-anchored.
+        When it is seen again, the objects that are not at it are re-anchored where they are; one
+        that moved meanwhile and is at the hand has been taken."""
         hand = self._hand
         if hand is None:
             self._anchor = self._pos.copy()
+            return
+        if t - self._seen_at > self.config.hand_lost_after:
+            self._hand_lost = True
             return
         distance = np.linalg.norm(self._pos[:, :2] - hand[None, :2], axis=1)
         away = distance > self.config.release_distance
@@ -944,6 +964,7 @@ INTENTION_FIELDS: Dict[str, FieldParser] = {
     "reach_radius": in_range(0.0, low_open=True),
     "release_distance": in_range(0.0, low_open=True),
     "withdraw_after": in_range(0.0, low_open=True),
+    "hand_lost_after": in_range(0.0, low_open=True),
     "reaim_s": in_range(0.0, low_open=True),
     "min_displacement": in_range(0.0),
     "margin": in_range(0.0, low_open=True),

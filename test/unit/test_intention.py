@@ -435,6 +435,59 @@ def test_an_object_taken_by_the_hand_is_started_even_if_it_was_not_named():
     assert track.started == "teapot"
 
 
+def test_an_object_taken_while_the_camera_was_dark_is_started_once_the_hand_is_seen_with_it():
+    """The camera goes dark early in a reach for the apple (the last hand seen is far from it); the
+    person takes the apple meanwhile. Once the hand is seen again, with the apple, it is taken."""
+    track = IntentionTracker(TEA, IntentionConfig(bayes_odds=1e9))   # it names nothing itself
+    times, hands = reach_track(REST_AT, APPLE + (0.04, 0.0, 0.05))
+    assert feed(track, times, hands, stop=0.3)[0] is None
+    goal = np.array(TEA["apple"].goal)
+    carry = HandPath(APPLE, goal, 1.5, 0.06)                  # the hand takes it at 1.6 s, in the dark
+    started, seen = [], []
+    for k in range(1, 91):                                    # 3 s of poses, the camera dark until 2.5 s
+        t = 0.3 + k * DT
+        apple = carry.at(min(max(t - 1.6, 0.0), 1.5))
+        track.update_objects({"apple": tuple(apple)}, t)
+        track.update_hand(None if t < 2.5 else apple + (0.04, 0.0, 0.05), t)   # (None: no hand seen)
+        seen += [t] if t >= 2.5 else []
+        started += [t] if track.started == "apple" else []
+    assert started and started[0] == seen[0]                  # taken on the frame the hand is seen with it
+    assert [v.object for v in track.status() if v.done] == ["apple"]    # then placed: Done
+
+
+def test_an_object_moved_while_the_hand_near_it_was_not_seen_is_not_taken_by_the_hand():
+    """The hand rests beside the burger; the camera goes dark and the robot lifts the burger away.
+    The hand was last seen at it, but it is not known to be there: the burger is not the person's."""
+    burger = np.array(TEA["burger"].start)
+    track = IntentionTracker(TEA, IntentionConfig(bayes_odds=1e9))
+    beside = burger + (0.08, 0.0, 0.05)
+    run(track, [beside] * 30)
+    lifted = burger
+    for k in range(1, 61):                                    # 2 s dark; the robot lifts it from 1.4 s
+        t = 1.0 + k * DT
+        lift = max(0, k - 12)
+        lifted = burger + (-0.006 * lift, -0.003 * lift, min(0.004 * lift, 0.1))
+        track.update_objects({"burger": tuple(lifted)}, t)
+        assert track.started is None, "Started %s at %.2f s" % (track.started, t)
+    for k in range(20):                                       # seen again where it was: nothing taken
+        track.update_hand(beside, 3.0 + k * DT)
+        track.update_objects({"burger": tuple(lifted + (-0.005 * k, 0.0, 0.0))}, 3.0 + k * DT)
+    assert track.started is None
+
+
+def test_a_short_dropout_while_carrying_keeps_the_object_taken():
+    """A frame or two without the hand while it takes the teapot (less than hand_lost_after)."""
+    track = IntentionTracker(TEA, IntentionConfig(bayes_odds=1e9))
+    times, hands = reach_track(REST_AT, TEAPOT + (0.04, 0.0, 0.05), after_s=0.5)
+    assert feed(track, times, hands)[0] is None
+    t, hand = float(times[-1]), hands[-1]
+    for k in range(1, 10):
+        h = hand + (0.01 * k, 0.0, 0.01 * k)
+        track.update_objects({"teapot": tuple(TEAPOT + h - hand)}, t + k * DT)
+        track.update_hand(None if k in (3, 4, 5) else h, t + k * DT)
+    assert track.started == "teapot"
+
+
 def test_new_episode_withdraws_the_started_and_skips_it_in_this_movement_and_the_next():
     objects = {"a": ((1, 0, 0), (9, 9, 9)), "b": ((1, 0.5, 0), (9, 9, 9))}
     track = tracker(objects, margin=2)

@@ -179,8 +179,8 @@ class IntentionNode:
             return
         positions = {name: (p.position.x, p.position.y, p.position.z) for name, p in zip(msg.names, msg.poses)
                      if name in self.status_pubs}
-        try:
-            self.tracker.update_objects(positions, now)
+        try:     # the poses' own stamp: the tracker compares it with the frames' (is the hand seen?)
+            self.tracker.update_objects(positions, msg.header.stamp.to_sec() or now)
         except ValueError as err:
             self.log.warn("poses", "intention: object poses dropped: %s" % err)
             return
