@@ -31,6 +31,11 @@ intention:                     # SimScore / Chance / Started / Done (hrc_tree.in
   withdraw_after: 1.5          # s at rest away from the Started object: the Started is withdrawn
   hand_lost_after: 0.2         # s without the hand seen (camera dark, hand out of view): where it is
                                # is unknown, so an object that moves meanwhile is not taken by it
+  issue_lapse: 3.0             # s: while the robot asks about the Started object (/hrc/issue, repeated
+                               # every second while open), a hand resting elsewhere does not withdraw
+                               # it (the person listens); a question not heard again this long is over
+  issue_hold: 60.0             # s: no question holds it longer (the robot's issue_timeout); once the
+                               # question is over, withdraw_after runs from then
   reaim_s: 0.1                 # s another object must be the sole most likely to take the Started
   min_displacement: 0.02       # m from H0 before a frame is scored
   margin: 4                    # Chance units (about frames) the leader must be ahead by to be Started

@@ -39,6 +39,12 @@ What happens to a Started object (the human model's WORKING follows it, hrc_tree
   same frame), the hand rests elsewhere for
   ``withdraw_after`` seconds, the hand leaves it (``release_distance``) without it, or
   :meth:`IntentionTracker.new_episode` (the person lost it in a dialogue);
+- while the robot asks the person about it (:meth:`IntentionTracker.issue_open`, until
+  :meth:`IntentionTracker.issue_closed`), a person who stops to listen keeps it: the hand resting
+  elsewhere withdraws it only ``withdraw_after`` seconds after the question is over (answered, not
+  heard again for ``issue_lapse``, or ``issue_hold`` after it was raised). The next movement is a
+  new episode that keeps the Started: it moves to another object as a re-aim does, and is not
+  learned;
 - it stops being Started when it is Done. Then, if the rule learns, the reach that reached it is
   learned (its target is known for sure): :class:`hrc_tree.person.PersonModel`.
 
@@ -59,7 +65,7 @@ built from.
 import math
 from collections import deque
 from dataclasses import dataclass
-from typing import Any, Deque, Dict, List, Mapping, Optional, Sequence, Tuple
+from typing import Any, Deque, Dict, List, Mapping, Optional, Sequence, Set, Tuple
 
 import numpy as np
 
@@ -89,6 +95,8 @@ class IntentionConfig:
     release_distance: float = 0.20     # m on the table plane: the hand this far has left the object
     withdraw_after: float = 1.5        # s at rest away from the Started object: withdrawn
     hand_lost_after: float = 0.2       # s without the hand seen: where it is is unknown (no object taken)
+    issue_lapse: float = 3.0           # s: an open question not heard again for this long is over
+    issue_hold: float = 60.0           # s: the longest a question holds a Started (the engine's issue_timeout)
     reaim_s: float = 0.1               # s another object must be the sole top to take the Started
     min_displacement: float = 0.02     # m from H0 before a frame is scored
     margin: float = 4.0                # Chance units (about frames) the leader must be ahead by
@@ -654,6 +662,9 @@ class IntentionTracker:
         self._heading: Optional[Tuple[float, np.ndarray]] = None   # (t, objects' posterior) while moving
         self._motion.reset()
         self._excluded: np.ndarray = np.zeros(len(self.names), dtype=bool)
+        self._issues: Dict[str, Tuple[int, float, float]] = {}   # open questions: id -> (object, raised, heard)
+        self._answered: Set[str] = set()                          # questions closed (a late repeat opens none)
+        self._hold_end = np.full(len(self.names), -math.inf)      # when closed questions stopped holding each
         self._clear_scores()
         self._phase = _REST
 
@@ -685,12 +696,36 @@ class IntentionTracker:
             self._check_with(hand, t)
         elif event == ONSET and (self._phase == _REST or self._claim < 0):
             self._begin(t)                     # a new movement (an episode that named nothing ends)
+        elif self._phase == _REST and self._claim >= 0 and not self._held(self._claim, t):
+            self._claim = -1                   # held over a question, which is over: still elsewhere
         if self._phase == _MOVING:
             self._score_frame(hand, t)
             if not self._motion.moving:
                 self._at_rest(hand, t)
         self._check_done()
         return self.status()
+
+    def issue_open(self, issue_id: str, obj: str, t: float) -> None:
+        """The robot's question `issue_id` to this person about `obj` is open at t (raised, or heard
+        again: the robot repeats an open question every second). While it is, the hand resting
+        elsewhere does not withdraw a Started on `obj`: the person stopped to listen. A question not
+        heard again for ``issue_lapse`` is over, and none holds longer than ``issue_hold`` after it
+        was raised. Names not in the task, and questions already answered, are ignored."""
+        i = self._index.get(obj)
+        if i is None or issue_id in self._answered:
+            return
+        known = self._issues.get(issue_id)
+        self._issues[issue_id] = (i, t, t) if known is None else (i, known[1], max(known[2], t))
+
+    def issue_closed(self, issue_id: str, t: float) -> None:
+        """The question `issue_id` was answered at t: a Started on its object is withdrawn if the
+        hand still rests elsewhere ``withdraw_after`` from then (the person may go on after the
+        answer). An unknown id is ignored."""
+        self._answered.add(issue_id)
+        known = self._issues.pop(issue_id, None)
+        if known is not None:
+            i, raised, heard = known
+            self._hold_end[i] = max(self._hold_end[i], min(t, self._hold_until(raised, heard)))
 
     def new_episode(self, t: float) -> None:
         """The person was sent elsewhere (a resolution they lost): the Started object is withdrawn
@@ -763,7 +798,7 @@ class IntentionTracker:
         track = [(ts, p) for ts, p in motion.recent(onset - _TRACK_LEAD) if ts < t]   # this frame: scored next
         episode = Episode(track, self._h0, onset, motion.noise, priors, carried)
         self._rule = self._rule_class(c, episode)
-        self._reaimed = False
+        self._reaimed = self._claim >= 0           # a reach resumed after a question's pause: not learned
         self._lesson = None
         self._stop_seen = motion.still_since
         self._phase = _MOVING
@@ -790,8 +825,20 @@ class IntentionTracker:
             if still >= _SETTLE_S:
                 self._end_episode()
         elif still >= self.config.withdraw_after:
-            self._claim = -1                   # stopped elsewhere: the Started proved wrong
-            self._end_episode()
+            if not self._held(claim, t):
+                self._claim = -1               # stopped elsewhere: the Started proved wrong
+            self._end_episode()                # (held: the person listens; the next movement resumes it)
+
+    def _hold_until(self, raised: float, heard: float) -> float:
+        """Until when a question raised and last heard at these times holds a Started."""
+        return min(heard + self.config.issue_lapse, raised + self.config.issue_hold)
+
+    def _held(self, i: int, t: float) -> bool:
+        """Whether a question about object i keeps its Started at t though the hand rests elsewhere:
+        one is open, or one ended less than withdraw_after ago."""
+        until = max([self._hold_end[i]] + [self._hold_until(raised, heard)
+                                           for j, raised, heard in self._issues.values() if j == i])
+        return t < until + self.config.withdraw_after
 
     def _stop_object(self) -> int:
         """The object the hand came to rest at, if the rule tells it from the stop alone with the
@@ -824,7 +871,7 @@ class IntentionTracker:
 
     def _estimate(self, target: int) -> Optional[ReachEstimate]:
         """The reach just ended, as the rule saw it, if its target was `target` (None: nothing to
-        learn: learning is off, the rule does not learn, or the reach was re-aimed)."""
+        learn: learning is off, the rule does not learn, or the reach was re-aimed or resumed)."""
         if not self.config.learn or self._reaimed or not isinstance(self._rule, BayesRule):
             return None
         return self._rule.estimate(target)
@@ -965,6 +1012,8 @@ INTENTION_FIELDS: Dict[str, FieldParser] = {
     "release_distance": in_range(0.0, low_open=True),
     "withdraw_after": in_range(0.0, low_open=True),
     "hand_lost_after": in_range(0.0, low_open=True),
+    "issue_lapse": in_range(0.0, low_open=True),
+    "issue_hold": in_range(0.0),
     "reaim_s": in_range(0.0, low_open=True),
     "min_displacement": in_range(0.0),
     "margin": in_range(0.0, low_open=True),

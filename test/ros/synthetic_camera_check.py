@@ -10,14 +10,19 @@ reaches it. (b) The hand rests beside the cup, then leaves it (the cup stays whe
 teapot: the cup's Started is withdrawn (not Done), the teapot is Started, and the human model's tree
 (/hrc/human/tree_status) goes from the cup WORKING to the cup ACTIVE and the teapot WORKING. (c) The
 hand carries the teapot to its goal (its pose on /hrc/object_poses moves with the hand): Done, the
-human model's teapot DONE, and the node's ~person_file holds the reach it learned.
+human model's teapot DONE, and the node's ~person_file holds the reach it learned. (d) The hand goes
+back to rest and reaches for the cup again; once the cup is Started it stops (the person listens to
+the robot's question: an Issue on the cup, repeated every second, after a forged one that names the
+wrong object, dropped and logged once): the cup stays Started and the human model's cup WORKING long
+after withdraw_after; once the Resolution leaves the cup to the person, who stays still, the Started
+is withdrawn withdraw_after later, not at once.
 """
 
 import math
 import os
 import sys
 import unittest
-from typing import Dict, List, Tuple
+from typing import Callable, Dict, List, Optional, Tuple
 
 import cv2
 import numpy as np
@@ -31,7 +36,8 @@ from sensor_msgs.msg import CameraInfo, Image
 from hrc_tree.files import config_file
 from hrc_tree.geometry import look_at
 from hrc_tree.hand import CameraModel
-from hrc_tree.msg import ObjectPoses, ObjectStatus, TreeStatus
+from hrc_tree.msg import Issue, ObjectPoses, ObjectStatus, Resolution, TreeStatus
+from rosgraph_msgs.msg import Log
 from hrc_tree.person import PersonModel
 from hrc_tree.task_file import load_tree
 
@@ -42,6 +48,8 @@ RED_BLOB = np.array([-0.85, 0.25, 0.25])          # robot side: outside the work
 REST_S, REACH_S = 1.0, 1.3
 HOLD_S, LEAVE_S = 1.0, 1.2                        # (b): beside the cup, then on to the teapot
 CARRY_S = 1.0                                     # (c): the teapot to its goal
+BACK_S, LISTEN_S, AFTER_S = 1.0, 3.5, 3.0         # (d): back to REST; still with the question; after it
+WITHDRAW_AFTER = 1.5                              # config/intention.yaml
 
 
 def min_jerk(s: float) -> float:
@@ -64,6 +72,14 @@ def leaving_at(t: float, cup: np.ndarray, teapot: np.ndarray) -> np.ndarray:
     return start + (end - start) * m + np.array([0.0, 0.0, 0.08 * math.sin(math.pi * m)])
 
 
+def back_and_reach_at(t: float, start: np.ndarray, cup: np.ndarray) -> np.ndarray:
+    """(d): from where (c) ended back to REST, a rest there, then (a)'s reach for the cup."""
+    if t < BACK_S:
+        lift = np.array([0.0, 0.0, 0.05 * math.sin(math.pi * t / BACK_S)])
+        return start + (REST - start) * min_jerk(t / BACK_S) + lift
+    return hand_at(t - BACK_S, cup)
+
+
 def carrying_at(t: float, teapot: np.ndarray, goal: np.ndarray) -> np.ndarray:
     """(c): from beside the teapot (where (b) ended) to beside its goal, holding it."""
     start = teapot + np.array([-0.05, 0.0, 0.06])
@@ -84,6 +100,10 @@ class SyntheticCameraCheck(unittest.TestCase):
         cls.events: List[Tuple[float, str, bool, bool]] = []     # (t, object, started, done) on changes
         cls.last: Dict[str, ObjectStatus] = {}
         cls.human: List[Tuple[float, Dict[str, str]]] = []       # the human model's leaf states
+        cls.warnings: List[str] = []                              # the intention node's
+        cls.last_hand = REST
+        rospy.Subscriber("/rosout", Log, lambda m: cls.warnings.append(m.msg)
+                         if m.name == "/intention" and m.level == Log.WARN else None)
         rospy.Subscriber("/hrc/hand", PointStamped, lambda m: cls.seen.append(
             (m.header.stamp.to_sec(), np.array([m.point.x, m.point.y, m.point.z]))))
 
@@ -100,6 +120,8 @@ class SyntheticCameraCheck(unittest.TestCase):
         cls.depth_pub = rospy.Publisher("/camera/depth_registered/image_raw", Image, queue_size=5)
         cls.info_pub = rospy.Publisher("/camera/rgb/camera_info", CameraInfo, queue_size=5)
         cls.poses_pub = rospy.Publisher("/hrc/object_poses", ObjectPoses, queue_size=5)
+        cls.issue_pub = rospy.Publisher("/hrc/issue", Issue, queue_size=5, latch=True)
+        cls.resolution_pub = rospy.Publisher("/hrc/resolution", Resolution, queue_size=5)
         cls.tf = tf2_ros.StaticTransformBroadcaster()
         pose = cls.pose
         tf = cls.tf
@@ -117,15 +139,20 @@ class SyntheticCameraCheck(unittest.TestCase):
         cls.table_depth[~np.isfinite(cls.table_depth) | (cls.table_depth <= 0)] = 0.0
         rospy.sleep(1.0)                                  # let the nodes connect (a test's wait)
 
-    def play(self, path, seconds: float, moved=None) -> float:
-        """Render and publish frames of the hand at path(t) for `seconds` at 30 Hz, the objects at
-        their starts but those moved(t) returns; the start time."""
+    def play(self, path, seconds: float, moved=None, until: Optional[Callable[[], bool]] = None,
+             each: Optional[Callable[[float], None]] = None) -> float:
+        """Render and publish frames of the hand at path(t) for `seconds` at 30 Hz (or until until()
+        is true), the objects at their starts but those moved(t) returns, each(t) called before
+        each frame; the start time. The last hand drawn is left in last_hand."""
         camera, bridge, tree = self.camera, self.bridge, self.tree
         start = rospy.get_time()
         rate = rospy.Rate(30)
-        while not rospy.is_shutdown() and rospy.get_time() - start < seconds:
+        while not rospy.is_shutdown() and rospy.get_time() - start < seconds and not (until and until()):
             now = rospy.get_time()
+            if each is not None:
+                each(now - start)
             hand = path(now - start)
+            type(self).last_hand = hand
             bgr = np.full((H, W, 3), (90, 90, 90), np.uint8)
             depth = self.table_depth.copy()
             for point, colour, radius in ((RED_BLOB, (0, 0, 200), 0.07), (hand, (90, 130, 200), 0.045)):
@@ -206,6 +233,50 @@ class SyntheticCameraCheck(unittest.TestCase):
         self.assertTrue(os.path.exists(path), "%s was not written" % path)
         self.assertEqual(PersonModel.load(path).reaches, 1)
         os.unlink(path)
+
+    def issue(self, issue_id: str, other_object: str = "cup") -> Issue:
+        msg = Issue(id=issue_id, node="cup", object="cup", other_node="cup", other_object=other_object,
+                    agents=["robot", "human"], kind="collision")
+        msg.header.stamp = rospy.Time.now()
+        return msg
+
+    def test_d_a_person_who_stops_to_listen_keeps_the_started_until_the_question_is_answered(self) -> None:
+        cup = np.array(self.tree.objects["cup"].start)
+        begin = self.last_hand.copy()
+        self.play(lambda t: back_and_reach_at(t, begin, cup), BACK_S + REST_S + REACH_S + 1.0,
+                  until=lambda: self.last["cup"].started)
+        self.assertTrue(self.last["cup"].started, "the cup was not Started again")
+        frozen = self.last_hand.copy()
+        print("(d) the hand stops %.2f m from the cup" % np.linalg.norm(frozen[:2] - cup[:2]))
+        self.assertGreater(np.linalg.norm(frozen[:2] - cup[:2]), 0.12, "it stopped where it reached the cup "
+                           "(reach_radius): the Started came too late for this check")
+        for _ in range(2):       # from the issue sender, but not what the robot can raise: dropped, logged once
+            self.issue_pub.publish(self.issue("robot-9-0", other_object="burger"))
+        asked = []
+
+        def ask(t: float) -> None:   # the robot's tree: the open question again every second
+            if len(asked) <= t:
+                self.issue_pub.publish(self.issue("robot-9-1"))
+                asked.append(t)
+        frozen_at = self.play(lambda t: frozen, LISTEN_S, each=ask)
+        events = [(obj, on, done) for t, obj, on, done in self.events if t >= frozen_at]
+        self.assertNotIn(("cup", False, False), events, "the cup's Started was withdrawn while the question was open")
+        self.assertTrue(self.last["cup"].started)
+        self.assertEqual(self.human_state("cup", frozen_at + 0.3), ["WORKING"])
+        drops = [w for w in self.warnings if "dropped /hrc/issue" in w]
+        self.assertEqual(len(drops), 1, "the forged issue: %r" % drops)
+        self.assertIn("other_object", drops[0])
+        answer = Resolution(issue_id="robot-9-1", node="cup", object="cup", winner="human", heard="no")
+        answer.header.stamp = rospy.Time.now()
+        self.resolution_pub.publish(answer)
+        answered = rospy.get_time()
+        self.play(lambda t: frozen, AFTER_S)
+        rospy.sleep(0.3)
+        withdrawn = [t for t, obj, on, done in self.events
+                     if t >= answered and (obj, on, done) == ("cup", False, False)]
+        self.assertTrue(withdrawn, "the cup's Started was not withdrawn after the answer")
+        self.assertGreater(withdrawn[0] - answered, WITHDRAW_AFTER - 0.5, "withdrawn at once after the answer")
+        self.assertEqual(self.human_state("cup", answered)[-1], "ACTIVE")
 
 
 if __name__ == "__main__":

@@ -506,6 +506,109 @@ def test_new_episode_without_a_started_object_changes_nothing():
     assert chances(track.status()) == {"a": 1}
 
 
+# --------------------------------------------------------------------------- a question holds the Started
+
+
+def listening(**changes):
+    """A tracker whose hand, reaching for the apple, froze 24 cm short of it just after the apple
+    was Started, as the robot asks about it (issue q1 raised then): (track, t, hand)."""
+    track = IntentionTracker(TEA, IntentionConfig(**changes))
+    times, hands = reach_track(REST_AT, APPLE + (0.04, 0.0, 0.05))
+    assert feed(track, times, hands, stop=0.7)[0] == "apple"
+    k = int(np.searchsorted(times, 0.7))
+    assert np.linalg.norm(hands[k][:2] - APPLE[:2]) > 0.2             # far from it: not reached
+    track.issue_open("q1", "apple", 0.7)
+    return track, 0.7, hands[k]
+
+
+def still(track, hand, t0, seconds, repeat=None):
+    """The hand still at `hand` from t0 for `seconds`; q1 heard again every `repeat` s; the last t
+    and whether the apple stayed Started all along."""
+    kept = True
+    for k in range(1, int(round(seconds / DT)) + 1):
+        t = t0 + k * DT
+        if repeat is not None and k % int(round(repeat / DT)) == 0:
+            track.issue_open("q1", "apple", t)
+        track.update_hand(hand, t)
+        kept = kept and track.started == "apple"
+    return t0 + int(round(seconds / DT)) * DT, kept
+
+
+def test_a_person_who_stops_to_listen_keeps_the_started_while_the_question_is_open():
+    track, t, hand = listening()
+    plain = IntentionTracker(TEA, IntentionConfig())          # the same person, nobody asking
+    times, hands = reach_track(REST_AT, APPLE + (0.04, 0.0, 0.05))
+    feed(plain, times, hands, stop=0.7)
+    assert not still(plain, hand, t, 3.0)[1]                  # withdrawn after withdraw_after
+    t, kept = still(track, hand, t, 6.0, repeat=1.0)          # six seconds of questions
+    assert kept
+    track.issue_closed("q1", t)                               # answered: the person may go on ...
+    track.issue_open("q1", "apple", t + DT)                   # (a repeat sent before the answer: late)
+    t, kept = still(track, hand, t, 1.3)
+    assert kept
+    still(track, hand, t, 0.4)                                # ... but stays: withdrawn withdraw_after on
+    assert track.started is None and not any(v.started or v.done for v in track.status())
+
+
+def test_a_question_no_longer_heard_lapses_and_none_holds_longer_than_issue_hold():
+    track, t, hand = listening()                              # raised once, never heard again
+    t1, kept = still(track, hand, t, 3.0 + 1.4)
+    assert kept
+    still(track, hand, t1, 0.3)
+    assert track.started is None
+    track, t, hand = listening(issue_hold=5.0)                # heard every second, never answered
+    t1, kept = still(track, hand, t, 5.0 + 1.4, repeat=1.0)
+    assert kept
+    still(track, hand, t1, 0.3, repeat=1.0)
+    assert track.started is None
+
+
+def test_a_question_about_another_object_holds_nothing():
+    track, t, hand = listening()
+    track.issue_closed("q1", t)
+    track.issue_open("q2", "burger", t)
+    track.issue_open("q3", "no such object", t)
+    track.issue_closed("no such question", t)
+    assert not still(track, hand, t, 3.0)[1]
+
+
+def test_a_person_who_listened_and_goes_for_another_object_moves_the_started_there():
+    track, t, hand = listening()
+    t, kept = still(track, hand, t, 3.0, repeat=1.0)
+    assert kept
+    times, hands = reach_track(hand, CUP + (0.04, 0.0, 0.05), rest_s=0.0)
+    for dt, h in zip(times, hands):
+        track.update_hand(h, t + DT + float(dt))
+    assert track.started == "cup"
+
+
+def test_a_resolution_the_person_lost_withdraws_a_held_started_at_once():
+    track, t, hand = listening()
+    t, _ = still(track, hand, t, 3.0, repeat=1.0)
+    track.issue_closed("q1", t)
+    track.new_episode(t)                                      # the robot keeps the apple
+    assert track.started is None
+
+
+def test_a_reach_resumed_after_the_question_takes_the_object_and_is_not_learned():
+    track, t, hand = listening()
+    t, _ = still(track, hand, t, 3.0, repeat=1.0)
+    track.issue_closed("q1", t)                               # 'no': the person keeps the apple
+    end = APPLE + (0.04, 0.0, 0.05)
+    times, hands = reach_track(hand, end, duration=0.8, rest_s=0.0, after_s=0.3)
+    for dt, h in zip(times, hands):
+        track.update_hand(h, t + DT + float(dt))
+        assert track.started == "apple"
+    t += DT + float(times[-1])
+    goal = np.array(TEA["apple"].goal)
+    carry = HandPath(end, goal + (0.04, 0.0, 0.05), 0.6)
+    for k in range(1, 25):
+        h = carry.at(k * DT)
+        track.update_objects({"apple": tuple(h - (0.04, 0.0, 0.05))}, t + k * DT)
+        track.update_hand(h, t + k * DT)
+    assert [v.object for v in track.status() if v.done] == ["apple"] and track.learned == 0
+
+
 # --------------------------------------------------------------------------- learning the person
 
 

@@ -1,14 +1,17 @@
 """`intention` node: the robot's view of the human's hand, from camera frames only (paper §3.3).
 
 Subscribes the Kinect-v1 topics (time-synchronised colour, registered depth and camera_info), the
-object poses and /hrc/resolution; publishes /hrc/hand (table frame), /hrc/objects/<object>/status
-for every object on every frame, and ~debug_image (the hand's contour, a red circle on the object
-once Started, as in the paper's Fig. 3). The synchroniser callback only keeps the newest frame; a
-timer processes it, so a slow frame drops frames instead of queueing them. Bad frames are logged
-once per cause and skipped.
+object poses, /hrc/issue (the robot's open questions to the person: while one is open, a person who
+stops to listen keeps the Started object it asks about) and /hrc/resolution; publishes /hrc/hand
+(table frame), /hrc/objects/<object>/status for every object on every frame, and ~debug_image (the
+hand's contour, a red circle on the object once Started, as in the paper's Fig. 3). The synchroniser
+callback only keeps the newest frame; a timer processes it, so a slow frame drops frames instead of
+queueing them. Bad frames are logged once per cause and skipped; issues and resolutions are checked
+against what they claim (hrc_tree.ros.checks; /hrc/senders/issue, /hrc/senders/resolution, /hrc/agents).
 
 Parameters: ~tree (objects; default config/tea_table.yaml), ~config (default config/intention.yaml),
-~frame (table), ~agent (human: whose Resolutions withdraw their Started object), ~rate (30 Hz),
+~frame (table), ~agent (human: the person whose questions hold, and whose lost Resolutions withdraw,
+their Started object), ~rate (30 Hz),
 ~rgb (/camera/rgb/image_color), ~depth (/camera/depth_registered/image_raw),
 ~camera_info (/camera/rgb/camera_info), ~object_poses (/hrc/object_poses), ~slop (0.02 s),
 ~frame_rate (the camera's Hz, for margin_s; default the config's frame_rate), ~person_file (""):
@@ -32,7 +35,7 @@ from sensor_msgs.msg import CameraInfo, Image
 
 from hrc_tree import hand, intention
 from hrc_tree.files import config_file
-from hrc_tree.msg import ObjectPoses, ObjectStatus, Resolution
+from hrc_tree.msg import Issue, ObjectPoses, ObjectStatus, Resolution
 from hrc_tree.person import PersonModel
 from hrc_tree.ros import checks, convert, names, plumbing
 
@@ -69,6 +72,10 @@ class IntentionNode:
         self.learned = 0
         self.inbound = checks.Inbound("intention")
         self.resolution_senders = checks.senders("resolution")
+        self.issue_senders = checks.senders("issue")
+        self.tree = tree
+        self.run_agents = checks.run_agents()
+        self.leaf_objects = {leaf.name: leaf.leaf_object for leaf in tree.leaves}
         self.pose_senders = checks.senders("object_poses")
         self.positions = {name: spec.start for name, spec in tree.objects.items()}
         self.frame = rospy.get_param("~frame", "table")
@@ -81,6 +88,7 @@ class IntentionNode:
         self.latest: Optional[Frame] = None
         self.poses: Optional[ObjectPoses] = None
         self.resolutions: List[Resolution] = []
+        self.issues: List[Issue] = []
         self.frames = self.dropped = 0
         self.hand_pub = rospy.Publisher(names.HAND, PointStamped, queue_size=10)
         self.status_pubs = {name: rospy.Publisher(names.object_status(name), ObjectStatus, queue_size=10)
@@ -95,6 +103,7 @@ class IntentionNode:
         self.sync.registerCallback(self._frame)
         rospy.Subscriber(rospy.get_param("~object_poses", names.OBJECT_POSES), ObjectPoses, self._poses,
                          queue_size=5)
+        rospy.Subscriber(names.ISSUE, Issue, self._issue, queue_size=10)
         rospy.Subscriber(names.RESOLUTION, Resolution, self._resolution, queue_size=10)
         rate = plumbing.number_param("~rate", 30.0)
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), plumbing.timer_callback(self._process))
@@ -115,6 +124,10 @@ class IntentionNode:
         with self.lock:
             self.poses = msg
 
+    def _issue(self, msg: Issue) -> None:
+        with self.lock:
+            self.issues.append(msg)
+
     def _resolution(self, msg: Resolution) -> None:
         with self.lock:
             self.resolutions.append(msg)
@@ -126,12 +139,16 @@ class IntentionNode:
             frame, self.latest = self.latest, None
             poses, self.poses = self.poses, None
             resolutions, self.resolutions = self.resolutions, []
+            issues, self.issues = self.issues, []
         now = rospy.get_time()
         if poses is not None:
             self._update_objects(poses, now)
+        for issue in issues:
+            self._open_issue(issue, now)
         for msg in resolutions:          # the robot keeps the object: a new episode from here
             if not self.inbound.allowed(names.RESOLUTION, msg, self.resolution_senders):
                 continue
+            self.tracker.issue_closed(msg.issue_id, now)
             if msg.winner != self.agent and msg.object == self.tracker.started:
                 self.tracker.new_episode(now)
         if frame is None:
@@ -162,6 +179,20 @@ class IntentionNode:
         if self.tracker.learned != self.learned:
             self.learned = self.tracker.learned
             self._keep_person()
+
+    def _open_issue(self, msg: Issue, now: float) -> None:
+        """A question to this person (checked against what it claims): its object's Started holds."""
+        if not self.inbound.allowed(names.ISSUE, msg, self.issue_senders):
+            return
+        cause, reason = checks.issue_problem(msg, self.tree, self.run_agents)
+        if cause:
+            self.inbound.drop(names.ISSUE, msg, cause, reason)
+            return
+        if self.agent not in msg.agents:
+            return                       # between robots: no question to this person
+        leaf = msg.other_node if msg.agents[1] == self.agent else msg.node
+        # its stamp (fresh on each repeat; an old one latched before a restart has lapsed), not after now
+        self.tracker.issue_open(msg.id, self.leaf_objects[leaf], min(msg.header.stamp.to_sec() or now, now))
 
     def _keep_person(self) -> None:
         """Write what was learned of the person to ~person_file (a few hundred bytes, rarely)."""
