@@ -105,3 +105,24 @@ def test_the_solver_in_a_child_process_gives_the_same_answers():
         here.close()
     with pytest.raises(RuntimeError, match="ended"):
         child.solve("left", (0.7, 0.3, 0.0), (0.0, 0.0, 0.0, 1.0), SeedMode.AUTO)
+
+
+def test_a_child_that_died_is_replaced_and_answers_the_request():
+    """The IK child may be killed or crash (one CI run lost it at start-up, and every plan of the run
+    failed as out of reach): the next request starts a new one."""
+    import os
+    import signal
+    from hrc_tree.sim.ik_solver import IkProcess
+    child = IkProcess(package_urdf())
+    try:
+        orientation = p.getQuaternionFromEuler((math.pi, 0.0, 0.2))
+        first, _ = child.solve("left", (0.7, 0.3, 0.0), orientation, SeedMode.AUTO)
+        os.kill(child._process.pid, signal.SIGKILL)
+        child._process.wait()
+        again, _ = child.solve("left", (0.7, 0.3, 0.0), orientation, SeedMode.AUTO)
+        assert again == first and again.valid
+        assert child.restarts == 1 and child.last_death == "killed by SIGKILL"
+    finally:
+        child.close()
+    with pytest.raises(RuntimeError, match="closed"):
+        child.solve("left", (0.7, 0.3, 0.0), orientation, SeedMode.AUTO)

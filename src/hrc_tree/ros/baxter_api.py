@@ -229,10 +229,14 @@ class BaxterApi:
             if pose is None:
                 answer = IkAnswer(False)
             else:
+                restarts = self.ik.restarts
                 try:
                     answer, ignored = self.ik.solve(arm, pose[0], pose[1], request.seed_mode, user, current)
                 except RuntimeError as err:
                     answer, ignored = IkAnswer(False), [Ignored("process", "%s IK: not solved: %s" % (arm, err))]
+                if self.ik.restarts != restarts:
+                    rospy.logwarn_throttle(10.0, "baxter_sim: the IK process had ended (%s): a new one took the "
+                                           "request (%d restarts)" % (self.ik.last_death, self.ik.restarts))
                 self._logged(ignored, "ik-" + arm)
             joints = JointState(name=list(ARM_JOINTS[arm]), position=answer.joints) if answer.valid else JointState()
             joints.header.stamp = rospy.Time.now()

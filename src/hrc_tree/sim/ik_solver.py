@@ -109,28 +109,62 @@ class IkSolver:
 class IkProcess:
     """An :class:`IkSolver` in a child process (a fresh interpreter running this module), with the
     same `solve()`: a caller waits on a socket, one request at a time, and the solving runs beside
-    the caller's process, not in it."""
+    the caller's process, not in it. A child that has died (a crash, a kill) is replaced by a new one,
+    which takes the request; `restarts` counts them and `last_death` says how the last one ended."""
 
     def __init__(self, urdf: str) -> None:
+        self.urdf = urdf
+        self.restarts = 0
+        self.last_death = ""
+        self._closed = False
+        self._lock = threading.Lock()
+        self._start()
+
+    def _start(self) -> None:
         ours, theirs = socket.socketpair()
         code = "import sys; from hrc_tree.sim.ik_solver import serve; serve(int(sys.argv[1]), sys.argv[2])"
-        self._process = subprocess.Popen([sys.executable, "-c", code, str(theirs.fileno()), urdf],
+        self._process = subprocess.Popen([sys.executable, "-c", code, str(theirs.fileno()), self.urdf],
                                          pass_fds=(theirs.fileno(),), stdin=subprocess.DEVNULL,
                                          stdout=subprocess.DEVNULL)
         theirs.close()
         self._pipe = Connection(ours.detach())
-        self._lock = threading.Lock()
+
+    def _reap(self) -> str:
+        """How the child ended (waiting a little for it), its socket closed."""
+        self._pipe.close()
+        try:
+            code = self._process.wait(timeout=1.0)
+        except subprocess.TimeoutExpired:
+            self._process.kill()
+            code = self._process.wait()
+        if code < 0:
+            try:
+                return "killed by %s" % signal.Signals(-code).name
+            except ValueError:
+                return "killed by signal %d" % -code
+        return "exit status %d" % code
 
     def solve(self, arm: str, position: Sequence[float], orientation: Sequence[float], mode: int,
               user_seed: Optional[Dict[str, float]] = None,
               current: Optional[Dict[str, float]] = None) -> Tuple[IkAnswer, List[Ignored]]:
-        """:meth:`IkSolver.solve` in the child; RuntimeError if the child is gone."""
+        """:meth:`IkSolver.solve` in the child; RuntimeError once closed, or if a new child dies on the
+        same request too."""
+        request = (arm, list(position), list(orientation), int(mode), user_seed, current)
         with self._lock:
-            try:
-                self._pipe.send((arm, list(position), list(orientation), int(mode), user_seed, current))
-                reply = self._pipe.recv()
-            except (EOFError, OSError) as err:
-                raise RuntimeError("the IK process has ended (%s)" % (err or "closed")) from None
+            for attempt in range(2):
+                if self._closed:
+                    raise RuntimeError("the IK process has ended (closed)")
+                try:
+                    self._pipe.send(request)
+                    reply = self._pipe.recv()
+                    break
+                except (EOFError, OSError):
+                    self.last_death = self._reap()
+                    if attempt:
+                        raise RuntimeError("the IK process has ended (%s) twice on this request"
+                                           % self.last_death) from None
+                    self.restarts += 1
+                    self._start()
         if isinstance(reply, Exception):
             raise reply
         return reply
@@ -138,6 +172,9 @@ class IkProcess:
     def close(self) -> None:
         """End the child."""
         with self._lock:
+            if self._closed:
+                return
+            self._closed = True
             try:
                 self._pipe.send(None)
             except OSError:
