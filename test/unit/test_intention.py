@@ -423,16 +423,22 @@ def test_a_hand_that_stops_elsewhere_withdraws_the_started_after_withdraw_after(
     assert track.started is None
 
 
-def test_an_object_taken_by_the_hand_is_started_even_if_it_was_not_named():
-    track = IntentionTracker(TEA, IntentionConfig(bayes_odds=1e9))   # it names nothing itself
+def take_teapot(dark_frames=()):
+    """A tracker that names nothing itself, after a reach to the teapot and 9 frames of the hand
+    lifting it (the hand not seen on `dark_frames`)."""
+    track = IntentionTracker(TEA, IntentionConfig(bayes_odds=1e9))
     times, hands = reach_track(REST_AT, TEAPOT + (0.04, 0.0, 0.05), after_s=0.5)
     assert feed(track, times, hands)[0] is None
     t, hand = float(times[-1]), hands[-1]
     for k in range(1, 10):
         h = hand + (0.01 * k, 0.0, 0.01 * k)
         track.update_objects({"teapot": tuple(TEAPOT + h - hand)}, t + k * DT)
-        track.update_hand(h, t + k * DT)
-    assert track.started == "teapot"
+        track.update_hand(None if k in dark_frames else h, t + k * DT)
+    return track
+
+
+def test_an_object_taken_by_the_hand_is_started_even_if_it_was_not_named():
+    assert take_teapot().started == "teapot"
 
 
 def test_an_object_taken_while_the_camera_was_dark_is_started_once_the_hand_is_seen_with_it():
@@ -477,15 +483,7 @@ def test_an_object_moved_while_the_hand_near_it_was_not_seen_is_not_taken_by_the
 
 def test_a_short_dropout_while_carrying_keeps_the_object_taken():
     """A frame or two without the hand while it takes the teapot (less than hand_lost_after)."""
-    track = IntentionTracker(TEA, IntentionConfig(bayes_odds=1e9))
-    times, hands = reach_track(REST_AT, TEAPOT + (0.04, 0.0, 0.05), after_s=0.5)
-    assert feed(track, times, hands)[0] is None
-    t, hand = float(times[-1]), hands[-1]
-    for k in range(1, 10):
-        h = hand + (0.01 * k, 0.0, 0.01 * k)
-        track.update_objects({"teapot": tuple(TEAPOT + h - hand)}, t + k * DT)
-        track.update_hand(None if k in (3, 4, 5) else h, t + k * DT)
-    assert track.started == "teapot"
+    assert take_teapot(dark_frames=(3, 4, 5)).started == "teapot"
 
 
 def test_new_episode_withdraws_the_started_and_skips_it_in_this_movement_and_the_next():
