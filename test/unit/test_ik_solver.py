@@ -126,3 +126,24 @@ def test_a_child_that_died_is_replaced_and_answers_the_request():
         child.close()
     with pytest.raises(RuntimeError, match="closed"):
         child.solve("left", (0.7, 0.3, 0.0), orientation, SeedMode.AUTO)
+
+
+def test_the_child_answers_in_a_process_where_sockets_have_a_default_timeout():
+    """rospy calls socket.setdefaulttimeout(60) when a subscriber connects to a publisher; a socket
+    pair made after that is non-blocking underneath, and waiting on it for the reply failed at once
+    (BlockingIOError), so every request "killed" the child (a CI run of tea_table_sim: each plan out
+    of the arm's reach)."""
+    import socket
+    from hrc_tree.sim.ik_solver import IkProcess
+    before = socket.getdefaulttimeout()
+    socket.setdefaulttimeout(60.0)
+    try:
+        child = IkProcess(package_urdf())
+    finally:
+        socket.setdefaulttimeout(before)
+    try:
+        orientation = p.getQuaternionFromEuler((math.pi, 0.0, 0.2))
+        answer, _ = child.solve("left", (0.7, 0.3, 0.0), orientation, SeedMode.AUTO)
+        assert answer.valid and child.restarts == 0
+    finally:
+        child.close()

@@ -122,6 +122,8 @@ class IkProcess:
 
     def _start(self) -> None:
         ours, theirs = socket.socketpair()
+        for end in (ours, theirs):      # a default timeout (rospy sets one) leaves the pair non-blocking,
+            end.setblocking(True)       # and Connection's reads would then fail at once
         code = "import sys; from hrc_tree.sim.ik_solver import serve; serve(int(sys.argv[1]), sys.argv[2])"
         self._process = subprocess.Popen([sys.executable, "-c", code, str(theirs.fileno()), self.urdf],
                                          pass_fds=(theirs.fileno(),), stdin=subprocess.DEVNULL,
