@@ -266,6 +266,16 @@ class SyntheticCameraCheck(unittest.TestCase):
         drops = [w for w in self.warnings if "dropped /hrc/issue" in w]
         self.assertEqual(len(drops), 1, "the forged issue: %r" % drops)
         self.assertIn("other_object", drops[0])
+        forged_at = rospy.get_time()    # from the resolution sender, but answering no question asked: dropped
+        for issue_id, obj in (("robot-9-7", "cup"), ("robot-9-1", "teapot")):
+            forged = Resolution(issue_id=issue_id, node="cup", object=obj, winner="robot", heard="yes")
+            forged.header.stamp = rospy.Time.now()
+            self.resolution_pub.publish(forged)
+        self.play(lambda t: frozen, 0.5)
+        self.assertNotIn(("cup", False, False), [(o, on, d) for t, o, on, d in self.events if t >= forged_at],
+                         "a forged Resolution for the robot withdrew the cup's Started")
+        drops = [w for w in self.warnings if "dropped /hrc/resolution" in w]
+        self.assertEqual(len(drops), 2, "the forged resolutions: %r" % drops)
         answer = Resolution(issue_id="robot-9-1", node="cup", object="cup", winner="human", heard="no")
         answer.header.stamp = rospy.Time.now()
         self.resolution_pub.publish(answer)

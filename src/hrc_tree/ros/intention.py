@@ -73,6 +73,7 @@ class IntentionNode:
         self.inbound = checks.Inbound("intention")
         self.resolution_senders = checks.senders("resolution")
         self.issue_senders = checks.senders("issue")
+        self.book = checks.IssueBook()      # the questions to this person: what a Resolution may answer
         self.tree = tree
         self.run_agents = checks.run_agents()
         self.leaf_objects = {leaf.name: leaf.leaf_object for leaf in tree.leaves}
@@ -148,6 +149,13 @@ class IntentionNode:
         for msg in resolutions:          # the robot keeps the object: a new episode from here
             if not self.inbound.allowed(names.RESOLUTION, msg, self.resolution_senders):
                 continue
+            cause, reason = self.book.problem(msg)
+            if not cause and msg.object != self.leaf_objects[msg.node]:
+                cause, reason = "object", "object %r is not the object of %s (%s)" % (
+                    msg.object, msg.node, self.leaf_objects[msg.node])
+            if cause:
+                self.inbound.drop(names.RESOLUTION, msg, cause, reason)
+                continue
             self.tracker.issue_closed(msg.issue_id, now)
             if msg.winner != self.agent and msg.object == self.tracker.started:
                 self.tracker.new_episode(now)
@@ -190,6 +198,7 @@ class IntentionNode:
             return
         if self.agent not in msg.agents:
             return                       # between robots: no question to this person
+        self.book.add(msg.id, msg.node, msg.agents)
         leaf = msg.other_node if msg.agents[1] == self.agent else msg.node
         # its stamp (fresh on each repeat; an old one latched before a restart has lapsed), not after now
         self.tracker.issue_open(msg.id, self.leaf_objects[leaf], min(msg.header.stamp.to_sec() or now, now))
