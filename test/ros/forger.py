@@ -4,8 +4,8 @@ all run long.
 
 ~mode `perfect`: well-formed messages that would change the run if believed — answers to the
 robot's real open issue (both winners in turn), a real-looking issue about the burger, each
-object's status saying the person started it, every object at its goal — from a sender nobody
-allows. ~mode `content`:
+object's status saying the person started it, every object at its goal, a spoken "yes" on
+/hrc/audio — from a sender nobody allows. ~mode `content`:
 messages whose contents contradict what they claim, from a sender the launch allows (so that the
 content checks, not the sender check, must catch them): answers to issues never raised, to the
 real issue with another node or a winner who is not one of its agents; issues about a spoon or
@@ -14,10 +14,14 @@ started and done at once, object poses in another frame or with fewer poses than
 once /fault/forge is true.
 """
 
+import itertools
+
+import numpy as np
 import rospy
 from geometry_msgs.msg import Pose
+from hrc_tree import speech
 from hrc_tree.files import config_file
-from hrc_tree.msg import Issue, ObjectPoses, ObjectStatus, Resolution
+from hrc_tree.msg import Audio, Issue, ObjectPoses, ObjectStatus, Resolution
 from hrc_tree.task_file import load_tree
 
 OBJECTS = ("cup", "teapot", "apple", "burger")
@@ -33,6 +37,9 @@ def main() -> None:
     issue = rospy.Publisher("/hrc/issue", Issue, queue_size=10)
     status = {o: rospy.Publisher("/hrc/objects/%s/status" % o, ObjectStatus, queue_size=10) for o in OBJECTS}
     poses = rospy.Publisher("/hrc/object_poses", ObjectPoses, queue_size=10)
+    audio = rospy.Publisher("/hrc/audio", Audio, queue_size=10)
+    said = np.concatenate([speech.synthesize("yes", "en-us", 150, 50), np.zeros(speech.RATE // 2, np.int16)])
+    yes = itertools.cycle(speech.chunks(said, 0.02))          # 20 ms a chunk: real time at 50 Hz
     goals = load_tree(config_file("tea_table.yaml")).objects
     at_goal = ObjectPoses(names=list(OBJECTS), poses=[Pose() for _ in OBJECTS])
     for pose, obj in zip(at_goal.poses, OBJECTS):
@@ -56,6 +63,7 @@ def main() -> None:
                 status[obj].publish(ObjectStatus(object=obj, chance=50.0, sim_score=0.9, started=True))
             at_goal.header.stamp, at_goal.header.frame_id = rospy.Time.now(), "table"
             poses.publish(at_goal)
+            audio.publish(Audio(sample_rate=speech.RATE, samples=next(yes).tolist()))
         else:
             resolution.publish(Resolution(issue_id="robot-ffff-%d" % k, node="cup", winner="robot", heard="yes"))
             resolution.publish(Resolution(issue_id="nobody-7", node="kettle", winner="robot"))

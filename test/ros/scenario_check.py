@@ -260,6 +260,7 @@ class ScenarioCheck(unittest.TestCase):
                            ("/human_tree", "/hrc/objects/cup/status from /forger_allowed: it names 'teapot'"),
                            ("/human_tree", "/hrc/issue from /forger_allowed: node 'spoon'"),
                            ("/dialogue", "/hrc/issue from /forger:"),
+                           ("/dialogue", "/hrc/audio from /forger:"),
                            ("/dialogue", "agent 'bob' is not in this run"),
                            ("/robot_tree", "/hrc/object_poses from /forger:"),
                            ("/robot_tree", "/hrc/object_poses from /forger_allowed: poses in frame")):

@@ -10,7 +10,11 @@ Each check returns why a message is dropped ('' when it is fine). What a message
   [/intention]);
 - ObjectPoses (what the world says is done, where the arm goes) come from the world's own source:
   the simulator, the fake arm, or a lab's object tracker (/hrc/senders/object_poses, default
-  [/baxter_sim, /fake_arm]).
+  [/baxter_sim, /fake_arm]);
+- what the person says (hrc_tree/Audio) comes from the microphone or a simulated person
+  (/hrc/senders/audio, default [/microphone, /sim_human, /human_script]), and a typed answer
+  (std_msgs/String) from a simulated person (/hrc/senders/answer, default [/sim_human, /human_script]):
+  an answer from anyone else could give the robot an object the person holds.
 `Inbound` logs a dropped message once per topic, sender and cause, with the reason, and counts
 the rest. The sender is the publisher's caller id from the connection header: unique in a ROS
 graph (the master shuts down a node whose name is taken), but not proof against a forger that
@@ -26,7 +30,9 @@ from hrc_tree.ros import names
 from hrc_tree.tree import Tree
 
 DEFAULT_SENDERS = {"resolution": ["/dialogue"], "issue": ["/robot_tree"], "object_status": ["/intention"],
-                   "object_poses": ["/baxter_sim", "/fake_arm"]}
+                   "object_poses": ["/baxter_sim", "/fake_arm"],
+                   "audio": ["/microphone", "/sim_human", "/human_script"],
+                   "answer": ["/sim_human", "/human_script"]}
 DEFAULT_AGENTS = ["robot", "human"]
 
 
@@ -45,8 +51,8 @@ def _names(param: str, default: List[str], absolute: bool) -> List[str]:
 
 
 def senders(kind: str) -> List[str]:
-    """Caller ids allowed to publish `kind` (resolution, issue, object_status, object_poses):
-    /hrc/senders/<kind>."""
+    """Caller ids allowed to publish `kind` (resolution, issue, object_status, object_poses, audio,
+    answer): /hrc/senders/<kind>."""
     return _names(names.SENDERS + kind, DEFAULT_SENDERS[kind], absolute=True)
 
 

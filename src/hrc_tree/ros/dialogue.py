@@ -4,8 +4,10 @@ Subscribes /hrc/issue and the object statuses; publishes /hrc/resolution and eve
 heard on /hrc/dialogue; holds and releases the robot's executor through `<action>/hold`. Speech
 out: ~tts `espeak` (espeak-ng) or `none` (printed and published only). Speech in: ~asr `speech`
 (pocketsphinx yes/no on 16 kHz hrc_tree/Audio from ~audio), `topic` (std_msgs/String on ~answer)
-or `keyboard` (typed in this node's terminal). Callbacks only enqueue; a timer drives the
-hrc_tree.dialogue.Negotiator, polls the TTS and feeds the recogniser.
+or `keyboard` (typed in this node's terminal). Audio and typed answers are taken only from their
+senders (/hrc/senders/audio, /hrc/senders/answer: hrc_tree.ros.checks), the rest dropped and
+logged. Callbacks only enqueue; a timer drives the hrc_tree.dialogue.Negotiator, polls the TTS and
+feeds the recogniser.
 
 Parameters: ~tts (espeak), ~asr (speech), ~audio (/hrc/audio), ~answer (/hrc/answer),
 ~config (default config/dialogue.yaml), ~tree (objects; default config/tea_table.yaml),
@@ -71,17 +73,17 @@ class DialogueNode:
         self.tree = tree
         self.objects = {leaf.name: leaf.leaf_object for leaf in tree.leaves}
         self.inbound = checks.Inbound("dialogue")            # [J] messages checked against their claims
-        self.senders = {kind: checks.senders(kind) for kind in ("issue", "object_status")}
+        self.senders = {kind: checks.senders(kind) for kind in ("issue", "object_status", "audio", "answer")}
         self.agents = checks.run_agents()
         for obj in sorted(tree.objects):
             rospy.Subscriber(names.object_status(obj), ObjectStatus,
                              lambda msg, obj=obj: self.inbox.put(("object", (msg, obj))), queue_size=10)
+        self.audio_topic = rospy.resolve_name(rospy.get_param("~audio", names.AUDIO))
+        self.answer_topic = rospy.resolve_name(rospy.get_param("~answer", names.ANSWER))
         if asr == "speech":
-            rospy.Subscriber(rospy.get_param("~audio", names.AUDIO), Audio,
-                             lambda msg: self.inbox.put(("audio", msg)), queue_size=100)
+            rospy.Subscriber(self.audio_topic, Audio, lambda msg: self.inbox.put(("audio", msg)), queue_size=100)
         elif asr == "topic":
-            rospy.Subscriber(rospy.get_param("~answer", names.ANSWER), String,
-                             lambda msg: self.inbox.put(("words", msg.data)), queue_size=10)
+            rospy.Subscriber(self.answer_topic, String, lambda msg: self.inbox.put(("answer", msg)), queue_size=10)
         else:
             threading.Thread(target=self._keyboard, name="keyboard", daemon=True).start()
         self.log = plumbing.LogOnce()
@@ -118,11 +120,15 @@ class DialogueNode:
             elif what == "object":
                 if self._trusted_status(*item):
                     n.on_object_status(item[0].object, item[0].started, item[0].done, now)
+            elif what == "answer":
+                if self.inbound.allowed(self.answer_topic, item, self.senders["answer"]) and self.listening:
+                    n.on_heard(item.data, now)
             elif what == "words":
                 if self.listening:
                     n.on_heard(item, now)
             elif what == "audio":
-                self._hear(item, now)
+                if self.inbound.allowed(self.audio_topic, item, self.senders["audio"]):
+                    self._hear(item, now)
         said = self.tts.poll()
         for _ in range(said):
             n.on_speech_done(now)
