@@ -117,8 +117,8 @@ def test_a_child_that_died_is_replaced_and_answers_the_request():
     try:
         orientation = p.getQuaternionFromEuler((math.pi, 0.0, 0.2))
         first, _ = child.solve("left", (0.7, 0.3, 0.0), orientation, SeedMode.AUTO)
-        os.kill(child._process.pid, signal.SIGKILL)
-        child._process.wait()
+        os.kill(child.pid, signal.SIGKILL)
+        child._child.process.wait()
         again, _ = child.solve("left", (0.7, 0.3, 0.0), orientation, SeedMode.AUTO)
         assert again == first and again.valid
         assert child.restarts == 1 and child.last_death == "killed by SIGKILL"

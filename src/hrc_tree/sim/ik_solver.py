@@ -16,16 +16,11 @@ thread of the simulator's process, the IK slowed its physics loop to a third of 
 
 import enum
 import math
-import os
-import signal
-import socket
-import subprocess
-import sys
 import threading
 from dataclasses import dataclass, field
-from multiprocessing.connection import Connection
 from typing import Dict, List, Optional, Sequence, Tuple
 
+from hrc_tree.child_process import ChildProcess, child_pipe
 from hrc_tree.sim.baxter import ARM_JOINTS, ARMS, Kinematics
 from hrc_tree.sim.ignored import Ignored
 
@@ -121,30 +116,12 @@ class IkProcess:
         self._start()
 
     def _start(self) -> None:
-        ours, theirs = socket.socketpair()
-        for end in (ours, theirs):      # a default timeout (rospy sets one) leaves the pair non-blocking,
-            end.setblocking(True)       # and Connection's reads would then fail at once
-        code = "import sys; from hrc_tree.sim.ik_solver import serve; serve(int(sys.argv[1]), sys.argv[2])"
-        self._process = subprocess.Popen([sys.executable, "-c", code, str(theirs.fileno()), self.urdf],
-                                         pass_fds=(theirs.fileno(),), stdin=subprocess.DEVNULL,
-                                         stdout=subprocess.DEVNULL)
-        theirs.close()
-        self._pipe = Connection(ours.detach())
+        self._child = ChildProcess("hrc_tree.sim.ik_solver", "serve", (self.urdf,))
 
-    def _reap(self) -> str:
-        """How the child ended (waiting a little for it), its socket closed."""
-        self._pipe.close()
-        try:
-            code = self._process.wait(timeout=1.0)
-        except subprocess.TimeoutExpired:
-            self._process.kill()
-            code = self._process.wait()
-        if code < 0:
-            try:
-                return "killed by %s" % signal.Signals(-code).name
-            except ValueError:
-                return "killed by signal %d" % -code
-        return "exit status %d" % code
+    @property
+    def pid(self) -> int:
+        """The child's process id."""
+        return self._child.pid
 
     def solve(self, arm: str, position: Sequence[float], orientation: Sequence[float], mode: int,
               user_seed: Optional[Dict[str, float]] = None,
@@ -157,11 +134,11 @@ class IkProcess:
                 if self._closed:
                     raise RuntimeError("the IK process has ended (closed)")
                 try:
-                    self._pipe.send(request)
-                    reply = self._pipe.recv()
+                    self._child.pipe.send(request)
+                    reply = self._child.pipe.recv()
                     break
                 except (EOFError, OSError):
-                    self.last_death = self._reap()
+                    self.last_death = self._child.end()
                     if attempt:
                         raise RuntimeError("the IK process has ended (%s) twice on this request"
                                            % self.last_death) from None
@@ -177,16 +154,7 @@ class IkProcess:
             if self._closed:
                 return
             self._closed = True
-            try:
-                self._pipe.send(None)
-            except OSError:
-                pass
-            try:
-                self._process.wait(timeout=5.0)
-            except subprocess.TimeoutExpired:
-                self._process.kill()
-                self._process.wait()
-            self._pipe.close()
+            self._child.close()
 
 
 def serve(fd: int, urdf: str) -> None:
@@ -194,9 +162,7 @@ def serve(fd: int, urdf: str) -> None:
     socket `fd` until None or the socket closes. It yields the CPU to the simulator's loop (nice).
     Ctrl-C and roslaunch's SIGINT reach the whole process group: the child leaves its ending to the
     parent (which closes the socket; so does the parent's death)."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    os.nice(CHILD_NICENESS)
-    pipe = Connection(fd)
+    pipe = child_pipe(fd, CHILD_NICENESS)
     solver = IkSolver(urdf)
     while True:
         try:
