@@ -47,7 +47,7 @@ def _binary(name: str) -> str:
     return path
 
 
-def _samples(audio: Audio) -> np.ndarray:
+def samples_of(audio: Audio) -> np.ndarray:
     """int16 samples from an int16 array or little-endian 16-bit bytes."""
     if isinstance(audio, (bytes, bytearray, memoryview)):
         if len(audio) % 2:
@@ -472,7 +472,7 @@ class YesNoRecognizer:
 
     def recognize(self, samples: Audio) -> Recognition:
         """The full Recognition of one utterance (see `decode`)."""
-        x = _samples(samples)
+        x = samples_of(samples)
         if len(x) < FRAME:
             return Recognition("", None, "")
         self._free.start_utt()
@@ -544,7 +544,7 @@ class YesNoRecognizer:
     def feed(self, chunk: Audio) -> bool:
         """Take a chunk of the 16 kHz stream; True when an utterance has ended (see end_of_utterance).
         The phone loop decodes the utterance in progress as it comes; the grammars take it when it ends."""
-        for utterance in self._endpointer.push(_samples(chunk)):
+        for utterance in self._endpointer.push(samples_of(chunk)):
             if not self._decoding:
                 self._free.start_utt()
             self._listen(utterance[self._decoding:])

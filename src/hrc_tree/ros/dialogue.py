@@ -5,7 +5,9 @@ heard on /hrc/dialogue; holds and releases the robot's executor through `<action
 out: ~tts `espeak` (espeak-ng) or `none` (printed and published only). Speech in: ~asr `speech`
 (pocketsphinx yes/no on 16 kHz hrc_tree/Audio from ~audio), `topic` (std_msgs/String on ~answer)
 or `keyboard` (typed in this node's terminal). Callbacks only enqueue; a timer drives the
-hrc_tree.dialogue.Negotiator, polls the TTS and feeds the recogniser.
+hrc_tree.dialogue.Negotiator and polls the TTS. The recogniser decodes in a child process
+(hrc_tree.recognizer_process): the audio callback hands each chunk over to it while the node listens,
+and the tick takes the utterances it has finished, without waiting for it.
 
 Parameters: ~tts (espeak), ~asr (speech), ~audio (/hrc/audio), ~answer (/hrc/answer),
 ~config (default config/dialogue.yaml), ~tree (objects; default config/tea_table.yaml),
@@ -25,6 +27,7 @@ from std_msgs.msg import String
 from hrc_tree import dialogue, speech
 from hrc_tree.files import config_file
 from hrc_tree.msg import Audio, DialogueEvent, Issue, ObjectStatus, Resolution
+from hrc_tree.recognizer_process import RecognizerProcess
 from hrc_tree.ros import checks, convert, names, plumbing
 from hrc_tree.ros.executor import HoldCaller
 
@@ -50,10 +53,11 @@ class DialogueNode:
         try:
             self.tts: Any = (speech.EspeakTTS(voice.voice, voice.speed, voice.pitch, warn=rospy.logwarn)
                              if tts == "espeak" else speech.PrintTTS(prefix="dialogue: robot says: "))
-            self.recognizer = speech.YesNoRecognizer(self.config.asr, self.config.answers) if asr == "speech" else None
+            self.recognizer = RecognizerProcess(self.config.asr, self.config.answers) if asr == "speech" else None
         except speech.SpeechError as err:
             raise ValueError(str(err)) from None
         self.listening = False
+        self.restarts = 0           # of the recogniser's process, logged
         # The robot's own voice can reach the microphone only when it speaks aloud (~tts espeak): only
         # then are its words a path of the recogniser's grammars (they cost a yes some of its margin).
         self.echoes = self.recognizer is not None and tts == "espeak"
@@ -77,8 +81,7 @@ class DialogueNode:
             rospy.Subscriber(names.object_status(obj), ObjectStatus,
                              lambda msg, obj=obj: self.inbox.put(("object", (msg, obj))), queue_size=10)
         if asr == "speech":
-            rospy.Subscriber(rospy.get_param("~audio", names.AUDIO), Audio,
-                             lambda msg: self.inbox.put(("audio", msg)), queue_size=100)
+            rospy.Subscriber(rospy.get_param("~audio", names.AUDIO), Audio, self._audio, queue_size=100)
         elif asr == "topic":
             rospy.Subscriber(rospy.get_param("~answer", names.ANSWER), String,
                              lambda msg: self.inbox.put(("words", msg.data)), queue_size=10)
@@ -88,9 +91,19 @@ class DialogueNode:
         rate = plumbing.number_param("~rate", 20.0)
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), plumbing.timer_callback(self._tick))
         rospy.on_shutdown(self.tts.close)
+        if self.recognizer is not None:
+            rospy.on_shutdown(self.recognizer.close)
         rospy.loginfo("dialogue: tts %s, asr %s, hold via %s", tts, asr, rospy.resolve_name(self.hold.name))
 
     # ---------------------------------------------------------------- threads that only enqueue
+
+    def _audio(self, msg: Audio) -> None:
+        """A chunk of /hrc/audio: handed to the recogniser's process while listening (the decoding
+        starts as it comes, not at the next tick); one at another rate goes to the tick to be logged."""
+        if msg.sample_rate != speech.RATE:
+            self.inbox.put(("bad-rate", msg.sample_rate))
+        elif self.listening and self.recognizer is not None:
+            self.recognizer.feed(np.asarray(msg.samples, dtype=np.int16))
 
     def _keyboard(self) -> None:
         while not rospy.is_shutdown():
@@ -121,8 +134,11 @@ class DialogueNode:
             elif what == "words":
                 if self.listening:
                     n.on_heard(item, now)
-            elif what == "audio":
-                self._hear(item, now)
+            elif what == "bad-rate":
+                self.log.warn("rate-%d" % item, "dialogue: audio at %d Hz dropped (the recogniser takes %d)"
+                              % (item, speech.RATE))
+        if self.recognizer is not None:
+            self._hear(self.recognizer, now)
         said = self.tts.poll()
         for _ in range(said):
             n.on_speech_done(now)
@@ -152,16 +168,20 @@ class DialogueNode:
             self.inbound.drop(topic, msg, cause, reason)
         return not cause
 
-    def _hear(self, msg: Audio, now: float) -> None:
-        if msg.sample_rate != speech.RATE:
-            self.log.warn("rate-%d" % msg.sample_rate, "dialogue: audio at %d Hz dropped (the recogniser takes %d)"
-                          % (msg.sample_rate, speech.RATE))
-            return
-        if not self.listening or self.recognizer is None:
-            return
-        if self.recognizer.feed(np.asarray(msg.samples, dtype=np.int16)):
-            words = self.recognizer.end_of_utterance()
-            self.negotiator.on_heard(words, now)
+    def _hear(self, recognizer: RecognizerProcess, now: float) -> None:
+        """The utterances the recogniser's process has finished; a process that ended is logged (it
+        has been replaced; an answer lost with it comes as unclear words, and the question is asked
+        again)."""
+        for heard in recognizer.results():
+            if heard.lost:
+                rospy.logwarn_throttle(60.0, "dialogue: the speech recogniser's process ended (%s) while it heard "
+                                       "an utterance: taken as unclear" % heard.lost)
+            if self.listening:
+                self.negotiator.on_heard(heard.recognition.words, now)
+        if recognizer.restarts != self.restarts:
+            self.restarts = recognizer.restarts
+            rospy.logwarn_throttle(60.0, "dialogue: the speech recogniser's process ended (%s) and was replaced "
+                                   "(%d so far)" % (recognizer.last_death, self.restarts))
 
     def _act(self, action: Any, now: float) -> None:
         if isinstance(action, dialogue.Say):

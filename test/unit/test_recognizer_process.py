@@ -1,0 +1,239 @@
+"""The recogniser in a child process (hrc_tree.recognizer_process): it hears what the recogniser in
+this process hears, keeps the order of the events (robot_says, reset) with the audio, feed() never
+waits for the child, and a child that dies is replaced without a guessed answer."""
+
+import os
+import shutil
+import signal
+import socket
+import time
+
+import numpy as np
+import pytest
+
+from conftest import ROOT
+from hrc_tree import dialogue, speech
+from hrc_tree.dialogue import YES
+from hrc_tree.recognizer_process import RecognizerProcess
+
+RATE = speech.RATE
+needs_espeak = pytest.mark.skipif(shutil.which("espeak-ng") is None, reason="espeak-ng is not installed")
+
+
+def wav_yes():
+    """test/data/yes.wav at 16 kHz."""
+    with open(os.path.join(ROOT, "test", "data", "yes.wav"), "rb") as f:
+        samples, rate = speech.parse_wav(f.read())
+    return speech.resample(samples, rate, RATE)
+
+
+def in_stream(*parts, seed=0):
+    """Silences (seconds) and clips in a row, with a little white noise (a quiet room)."""
+    x = np.concatenate([np.zeros(int(p * RATE)) if isinstance(p, float) else p.astype(float) for p in parts])
+    x += np.random.default_rng(seed).normal(0.0, 30.0, len(x))
+    return np.clip(np.round(x), -32768, 32767).astype(np.int16)
+
+
+@pytest.fixture
+def child():
+    recognizer = RecognizerProcess()
+    yield recognizer
+    recognizer.close()
+
+
+def run_here(events):
+    """The events on a YesNoRecognizer in this process, as the dialogue node fed it before: for each
+    chunk, the Recognition of an utterance that ended on it. [(chunk number, Recognition)]"""
+    recognizer, out, n = speech.YesNoRecognizer(), [], 0
+    for kind, value in events:
+        if kind == "chunk":
+            n += 1
+            if recognizer.feed(value):
+                recognizer.end_of_utterance()
+                out.append((n, recognizer.last))
+        elif kind == "say":
+            recognizer.robot_says(value)
+        else:
+            recognizer.reset(noise=value)
+    return out
+
+
+def run_child(recognizer, events):
+    """The same events on a RecognizerProcess; the results of each epoch taken before its reset."""
+    out, first = [], None
+    for kind, value in events:
+        if kind == "chunk":
+            n = recognizer.feed(value)
+            first = n if first is None else first
+        elif kind == "say":
+            recognizer.robot_says(value)
+        else:
+            assert recognizer.wait(30.0)
+            out += recognizer.results()
+            recognizer.reset(noise=value)
+    assert recognizer.wait(30.0)
+    out += recognizer.results()
+    return [(h.chunk - first + 1, h.recognition) for h in out]
+
+
+def stream_events(*streams, robot=""):
+    events = [("say", robot)]
+    for x in streams:
+        events.append(("reset", True))
+        events += [("chunk", c) for c in speech.chunks(x)]
+    return events
+
+
+def test_the_child_hears_the_wav_as_the_recogniser_in_this_process_does(child):
+    events = stream_events(in_stream(0.5, wav_yes(), 1.5), in_stream(0.5, wav_yes(), 0.3, wav_yes(), 1.5, seed=1))
+    here = run_here(events)
+    assert [r.words for _, r in here] == ["yes", "yes", "yes"]
+    assert run_child(child, events) == here          # the same chunks, words, hypotheses and margins
+
+
+@needs_espeak
+def test_the_child_hears_answers_and_the_robots_own_words_as_the_recogniser_in_this_process_does(child):
+    line = dialogue.question("cup")
+    echo = speech.synthesize(line, "en-us", 160, 50)
+    clips = [speech.synthesize(text, voice, 150, 50)
+             for text, voice in (("no thanks", "en-gb"), ("yeah sure", "en-us"), ("i'll do it", "en-us+f3"))]
+    events = stream_events(in_stream(0.5, 0.5 * echo, 0.3, clips[0], 1.5), *(in_stream(0.5, c, 1.5) for c in clips),
+                           robot=line)
+    here = run_here(events)
+    assert len(here) >= 4 and any(r.echo for _, r in here)
+    assert run_child(child, events) == here
+
+
+def pause(recognizer):
+    os.kill(recognizer.pid, signal.SIGSTOP)
+
+
+def resume(recognizer):
+    os.kill(recognizer.pid, signal.SIGCONT)
+
+
+def test_a_reset_drops_what_the_child_finishes_after_it_for_audio_fed_before_it(child):
+    """The child is stopped, so everything is still in flight when reset() is called."""
+    yes = speech.chunks(in_stream(0.5, wav_yes(), 1.0))
+    pause(child)
+    for c in yes:
+        child.feed(c)
+    resume(child)
+    assert child.wait(30.0)
+    assert [h.recognition.words for h in child.results()] == ["yes"]    # without a reset: heard
+    pause(child)
+    for c in yes:
+        child.feed(c)
+    child.reset(noise=True)                                               # a new question
+    resume(child)
+    assert child.wait(30.0)
+    assert child.results() == []                                          # not an answer to it
+    for c in yes:
+        child.feed(c)
+    assert child.wait(30.0)
+    assert [h.recognition.answer for h in child.results()] == [YES]      # audio after the reset counts
+
+
+@needs_espeak
+def test_the_robots_words_apply_to_the_chunks_fed_after_them(child):
+    line = dialogue.question("cup")
+    echo = speech.chunks(in_stream(0.5, 0.5 * speech.synthesize(line, "en-us", 160, 50), 1.0))
+    heard = {}
+    for robot in (line, ""):
+        pause(child)                   # every event in flight together: only their order tells them apart
+        child.robot_says(robot)
+        child.reset(noise=True)
+        for c in echo:
+            child.feed(c)
+        child.robot_says("" if robot else line)
+        resume(child)
+        assert child.wait(30.0)
+        heard[robot] = child.results()
+    assert heard[line] and any(h.recognition.echo for h in heard[line]), heard
+    assert not any(h.recognition.answer for h in heard[line]), heard     # its own words are no answer
+    assert not any(h.recognition.echo for h in heard[""]), heard         # without them, never its own
+
+
+def test_feed_returns_at_once_while_the_child_cannot_take_the_audio(child):
+    """A stopped child reads nothing: 30 s of audio (1 MB, more than the socket holds) is handed over
+    without waiting, and decoded once it runs again."""
+    audio = speech.chunks(in_stream(27.0, wav_yes(), 1.5))
+    pause(child)
+    longest = 0.0
+    start = time.perf_counter()
+    for c in audio:
+        t = time.perf_counter()
+        child.feed(c)
+        longest = max(longest, time.perf_counter() - t)
+    total = time.perf_counter() - start
+    assert not child.wait(0.5)                     # nothing answered while it is stopped
+    resume(child)
+    assert total < 2.0 and longest < 0.5, (total, longest)       # (waiting would never end)
+    assert child.wait(60.0)
+    assert [h.recognition.words for h in child.results()] == ["yes"]
+
+
+def kill(recognizer):
+    pid = recognizer.pid
+    os.kill(pid, signal.SIGKILL)
+    deadline = time.monotonic() + 30.0
+    while recognizer.pid == pid and time.monotonic() < deadline:    # replaced by the sender's thread
+        time.sleep(0.01)
+    assert recognizer.pid != pid
+
+
+def test_a_killed_child_is_replaced_and_the_answer_it_was_hearing_is_lost_not_guessed(child):
+    stream = speech.chunks(in_stream(0.5, wav_yes(), 1.5))
+    for c in stream[:7]:                            # 0.5 s of room, then the first 0.2 s of the "yes"
+        child.feed(c)
+    assert child.wait(30.0) and child.in_speech
+    kill(child)
+    for c in stream[7:]:
+        child.feed(c)
+    assert child.wait(30.0)
+    heard = child.results()
+    assert [(h.recognition.words, h.recognition.answer, h.lost) for h in heard] == \
+        [(speech.UNCLEAR, None, "killed by SIGKILL")]                # asked again, never a yes from nothing
+    assert child.restarts == 1 and child.last_death == "killed by SIGKILL"
+    kill(child)                                       # between utterances: nothing was being heard
+    child.reset(noise=True)
+    for c in stream:
+        child.feed(c)
+    assert child.wait(30.0)
+    assert [(h.recognition.answer, h.lost) for h in child.results()] == [(YES, "")]
+    assert child.restarts == 2
+    process = child._child.process.process
+    child.close()
+    assert process.poll() is not None                 # closing ends the child
+
+
+def test_a_recogniser_the_child_cannot_build_is_a_clear_error_at_once():
+    bad = dialogue.Vocabulary(yes=("yes",), no=("xyzzyq",), fillers=())
+    start = time.monotonic()
+    with pytest.raises(speech.SpeechError, match="the speech recogniser's process: the pocketsphinx dictionary "
+                                                 "lacks xyzzyq"):
+        RecognizerProcess(vocabulary=bad)
+    assert time.monotonic() - start < 20.0
+
+
+def test_the_child_answers_where_sockets_have_a_default_timeout():
+    """rospy sets socket.setdefaulttimeout(60) (hrc_tree.child_process makes its pair blocking)."""
+    before = socket.getdefaulttimeout()
+    socket.setdefaulttimeout(60.0)
+    try:
+        recognizer = RecognizerProcess()
+    finally:
+        socket.setdefaulttimeout(before)
+    try:
+        for c in speech.chunks(in_stream(0.5, wav_yes(), 1.0)):
+            recognizer.feed(c)
+        assert recognizer.wait(30.0)
+        assert [h.recognition.answer for h in recognizer.results()] == [YES] and recognizer.restarts == 0
+    finally:
+        recognizer.close()
+
+
+def test_audio_in_the_wrong_format_is_refused_by_the_caller(child):
+    with pytest.raises(ValueError, match="int16"):
+        child.feed(np.zeros(160, dtype=np.float32))
+    assert child.restarts == 0
