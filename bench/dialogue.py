@@ -2,7 +2,10 @@
 """Benchmark of the spoken answer: recognition of natural phrasings in every English voice and variant
 of espeak-ng, in noise, off-question speech, barge-in, and the latency to the Resolution
 (hrc_tree.speech, hrc_tree.dialogue). Prints figures; measures, asserts nothing. Usage:
-    tools/with-env python bench/dialogue.py [--quick] [--json] [--config FILE] [--seed N] [--split tune]
+    tools/with-env python bench/dialogue.py [--quick] [--json] [--config FILE] [--seed N] [--split tune] [--child]
+
+--child streams through the recogniser in a child process, as the dialogue node runs it
+(hrc_tree.recognizer_process): the latency then includes the hand-over both ways.
 
 Held out from tuning: half of the voices, every other variant and every other phrasing (see
 HELD_OUT_VOICES, `held_out`); tune the ASR thresholds of config/dialogue.yaml on the tune rows only
@@ -18,7 +21,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple, Union
 
 import numpy as np
 
@@ -29,6 +32,7 @@ except ImportError:  # run from a checkout: use src/ next to bench/
 from hrc_tree import dialogue, speech
 from hrc_tree.dialogue import NO, YES, DialogueConfig, Negotiator, Resolve
 from hrc_tree.engine import Issue
+from hrc_tree.recognizer_process import RecognizerProcess
 
 HELD_OUT_VOICES = ("en-gb-scotland", "en-gb-x-gbclan", "en-gb-x-gbcwmd", "en-us-nyc")
 CONDITIONS = ("clean", "white 20 dB", "white 10 dB", "babble 10 dB", "room")
@@ -140,7 +144,30 @@ def stream_of(clip: np.ndarray, condition: str, rng: np.random.Generator, babble
     return np.clip(np.round(x), -32768, 32767).astype(np.int16), start + len(clip)
 
 
-def answer_once(recognizer: speech.YesNoRecognizer, config: DialogueConfig, stream: np.ndarray,
+Recognizer = Union[speech.YesNoRecognizer, RecognizerProcess]
+
+
+def hear(recognizer: Recognizer, chunk: np.ndarray) -> Tuple[List[speech.Recognition], float]:
+    """One chunk through the recogniser, as the dialogue node hands it over: the utterances that
+    ended on it, and the time the caller's thread spent (in a child process: handing the chunk
+    over and taking the results, not the wait for them, which only this bench does)."""
+    start = time.perf_counter()
+    if isinstance(recognizer, speech.YesNoRecognizer):
+        ended = recognizer.feed(chunk)
+        if ended:
+            recognizer.end_of_utterance()
+        caller = time.perf_counter() - start
+        return ([recognizer.last] if ended and recognizer.last is not None else []), caller
+    recognizer.feed(chunk)
+    fed = time.perf_counter()
+    if not recognizer.wait(60.0):
+        raise RuntimeError("the recogniser's process did not answer within 60 s")
+    waited = time.perf_counter()
+    results = recognizer.results()
+    return [h.recognition for h in results], (fed - start) + (time.perf_counter() - waited)
+
+
+def answer_once(recognizer: Recognizer, config: DialogueConfig, stream: np.ndarray,
                 end: int, robot_line: str = "") -> Dict[str, Any]:
     """Feed the stream in chunks to the recogniser and a Negotiator that is waiting for an answer
     (still asking the question for `robot_line`: barge-in)."""
@@ -154,37 +181,45 @@ def answer_once(recognizer: speech.YesNoRecognizer, config: DialogueConfig, stre
     recognizer.reset(noise=True)
     position = 0
     heard = []
+    caller = []
     for chunk in speech.chunks(stream, CHUNK_S):
         position += len(chunk)
         now = position / speech.RATE
         start = time.perf_counter()
-        if not recognizer.feed(chunk):
-            continue
-        words = recognizer.end_of_utterance()
-        last = recognizer.last
-        heard.append([words, last.hypothesis, round(last.margin, 2), round(last.free, 2)]
-                     if last is not None else [words])
+        recognitions, caller_s = hear(recognizer, chunk)
+        caller.append(caller_s)
         actions = []
-        if words:
-            negotiator.on_heard(words, now)
-            actions = negotiator.tick(now)
+        for last in recognitions:
+            heard.append([last.words, last.hypothesis, round(last.margin, 2), round(last.free, 2)])
+            if last.words:
+                negotiator.on_heard(last.words, now)
+                actions = negotiator.tick(now)
         resolved = next((a for a in actions if isinstance(a, Resolve)), None)
         compute = time.perf_counter() - start
         if resolved is None:
             if any(isinstance(a, dialogue.Say) for a in actions):     # unclear: asked again
-                return {"heard": heard, "answer": None}
+                return {"heard": heard, "answer": None, "caller_s": caller}
             continue
         answer = YES if resolved.resolution.winner == "robot" else NO
         if position < end:
-            return {"heard": heard, "answer": answer, "early": True}
+            return {"heard": heard, "answer": answer, "early": True, "caller_s": caller}
         return {"heard": heard, "answer": answer, "endpoint_s": (position - end) / speech.RATE,
-                "compute_s": compute}
-    return {"heard": heard, "answer": None}
+                "compute_s": compute, "caller_s": caller}
+    return {"heard": heard, "answer": None, "caller_s": caller}
 
 
 def run(args: argparse.Namespace, config: DialogueConfig) -> Dict[str, Any]:
     """Synthesise the sets, stream every utterance in every condition, and collect the figures."""
-    recognizer = speech.YesNoRecognizer(config.asr, config.answers)
+    recognizer: Recognizer = (RecognizerProcess(config.asr, config.answers) if args.child
+                              else speech.YesNoRecognizer(config.asr, config.answers))
+    try:
+        return _run(args, config, recognizer)
+    finally:
+        if isinstance(recognizer, RecognizerProcess):
+            recognizer.close()
+
+
+def _run(args: argparse.Namespace, config: DialogueConfig, recognizer: Recognizer) -> Dict[str, Any]:
     rng = np.random.default_rng(args.seed)
     voices, variants = espeak_voices()
     items = answer_set(config.answers, voices, variants, 1 if args.quick else 3, args.seed)
@@ -216,7 +251,7 @@ def run(args: argparse.Namespace, config: DialogueConfig) -> Dict[str, Any]:
     return summarize(rows, oov, barge, synth_s, config, args)
 
 
-def barge_in(recognizer: speech.YesNoRecognizer, config: DialogueConfig, items: List[Dict[str, Any]],
+def barge_in(recognizer: Recognizer, config: DialogueConfig, items: List[Dict[str, Any]],
              rng: np.random.Generator, babble: List[np.ndarray], alone_n: int) -> Dict[str, Any]:
     """The robot's question in the microphone: alone (nothing may be taken as an answer), and with
     the person's answer starting 0.5 s before it ends."""
@@ -239,13 +274,15 @@ def barge_in(recognizer: speech.YesNoRecognizer, config: DialogueConfig, items: 
             "over_wrong_rows": [r for r in over if r["answer"] is not None and r["answer"] != r["truth"]]}
 
 
-def _quantiles(values: List[float]) -> Dict[str, Optional[float]]:
+def _quantiles(values: List[float], digits: int = 1) -> Dict[str, Optional[float]]:
     if not values:
-        return {"median": None, "p95": None, "max": None}
+        return {"median": None, "p95": None, "p99": None, "max": None}
     ordered = sorted(values)
-    return {"median": round(statistics.median(ordered), 1),
-            "p95": round(ordered[min(len(ordered) - 1, int(round(0.95 * (len(ordered) - 1))))], 1),
-            "max": round(ordered[-1], 1)}
+
+    def at(q: float) -> float:
+        return round(ordered[min(len(ordered) - 1, int(round(q * (len(ordered) - 1))))], digits)
+    return {"median": round(statistics.median(ordered), digits), "p95": at(0.95), "p99": at(0.99),
+            "max": round(ordered[-1], digits)}
 
 
 def _tally(rows: List[Dict[str, Any]]) -> Dict[str, Any]:
@@ -298,6 +335,8 @@ def summarize(rows: List[Dict[str, Any]], oov: List[Dict[str, Any]], barge: Dict
         "endpoint_ms": _quantiles([1000 * r["endpoint_s"] for r in resolved]),
         "compute_ms": _quantiles([1000 * r["compute_s"] for r in resolved]),
         "synthesis_ms": _quantiles([1000 * s for s in synth_s]),
+        "caller_ms": _quantiles([1000 * c for r in rows + oov for c in r["caller_s"]], 2),
+        "child": args.child,
         "aim_ms": AIM_MS,
         "end_silence_s": config.asr.end_silence,
     }
@@ -360,8 +399,12 @@ def report(res: Dict[str, Any]) -> None:
                       ("compute_ms", "  detection + decode + Negotiator tick")):
         q = res[key]
         print("  %-40s median %6s  p95 %6s  max %6s" % (what, q["median"], q["p95"], q["max"]))
-    print("  (end_silence %.2f s; espeak-ng synthesis of a line: median %s ms)"
-          % (res["end_silence_s"], res["synthesis_ms"]["median"]))
+    print("  (end_silence %.2f s; espeak-ng synthesis of a line: median %s ms; the recogniser %s)"
+          % (res["end_silence_s"], res["synthesis_ms"]["median"],
+             "in a child process: the decode includes the hand-over both ways" if res["child"] else "in this process"))
+    q = res["caller_ms"]
+    print("the caller's thread per %g s chunk (a node's tick), ms: median %s  p95 %s  p99 %s  max %s"
+          % (s["chunk_s"], q["median"], q["p95"], q["p99"], q["max"]))
     o_rate = o["taken"] / max(1, o["utterances"])
     median = res["latency_ms"]["median"]
     for name, met in (("right >= 96 %", (res["rate"] or 0) >= 0.96), ("0 yes for a no", res["yes_for_no"] == 0),
@@ -380,6 +423,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     parser.add_argument("--split", choices=("all", "tune"), default="all", help="tune: only the tuning rows")
     parser.add_argument("--conditions", type=int, default=2,
                         help="conditions each answer is streamed in, in turn (2: a stratified sample; 5: all)")
+    parser.add_argument("--child", action="store_true",
+                        help="the recogniser in a child process, as the dialogue node runs it")
     parser.add_argument("--rows", default="", help="write every answer's row (words, margins) to this JSON file")
     args = parser.parse_args(argv)
     config = dialogue.load_config(args.config) if args.config else DialogueConfig()

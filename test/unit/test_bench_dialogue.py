@@ -32,3 +32,20 @@ def test_the_dialogue_bench_runs_and_reports_recognition_held_out_rows_and_laten
     barge = report["barge_in"]
     assert barge["alone"] == 2 and 0 <= barge["over_right"] <= barge["over"] == 1
     assert report["aim_ms"] == 300
+
+
+@pytest.mark.skipif(shutil.which("espeak-ng") is None,
+                    reason="espeak-ng is not installed (apt-get install espeak-ng)")
+def test_the_dialogue_bench_with_the_recogniser_in_a_child_process_hears_the_same():
+    env = dict(os.environ, PYTHONPATH=SRC)
+    runs = []
+    for extra in ([], ["--child"]):
+        result = subprocess.run([sys.executable, os.path.join(ROOT, "bench", "dialogue.py"), "--quick", "--json"]
+                                + extra, env=env, capture_output=True, text=True, timeout=300)
+        assert result.returncode == 0, result.stderr
+        runs.append(json.loads(result.stdout))
+    here, child = runs
+    assert not here["child"] and child["child"]
+    for key in ("right", "unclear", "wrong", "yes_for_no", "by_condition", "by_phrasing", "off_question", "barge_in"):
+        assert child[key] == here[key], key
+    assert child["caller_ms"]["max"] is not None and child["latency_ms"]["median"] is not None

@@ -180,7 +180,7 @@ class DialogueNode:
                 self.negotiator.on_heard(heard.recognition.words, now)
         if recognizer.restarts != self.restarts:
             self.restarts = recognizer.restarts
-            rospy.logwarn_throttle(60.0, "dialogue: the speech recogniser's process ended (%s) and was replaced "
+            rospy.logwarn_throttle(60.0, "dialogue: the speech recogniser's process ended (%s): replaced by a new one "
                                    "(%d so far)" % (recognizer.last_death, self.restarts))
 
     def _act(self, action: Any, now: float) -> None:
