@@ -4,10 +4,12 @@ Subscribes /hrc/issue and the object statuses; publishes /hrc/resolution and eve
 heard on /hrc/dialogue; holds and releases the robot's executor through `<action>/hold`. Speech
 out: ~tts `espeak` (espeak-ng) or `none` (printed and published only). Speech in: ~asr `speech`
 (pocketsphinx yes/no on 16 kHz hrc_tree/Audio from ~audio), `topic` (std_msgs/String on ~answer)
-or `keyboard` (typed in this node's terminal). Callbacks only enqueue; a timer drives the
-hrc_tree.dialogue.Negotiator and polls the TTS. The recogniser decodes in a child process
-(hrc_tree.recognizer_process): the audio callback hands each chunk over to it while the node listens,
-and the tick takes the utterances it has finished, without waiting for it.
+or `keyboard` (typed in this node's terminal). Audio and typed answers are taken only from their
+senders (/hrc/senders/audio, /hrc/senders/answer: hrc_tree.ros.checks), the rest dropped and
+logged. Callbacks only enqueue; a timer drives the hrc_tree.dialogue.Negotiator and polls the TTS.
+The recogniser decodes in a child process (hrc_tree.recognizer_process): the audio callback hands
+each chunk of a sender's over to it while the node listens, and the tick takes the utterances it has
+finished, without waiting for it.
 
 Parameters: ~tts (espeak), ~asr (speech), ~audio (/hrc/audio), ~answer (/hrc/answer),
 ~config (default config/dialogue.yaml), ~tree (objects; default config/tea_table.yaml),
@@ -75,16 +77,17 @@ class DialogueNode:
         self.tree = tree
         self.objects = {leaf.name: leaf.leaf_object for leaf in tree.leaves}
         self.inbound = checks.Inbound("dialogue")            # [J] messages checked against their claims
-        self.senders = {kind: checks.senders(kind) for kind in ("issue", "object_status")}
+        self.senders = {kind: checks.senders(kind) for kind in ("issue", "object_status", "audio", "answer")}
         self.agents = checks.run_agents()
         for obj in sorted(tree.objects):
             rospy.Subscriber(names.object_status(obj), ObjectStatus,
                              lambda msg, obj=obj: self.inbox.put(("object", (msg, obj))), queue_size=10)
+        self.audio_topic = rospy.resolve_name(rospy.get_param("~audio", names.AUDIO))
+        self.answer_topic = rospy.resolve_name(rospy.get_param("~answer", names.ANSWER))
         if asr == "speech":
-            rospy.Subscriber(rospy.get_param("~audio", names.AUDIO), Audio, self._audio, queue_size=100)
+            rospy.Subscriber(self.audio_topic, Audio, self._audio, queue_size=100)
         elif asr == "topic":
-            rospy.Subscriber(rospy.get_param("~answer", names.ANSWER), String,
-                             lambda msg: self.inbox.put(("words", msg.data)), queue_size=10)
+            rospy.Subscriber(self.answer_topic, String, lambda msg: self.inbox.put(("answer", msg)), queue_size=10)
         else:
             threading.Thread(target=self._keyboard, name="keyboard", daemon=True).start()
         self.log = plumbing.LogOnce()
@@ -98,10 +101,11 @@ class DialogueNode:
     # ---------------------------------------------------------------- threads that only enqueue
 
     def _audio(self, msg: Audio) -> None:
-        """A chunk of /hrc/audio: handed to the recogniser's process while listening (the decoding
-        starts as it comes, not at the next tick); one at another rate goes to the tick to be logged."""
-        if msg.sample_rate != speech.RATE:
-            self.inbox.put(("bad-rate", msg.sample_rate))
+        """A chunk of ~audio from a sender of /hrc/senders/audio at 16 kHz: handed to the recogniser's
+        process while listening (its decoding starts as the chunk comes, not at the next tick); any
+        other goes to the tick, which drops and logs it."""
+        if checks.caller_of(msg) not in self.senders["audio"] or msg.sample_rate != speech.RATE:
+            self.inbox.put(("audio", msg))
         elif self.listening and self.recognizer is not None:
             self.recognizer.feed(np.asarray(msg.samples, dtype=np.int16))
 
@@ -131,12 +135,16 @@ class DialogueNode:
             elif what == "object":
                 if self._trusted_status(*item):
                     n.on_object_status(item[0].object, item[0].started, item[0].done, now)
+            elif what == "answer":
+                if self.inbound.allowed(self.answer_topic, item, self.senders["answer"]) and self.listening:
+                    n.on_heard(item.data, now)
             elif what == "words":
                 if self.listening:
                     n.on_heard(item, now)
-            elif what == "bad-rate":
-                self.log.warn("rate-%d" % item, "dialogue: audio at %d Hz dropped (the recogniser takes %d)"
-                              % (item, speech.RATE))
+            elif what == "audio":               # (the audio callback sends only chunks it does not take)
+                if self.inbound.allowed(self.audio_topic, item, self.senders["audio"]):
+                    self.log.warn("rate-%d" % item.sample_rate, "dialogue: audio at %d Hz dropped (the recogniser "
+                                  "takes %d)" % (item.sample_rate, speech.RATE))
         if self.recognizer is not None:
             self._hear(self.recognizer, now)
         said = self.tts.poll()
