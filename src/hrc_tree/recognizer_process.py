@@ -13,8 +13,9 @@ the tick (a 100 ms chunk: 0.1 ms median, 80-120 ms at the grammars' decoding at 
 is a fresh interpreter (hrc_tree.child_process: subprocess, not multiprocessing's fork of a process
 that runs rospy's threads).
 
-A child that dies (a crash, a kill) is replaced at once by a new one, which gets the robot's words
-and the audio fed after the death (it catches up). The utterance the dead one was hearing, and any
+A child that dies (a crash, a kill), or that answers no chunk for `hang_timeout` while chunks wait
+(hung: it is killed), is replaced at once by a new one, which gets the robot's words and the audio
+fed after the death (it catches up). The utterance the dead one was hearing, and any
 chunk it had not answered, are lost: `results()` gives one `Heard` with `lost` set and the words
 UNCLEAR in their place, so that a question is asked again, never answered by a guess.
 """
@@ -32,6 +33,7 @@ from hrc_tree.speech import UNCLEAR, Audio, Recognition, SpeechError, YesNoRecog
 
 START_TIMEOUT = 30.0        # s a new child may take to build its decoders (about 0.7 s on an idle machine)
 BACKOFF = (1.0, 30.0)       # s before trying again after a child failed to start, doubling up to the second
+HANG_TIMEOUT = 10.0         # s without an answer while chunks wait: the child is hung (a 5 s utterance: 2 s)
 
 
 @dataclass(frozen=True)
@@ -56,6 +58,7 @@ class _Child:
         self.answered_epoch = 0
         self.in_speech = False        # ... and whether an utterance was in progress after it
         self.error = ""               # what it reported before it ended (an exception)
+        self.hung = False             # killed for answering nothing for hang_timeout
 
 
 class RecognizerProcess:
@@ -63,10 +66,11 @@ class RecognizerProcess:
     thread (an audio callback) and robot_says(), reset() and results() from one thread (the tick)."""
 
     def __init__(self, config: Optional[ASRConfig] = None, vocabulary: Vocabulary = DEFAULT_VOCABULARY,
-                 start_timeout: float = START_TIMEOUT) -> None:
+                 start_timeout: float = START_TIMEOUT, hang_timeout: float = HANG_TIMEOUT) -> None:
         self.config = config or ASRConfig()
         self.vocabulary = vocabulary
         self.start_timeout = start_timeout
+        self.hang_timeout = hang_timeout
         self.restarts = 0              # children replaced
         self.last_death = ""           # how the last one ended
         self._events: "queue.SimpleQueue[Tuple[Any, ...]]" = queue.SimpleQueue()
@@ -75,6 +79,7 @@ class RecognizerProcess:
         self._fed = 0                  # chunks fed so far (the feeding thread)
         self._done = 0                 # the last chunk answered or lost
         self._in_speech = False
+        self._waiting_since = time.monotonic()     # the child's last answer, or chunks began to wait for it
         self._progress = threading.Condition()
         self._closing = threading.Event()
         self._child = self._spawn(0, "")       # SpeechError if the recogniser cannot be built
@@ -88,6 +93,8 @@ class RecognizerProcess:
         """Hand over a chunk of the 16 kHz stream (ValueError if it is not 16-bit audio); its number
         (1, 2, ...), which a `Heard` that ends on it carries."""
         data = samples_of(chunk).tobytes()
+        if self._done >= self._fed:
+            self._waiting_since = time.monotonic()
         self._fed += 1
         self._events.put(("chunk", self._fed, data))
         return self._fed
@@ -103,7 +110,10 @@ class RecognizerProcess:
 
     def results(self) -> List[Heard]:
         """The utterances finished (or lost) since the last call, oldest first, of the audio fed since
-        the last reset."""
+        the last reset. A child that has answered nothing for hang_timeout while chunks wait is killed
+        here (and replaced)."""
+        if self._fed > self._done and time.monotonic() - self._waiting_since > self.hang_timeout:
+            self._kill_hung()
         out: List[Heard] = []
         while True:
             try:
@@ -137,6 +147,12 @@ class RecognizerProcess:
         self._closing.set()
         self._events.put(("close",))
         self._sender.join(5.0)
+
+    def _kill_hung(self) -> None:
+        child = self._child
+        if not child.hung and child.process.process.poll() is None:
+            child.hung = True
+            child.process.process.kill()      # its reader sees it end, and the sender replaces it
 
     # ------------------------------------------------------------------ the threads
 
@@ -173,6 +189,7 @@ class RecognizerProcess:
                 break
             _, epoch, number, in_speech, recognition, compute_s = message
             with self._progress:
+                self._waiting_since = time.monotonic()
                 child.answered, child.answered_epoch, child.in_speech = number, epoch, in_speech
                 self._done, self._in_speech = max(self._done, number), in_speech
                 self._progress.notify_all()
@@ -217,6 +234,8 @@ class RecognizerProcess:
         if child.reader is not None:
             child.reader.join()
         ended = child.process.end()
+        if child.hung:
+            ended = "it answered nothing for %g s: killed" % self.hang_timeout
         self.last_death = "%s after %s" % (ended, child.error) if child.error else ended
         self.restarts += 1
         lost_epoch: Optional[int] = None
@@ -238,6 +257,7 @@ class RecognizerProcess:
                 self._closing.wait(backoff)
                 backoff = min(2.0 * backoff, BACKOFF[1])
                 continue
+            self._waiting_since = time.monotonic()
             self._child = new
             self._watch(new)
             return new

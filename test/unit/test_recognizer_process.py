@@ -207,6 +207,32 @@ def test_a_killed_child_is_replaced_and_the_answer_it_was_hearing_is_lost_not_gu
     assert process.poll() is not None                 # closing ends the child
 
 
+def test_a_child_that_answers_nothing_is_killed_and_replaced():
+    """A hung child (here: stopped) holds no tick; results() kills it after hang_timeout and a new
+    one hears the next answer."""
+    recognizer = RecognizerProcess(hang_timeout=1.0)
+    try:
+        stream = speech.chunks(in_stream(0.5, wav_yes(), 1.5))
+        for c in stream[:7]:
+            recognizer.feed(c)
+        assert recognizer.wait(30.0) and recognizer.in_speech
+        pause(recognizer)
+        recognizer.feed(stream[7])
+        heard, deadline = [], time.monotonic() + 30.0
+        while not heard and time.monotonic() < deadline:
+            heard = recognizer.results()
+            time.sleep(0.05)
+        assert [(h.recognition.answer, h.lost) for h in heard] == [(None, "it answered nothing for 1 s: killed")]
+        assert recognizer.restarts == 1
+        recognizer.reset(noise=True)
+        for c in stream:
+            recognizer.feed(c)
+        assert recognizer.wait(30.0)
+        assert [h.recognition.answer for h in recognizer.results()] == [YES]
+    finally:
+        recognizer.close()
+
+
 def test_a_recogniser_the_child_cannot_build_is_a_clear_error_at_once():
     bad = dialogue.Vocabulary(yes=("yes",), no=("xyzzyq",), fillers=())
     start = time.monotonic()
