@@ -72,7 +72,8 @@ class RecognizerProcess:
         self.start_timeout = start_timeout
         self.hang_timeout = hang_timeout
         self.restarts = 0              # children replaced
-        self.last_death = ""           # how the last one ended
+        self.failed_starts = 0         # new children that could not be started (tried again, with a backoff)
+        self.last_death = ""           # how the last one ended, or why the last new one did not start
         self._events: "queue.SimpleQueue[Tuple[Any, ...]]" = queue.SimpleQueue()
         self._results: "queue.SimpleQueue[Tuple[int, Heard]]" = queue.SimpleQueue()
         self._epoch = 0                # resets so far (the tick's thread)
@@ -254,6 +255,7 @@ class RecognizerProcess:
                 new = self._spawn(epoch, robot)
             except SpeechError as err:
                 self.last_death = str(err)
+                self.failed_starts += 1
                 self._closing.wait(backoff)
                 backoff = min(2.0 * backoff, BACKOFF[1])
                 continue

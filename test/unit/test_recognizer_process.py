@@ -242,6 +242,25 @@ def test_a_recogniser_the_child_cannot_build_is_a_clear_error_at_once():
     assert time.monotonic() - start < 20.0
 
 
+def test_a_new_child_that_cannot_start_is_counted_and_tried_again():
+    recognizer = RecognizerProcess()
+    try:
+        recognizer.vocabulary = dialogue.Vocabulary(yes=("yes",), no=("xyzzyq",), fillers=())   # (a broken install)
+        os.kill(recognizer.pid, signal.SIGKILL)
+        deadline = time.monotonic() + 30.0
+        while not recognizer.failed_starts and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert recognizer.restarts == 1 and recognizer.failed_starts >= 1
+        assert "lacks xyzzyq" in recognizer.last_death
+        recognizer.vocabulary = dialogue.DEFAULT_VOCABULARY       # mended: the next try (after 1 s) starts
+        for c in speech.chunks(in_stream(0.5, wav_yes(), 1.0)):
+            recognizer.feed(c)
+        assert recognizer.wait(30.0)
+        assert [h.recognition.answer for h in recognizer.results()] == [YES]
+    finally:
+        recognizer.close()
+
+
 def test_the_child_answers_where_sockets_have_a_default_timeout():
     """rospy sets socket.setdefaulttimeout(60) (hrc_tree.child_process makes its pair blocking)."""
     before = socket.getdefaulttimeout()

@@ -60,6 +60,7 @@ class DialogueNode:
             raise ValueError(str(err)) from None
         self.listening = False
         self.restarts = 0           # of the recogniser's process, logged
+        self.failed_starts = 0
         # The robot's own voice can reach the microphone only when it speaks aloud (~tts espeak): only
         # then are its words a path of the recogniser's grammars (they cost a yes some of its margin).
         self.echoes = self.recognizer is not None and tts == "espeak"
@@ -190,6 +191,10 @@ class DialogueNode:
             self.restarts = recognizer.restarts
             rospy.logwarn_throttle(60.0, "dialogue: the speech recogniser's process ended (%s): replaced by a new one "
                                    "(%d so far)" % (recognizer.last_death, self.restarts))
+        if recognizer.failed_starts != self.failed_starts:
+            self.failed_starts = recognizer.failed_starts
+            rospy.logerr_throttle(60.0, "dialogue: a new speech recogniser's process did not start (%s): tried again; "
+                                  "until one starts, nothing is heard" % recognizer.last_death)
 
     def _act(self, action: Any, now: float) -> None:
         if isinstance(action, dialogue.Say):
