@@ -34,6 +34,14 @@ def in_stream(*parts, seed=0):
     return np.clip(np.round(x), -32768, 32767).astype(np.int16)
 
 
+def hear(recognizer, chunks):
+    """Feed the chunks, wait for the child to answer them; the answers of the utterances it finished."""
+    for c in chunks:
+        recognizer.feed(c)
+    assert recognizer.wait(30.0)
+    return [h.recognition.answer for h in recognizer.results()]
+
+
 @pytest.fixture
 def child():
     recognizer = RecognizerProcess()
@@ -128,10 +136,7 @@ def test_a_reset_drops_what_the_child_finishes_after_it_for_audio_fed_before_it(
     resume(child)
     assert child.wait(30.0)
     assert child.results() == []                                          # not an answer to it
-    for c in yes:
-        child.feed(c)
-    assert child.wait(30.0)
-    assert [h.recognition.answer for h in child.results()] == [YES]      # audio after the reset counts
+    assert hear(child, yes) == [YES]                                      # audio after the reset counts
 
 
 @needs_espeak
@@ -197,10 +202,7 @@ def test_a_killed_child_is_replaced_and_the_answer_it_was_hearing_is_lost_not_gu
     assert child.restarts == 1 and child.last_death == "killed by SIGKILL"
     kill(child)                                       # between utterances: nothing was being heard
     child.reset(noise=True)
-    for c in stream:
-        child.feed(c)
-    assert child.wait(30.0)
-    assert [(h.recognition.answer, h.lost) for h in child.results()] == [(YES, "")]
+    assert hear(child, stream) == [YES]               # (a lost one would be None)
     assert child.restarts == 2
     process = child._child.process.process
     child.close()
@@ -225,10 +227,7 @@ def test_a_child_that_answers_nothing_is_killed_and_replaced():
         assert [(h.recognition.answer, h.lost) for h in heard] == [(None, "it answered nothing for 1 s: killed")]
         assert recognizer.restarts == 1
         recognizer.reset(noise=True)
-        for c in stream:
-            recognizer.feed(c)
-        assert recognizer.wait(30.0)
-        assert [h.recognition.answer for h in recognizer.results()] == [YES]
+        assert hear(recognizer, stream) == [YES]
     finally:
         recognizer.close()
 
@@ -253,10 +252,7 @@ def test_a_new_child_that_cannot_start_is_counted_and_tried_again():
         assert recognizer.restarts == 1 and recognizer.failed_starts >= 1
         assert "lacks xyzzyq" in recognizer.last_death
         recognizer.vocabulary = dialogue.DEFAULT_VOCABULARY       # mended: the next try (after 1 s) starts
-        for c in speech.chunks(in_stream(0.5, wav_yes(), 1.0)):
-            recognizer.feed(c)
-        assert recognizer.wait(30.0)
-        assert [h.recognition.answer for h in recognizer.results()] == [YES]
+        assert hear(recognizer, speech.chunks(in_stream(0.5, wav_yes(), 1.0))) == [YES]
     finally:
         recognizer.close()
 
@@ -270,10 +266,8 @@ def test_the_child_answers_where_sockets_have_a_default_timeout():
     finally:
         socket.setdefaulttimeout(before)
     try:
-        for c in speech.chunks(in_stream(0.5, wav_yes(), 1.0)):
-            recognizer.feed(c)
-        assert recognizer.wait(30.0)
-        assert [h.recognition.answer for h in recognizer.results()] == [YES] and recognizer.restarts == 0
+        assert hear(recognizer, speech.chunks(in_stream(0.5, wav_yes(), 1.0))) == [YES]
+        assert recognizer.restarts == 0
     finally:
         recognizer.close()
 
