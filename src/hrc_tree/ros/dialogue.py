@@ -6,8 +6,10 @@ out: ~tts `espeak` (espeak-ng) or `none` (printed and published only). Speech in
 (pocketsphinx yes/no on 16 kHz hrc_tree/Audio from ~audio), `topic` (std_msgs/String on ~answer)
 or `keyboard` (typed in this node's terminal). Audio and typed answers are taken only from their
 senders (/hrc/senders/audio, /hrc/senders/answer: hrc_tree.ros.checks), the rest dropped and
-logged. Callbacks only enqueue; a timer drives the hrc_tree.dialogue.Negotiator, polls the TTS and
-feeds the recogniser.
+logged. Callbacks only enqueue; a timer drives the hrc_tree.dialogue.Negotiator and polls the TTS.
+The recogniser decodes in a child process (hrc_tree.recognizer_process): the audio callback hands
+each chunk of a sender's over to it while the node listens, and the tick takes the utterances it has
+finished, without waiting for it.
 
 Parameters: ~tts (espeak), ~asr (speech), ~audio (/hrc/audio), ~answer (/hrc/answer),
 ~config (default config/dialogue.yaml), ~tree (objects; default config/tea_table.yaml),
@@ -27,6 +29,7 @@ from std_msgs.msg import String
 from hrc_tree import dialogue, speech
 from hrc_tree.files import config_file
 from hrc_tree.msg import Audio, DialogueEvent, Issue, ObjectStatus, Resolution
+from hrc_tree.recognizer_process import RecognizerProcess
 from hrc_tree.ros import checks, convert, names, plumbing
 from hrc_tree.ros.executor import HoldCaller
 
@@ -52,10 +55,12 @@ class DialogueNode:
         try:
             self.tts: Any = (speech.EspeakTTS(voice.voice, voice.speed, voice.pitch, warn=rospy.logwarn)
                              if tts == "espeak" else speech.PrintTTS(prefix="dialogue: robot says: "))
-            self.recognizer = speech.YesNoRecognizer(self.config.asr, self.config.answers) if asr == "speech" else None
+            self.recognizer = RecognizerProcess(self.config.asr, self.config.answers) if asr == "speech" else None
         except speech.SpeechError as err:
             raise ValueError(str(err)) from None
         self.listening = False
+        self.restarts = 0           # of the recogniser's process, logged
+        self.failed_starts = 0
         # The robot's own voice can reach the microphone only when it speaks aloud (~tts espeak): only
         # then are its words a path of the recogniser's grammars (they cost a yes some of its margin).
         self.echoes = self.recognizer is not None and tts == "espeak"
@@ -81,7 +86,7 @@ class DialogueNode:
         self.audio_topic = rospy.resolve_name(rospy.get_param("~audio", names.AUDIO))
         self.answer_topic = rospy.resolve_name(rospy.get_param("~answer", names.ANSWER))
         if asr == "speech":
-            rospy.Subscriber(self.audio_topic, Audio, lambda msg: self.inbox.put(("audio", msg)), queue_size=100)
+            rospy.Subscriber(self.audio_topic, Audio, self._audio, queue_size=100)
         elif asr == "topic":
             rospy.Subscriber(self.answer_topic, String, lambda msg: self.inbox.put(("answer", msg)), queue_size=10)
         else:
@@ -90,9 +95,20 @@ class DialogueNode:
         rate = plumbing.number_param("~rate", 20.0)
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), plumbing.timer_callback(self._tick))
         rospy.on_shutdown(self.tts.close)
+        if self.recognizer is not None:
+            rospy.on_shutdown(self.recognizer.close)
         rospy.loginfo("dialogue: tts %s, asr %s, hold via %s", tts, asr, rospy.resolve_name(self.hold.name))
 
     # ---------------------------------------------------------------- threads that only enqueue
+
+    def _audio(self, msg: Audio) -> None:
+        """A chunk of ~audio from a sender of /hrc/senders/audio at 16 kHz: handed to the recogniser's
+        process while listening (its decoding starts as the chunk comes, not at the next tick); any
+        other goes to the tick, which drops and logs it."""
+        if checks.caller_of(msg) not in self.senders["audio"] or msg.sample_rate != speech.RATE:
+            self.inbox.put(("audio", msg))
+        elif self.listening and self.recognizer is not None:
+            self.recognizer.feed(np.asarray(msg.samples, dtype=np.int16))
 
     def _keyboard(self) -> None:
         while not rospy.is_shutdown():
@@ -126,9 +142,12 @@ class DialogueNode:
             elif what == "words":
                 if self.listening:
                     n.on_heard(item, now)
-            elif what == "audio":
+            elif what == "audio":               # (the audio callback sends only chunks it does not take)
                 if self.inbound.allowed(self.audio_topic, item, self.senders["audio"]):
-                    self._hear(item, now)
+                    self.log.warn("rate-%d" % item.sample_rate, "dialogue: audio at %d Hz dropped (the recogniser "
+                                  "takes %d)" % (item.sample_rate, speech.RATE))
+        if self.recognizer is not None:
+            self._hear(self.recognizer, now)
         said = self.tts.poll()
         for _ in range(said):
             n.on_speech_done(now)
@@ -158,16 +177,24 @@ class DialogueNode:
             self.inbound.drop(topic, msg, cause, reason)
         return not cause
 
-    def _hear(self, msg: Audio, now: float) -> None:
-        if msg.sample_rate != speech.RATE:
-            self.log.warn("rate-%d" % msg.sample_rate, "dialogue: audio at %d Hz dropped (the recogniser takes %d)"
-                          % (msg.sample_rate, speech.RATE))
-            return
-        if not self.listening or self.recognizer is None:
-            return
-        if self.recognizer.feed(np.asarray(msg.samples, dtype=np.int16)):
-            words = self.recognizer.end_of_utterance()
-            self.negotiator.on_heard(words, now)
+    def _hear(self, recognizer: RecognizerProcess, now: float) -> None:
+        """The utterances the recogniser's process has finished; a process that ended is logged (it
+        has been replaced; an answer lost with it comes as unclear words, and the question is asked
+        again)."""
+        for heard in recognizer.results():
+            if heard.lost:
+                rospy.logwarn_throttle(60.0, "dialogue: the speech recogniser's process ended (%s) while it heard "
+                                       "an utterance: taken as unclear" % heard.lost)
+            if self.listening:
+                self.negotiator.on_heard(heard.recognition.words, now)
+        if recognizer.restarts != self.restarts:
+            self.restarts = recognizer.restarts
+            rospy.logwarn_throttle(60.0, "dialogue: the speech recogniser's process ended (%s): replaced by a new one "
+                                   "(%d so far)" % (recognizer.last_death, self.restarts))
+        if recognizer.failed_starts != self.failed_starts:
+            self.failed_starts = recognizer.failed_starts
+            rospy.logerr_throttle(60.0, "dialogue: a new speech recogniser's process did not start (%s): tried again; "
+                                  "until one starts, nothing is heard" % recognizer.last_death)
 
     def _act(self, action: Any, now: float) -> None:
         if isinstance(action, dialogue.Say):
