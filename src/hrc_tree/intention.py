@@ -57,7 +57,9 @@ Three rules give the SimScore and the rank. ``rule: paper`` (:class:`PaperRule`)
 ``rule: reach`` (:class:`ReachRule`) also uses how far the hand is going. ``rule: bayes``
 (:class:`BayesRule`, the default) is each object's posterior under a family of reach models wide
 enough for a person never measured; after every reach whose target became known it learns the
-person (:class:`hrc_tree.person.PersonModel`), so later reaches are named earlier.
+person (:class:`hrc_tree.person.PersonModel`), so later reaches are named earlier, and where the
+hand rested before each movement (away from the objects) is learned as one of the person's rest
+places, where *no object* mostly ends.
 bench/intention.py measures the three against a Bayes-limit oracle on reach models none of them is
 built from.
 """
@@ -356,7 +358,9 @@ class BayesRule:
     running sums. t0 runs over a grid from 0.6 s before the movement was detected to 1 s after, T over
     ``bayes_duration`` (log-spaced, weighted by the person's durations), p by the person's profiles.
     *No object* (a return, a fidget): the movement ends anywhere (``bayes_null_spread`` around the
-    rest) and bows either way; its prior is ``bayes_null``. When even the best hypothesis fits the
+    rest) and bows either way; once the person's rest places are learned (where their movements for
+    no object came to rest, :meth:`hrc_tree.person.PersonModel.rest_places`), mostly there; its
+    prior is ``bayes_null``. When even the best hypothesis fits the
     path worse than the noise (χ² per degree of freedom κ > 1), the likelihood is tempered by 1/κ: a
     path none of the models follows is weaker evidence than its frames' count.
     SimScore_i = P(i | path); rank = log P(i | path), the rank of *no object* log P(none | path);
@@ -379,6 +383,16 @@ class BayesRule:
         self.priors = priors
         self._prior_rest = config.bayes_rest ** -2
         self._prior_null_end = config.bayes_null_spread ** -2
+        # where a movement for no object ends (off the rest, per axis): anywhere around the rest, or,
+        # once the person's rest places are learned, mostly there
+        wide = (np.zeros(2), np.full(2, self._prior_null_end))
+        if priors.rests is None:
+            self._null_ends = [(0.0,) + wide]
+        else:
+            (mean, sd, share) = priors.rests
+            self._null_ends = [(math.log(1.0 - share),) + wide,
+                               (math.log(share), np.asarray(mean, dtype=float) - self.origin,
+                                np.asarray(sd, dtype=float) ** -2)]
         self._log_null = math.log(config.bayes_null) if config.bayes_null > 0 else -math.inf
         self._log_object = math.log(max(1.0 - config.bayes_null, 1e-12))
         short, long = config.bayes_duration
@@ -503,20 +517,23 @@ class BayesRule:
         return {"chi2": chi2, "log_norm": log_norm, "along": post_a, "across": post_q, "curve": post_c,
                 "skew": post_k / np.maximum(L, _EPS)}
 
-    def _null_evidence(self, rows: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
-        """χ² and log normaliser of *no object* per active hypothesis: per axis z = (1 − s)·δ + s·E
+    def _null_evidence(self, rows: np.ndarray, end: np.ndarray,
+                       end_precision: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+        """χ² and log normaliser of *no object* per active hypothesis, its movement ending around
+        `end` (off the rest, per axis) with `end_precision`: per axis z = (1 − s)·δ + s·E
         + sin(π s)·C."""
         w = self._inv_noise2
-        pr, pe, pc = self._prior_rest, self._prior_null_end, self.priors.curve[1] ** -2
+        pr, pc = self._prior_rest, self.priors.curve[1] ** -2
         ws, wss, wb, wsb, wbb = (x[rows] for x in (self._ws, self._wss, self._wb, self._wsb, self._wbb))
         s_mm, s_ms, s_mb = self._sw - 2.0 * ws + wss, ws - wss, wb - wsb
         chi2 = np.zeros(rows.size)
         log_norm = np.zeros(rows.size)
         for axis in (0, 1):
+            pe, me = float(end_precision[axis]), float(end[axis])
             ys, yb = self._wsz[rows, axis], self._wbz[rows, axis]
             quad, det, _, _ = _gauss3(w * s_mm + pr, w * s_ms, w * s_mb, w * wss + pe, w * wsb, w * wbb + pc,
-                                      w * (self._wz[axis] - ys), w * ys, w * yb)
-            chi2 += w * self._wzz[axis, axis] - quad
+                                      w * (self._wz[axis] - ys), w * ys + pe * me, w * yb)
+            chi2 += w * self._wzz[axis, axis] + pe * me * me - quad
             log_norm += -0.5 * det + 0.5 * math.log(pr * pe * pc)
         return chi2, log_norm
 
@@ -540,11 +557,13 @@ class BayesRule:
             return flat, np.log(flat), -math.inf
         self._objects = objects.copy()
         fit = self._object_evidence(objects, rows)
-        null_chi2, null_norm = self._null_evidence(rows)
-        kappa = self.misfit(min(float(fit["chi2"].min()), float(null_chi2.min())))
+        nulls = [(log_share, self._null_evidence(rows, end, precision))
+                 for log_share, end, precision in self._null_ends]
+        kappa = self.misfit(min([float(fit["chi2"].min())] + [float(chi2.min()) for _, (chi2, _) in nulls]))
         self.kappa = kappa
         each = self._tempered(fit["chi2"], fit["log_norm"], kappa, rows)
-        null_each = self._tempered(null_chi2, null_norm, kappa, rows)
+        null_each = _logsumexp(np.array([log_share + self._tempered(chi2, norm, kappa, rows)
+                                         for log_share, (chi2, norm) in nulls]), axis=0)
         self._prune(rows, np.maximum(each.max(axis=1), null_each))
         per_object = _logsumexp(each, axis=0)
         if self._object_prior is not None and len(self._object_prior) == len(objects):
@@ -575,9 +594,13 @@ class BayesRule:
                  - 0.5 * (across - mean_q) ** 2 / var_q - 0.5 * math.log(2 * math.pi * var_q))
         count = int(np.count_nonzero(candidates))
         log_p = np.where(candidates, log_p + self._log_object - math.log(max(count, 1)), -np.inf)
-        var_e = self._prior_null_end ** -1 + noise2
         gap = stop[:2] - self.origin
-        log_null = self._log_null - float(gap @ gap) / (2 * var_e) - math.log(2 * math.pi * var_e)
+        ends = []
+        for log_share, end, precision in self._null_ends:
+            var_e = 1.0 / precision + noise2
+            ends.append(log_share - float(np.sum((gap - end) ** 2 / (2 * var_e)))
+                        - 0.5 * float(np.sum(np.log(2 * math.pi * var_e))))
+        log_null = self._log_null + float(_logsumexp(np.array(ends)))
         top = max(float(log_p.max()), log_null)
         p = np.exp(log_p - top)
         return p / (p.sum() + math.exp(log_null - top))
@@ -608,6 +631,7 @@ _MOVING = "moving"      # an episode: its frames are scored
 _WITH = "with"          # the hand reached the Started object, or carries it
 _TRACK_LEAD = 0.8       # s of samples before a detected movement given to the rule
 _SETTLE_S = 1.0         # s at rest that end an episode that named no object
+_RESTED_S = 0.5         # s still before a movement: where the hand was is a rest place (not a pause)
 _RESUME_S = 1.5         # s: a movement this soon after the last one moved resumes it (a hesitation)
 _RESUME_WEIGHT = 0.5    # the share of its prior a resumed movement takes from where the last was heading
 
@@ -798,10 +822,24 @@ class IntentionTracker:
         track = [(ts, p) for ts, p in motion.recent(onset - _TRACK_LEAD) if ts < t]   # this frame: scored next
         episode = Episode(track, self._h0, onset, motion.noise, priors, carried)
         self._rule = self._rule_class(c, episode)
+        self._learn_rest()
         self._reaimed = self._claim >= 0           # a reach resumed after a question's pause: not learned
         self._lesson = None
         self._stop_seen = motion.still_since
         self._phase = _MOVING
+
+    def _learn_rest(self) -> None:
+        """Where the movement just begun started is one of this person's rest places if the hand
+        had rested there (_RESTED_S: not a pause) away from every object (reach_radius: a hand at
+        an object may be about to take it)."""
+        rest = self._motion.rest
+        if not self.config.learn or not isinstance(self._rule, BayesRule) or rest is None:
+            return
+        if self._motion.rested_for < _RESTED_S:
+            return
+        if min(self._plane_distance(rest, i) for i in range(len(self.names))) <= self.config.reach_radius:
+            return
+        self.person.learn_rest(float(rest[0]), float(rest[1]))
 
     def _at_rest(self, hand: np.ndarray, t: float) -> None:
         """The hand is still during an episode: the reach is over, paused, or was not one."""

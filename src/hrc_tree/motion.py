@@ -50,6 +50,8 @@ class HandMotion:
         self.moving = False
         self.still_since: Optional[float] = None   # while the hand is still: since when
         self.moved_at: Optional[float] = None      # the last onset
+        self.rested_for = 0.0                      # s the hand had been still before the last onset
+        self._still_span: Optional[Tuple[float, float]] = None   # (began, last still frame) of this stillness
         self._residuals: Deque[float] = deque(maxlen=_NOISE_SAMPLES)
         self._far = 0
 
@@ -75,6 +77,7 @@ class HandMotion:
         if self.rest is None:
             self.rest = p.copy()
             self.still_since = t
+            self._still_span = (t, t)
             return ""
         window = [q for s, q in samples if s >= t - self.still_time]
         still = False
@@ -86,8 +89,11 @@ class HandMotion:
         if not self.moving:
             self._measure_noise()
         if still:
-            if self.still_since is None:
-                self.still_since = t
+            if self.still_since is None or self._still_span is None:   # still since its window began
+                self.still_since = t if self.still_since is None else self.still_since
+                self._still_span = (t - self.still_time, t)
+            else:
+                self._still_span = (self._still_span[0], t)
             self.rest = np.mean(window, axis=0)
         else:
             self.still_since = None
@@ -106,6 +112,9 @@ class HandMotion:
         if self._far >= 2:
             self.moving = True
             self.moved_at = t
+            span = self._still_span
+            self.rested_for = 0.0 if span is None else span[1] - span[0]
+            self._still_span = None
             self.still_since = None
             return ONSET
         return ""

@@ -2,9 +2,12 @@
 
 A :class:`PersonModel` keeps, for the last ``KEPT`` reaches whose target became known, the reach's
 estimated duration, where the hand stopped relative to the object (short of it along the approach,
-beside it across), its lateral curve and how much of it fitted each velocity profile. From them it
-gives the priors of ``rule: bayes`` (:class:`hrc_tree.intention.BayesRule`): each is the wide prior
-of the config (a person never measured) shrunk towards the person's own values as reaches come in::
+beside it across), its lateral curve and how much of it fitted each velocity profile; and, for the
+last ``KEPT`` movements that named no object (a return to rest, a fidget), where the hand came to
+rest: the person's rest places. From them it gives the priors of ``rule: bayes``
+(:class:`hrc_tree.intention.BayesRule`): each is the wide prior of the config (a person never
+measured) shrunk towards the person's own values as reaches come in; the rest places give where a
+movement for no object ends (:attr:`ReachPriors.rests`)::
 
     person = PersonModel.load(path)          # or PersonModel() for a new person
     prior = person.priors(config)            # -> ReachPriors
@@ -31,6 +34,11 @@ WIDE_SHARE = 0.05       # share of the duration prior kept flat over the whole r
 FLOOR = {"log_duration": 0.06, "stop_along": 0.006, "stop_across": 0.006, "curve": 0.006, "skew": 0.02}
 OWN_SPREAD = 2.0        # a first guess of a person's own spread, × FLOOR
 OWN_WEIGHT = 2.0        # reaches' worth of that guess
+REST_GUESS = 0.10      # m: a first guess of the spread of a person's rest places (per axis)
+REST_FLOOR = 0.03      # m: the narrowest that spread may be
+# at most this share of the movements for no object end at the rest places: the others (a gesture, an
+# adjustment, a reach for something not in the task) may end anywhere
+REST_SHARE = 0.5
 LOG_CENTRE = math.log(1.1)   # the middle of the durations (log s) and their spread over persons
 FLAT_LOG_SD = 0.35           # (a flat prior over 0.6-2.0 s has this sd in log T)
 FIELDS = ("log_duration", "stop_along", "stop_across", "curve", "skew")
@@ -61,6 +69,9 @@ class ReachPriors:
     log_duration: Tuple[float, Optional[float]]
     profiles: Tuple[float, ...]
     reaches: int = 0
+    # where a movement for no object ends, once rest places were learned: ((x, y) mean, (x, y) sd in
+    # the table frame, and the share of such movements that end there; the rest: anywhere)
+    rests: Optional[Tuple[Tuple[float, float], Tuple[float, float], float]] = None
 
     def duration_weights(self, durations: Sequence[float]) -> List[float]:
         """Prior weight of each duration of a grid (log-spaced): flat before any reach is learned,
@@ -81,6 +92,30 @@ class PersonModel:
     reaches: int = 0                                           # learned in all, ever
     recent: Dict[str, List[float]] = field(default_factory=lambda: {k: [] for k in FIELDS})
     profile_mass: List[float] = field(default_factory=list)    # summed profile shares
+    rests: List[List[float]] = field(default_factory=list)     # [x, y] where movements for no object ended
+
+    def learn_rest(self, x: float, y: float) -> None:
+        """Add where the hand came to rest after a movement that named no object (table frame, m)."""
+        if not (math.isfinite(x) and math.isfinite(y)):
+            return
+        self.rests.append([float(x), float(y)])
+        del self.rests[:-KEPT]
+
+    def rest_places(self) -> Optional[Tuple[Tuple[float, float], Tuple[float, float], float]]:
+        """Where this person's movements for no object end: the mean and the spread (per axis) of
+        the rest places learned, widened by OWN_WEIGHT places' worth of REST_GUESS and by the
+        uncertainty of the mean, and the share of such movements that end there (n / (n +
+        OWN_WEIGHT), at most REST_SHARE: the others may end anywhere). None before any."""
+        n = len(self.rests)
+        if n == 0:
+            return None
+        mean = [sum(r[k] for r in self.rests) / n for k in (0, 1)]
+        sd = []
+        for k in (0, 1):
+            scatter = sum((r[k] - mean[k]) ** 2 for r in self.rests)
+            var = max((scatter + OWN_WEIGHT * REST_GUESS ** 2) / (n + OWN_WEIGHT), REST_FLOOR ** 2)
+            sd.append(math.sqrt(var * (1.0 + 1.0 / n)))
+        return ((mean[0], mean[1]), (sd[0], sd[1]), min(n / (n + OWN_WEIGHT), REST_SHARE))
 
     def learn(self, estimate: ReachEstimate) -> None:
         """Add one reach whose target became known."""
@@ -128,7 +163,7 @@ class PersonModel:
         total = sum(mass) + profiles
         weights = tuple((1.0 + m) / total for m in mass)
         return ReachPriors(update("stop_along", along), update("stop_across", across), update("curve", curve),
-                           update("skew", skew), log_duration, weights, self.reaches)
+                           update("skew", skew), log_duration, weights, self.reaches, self.rest_places())
 
     # ---------------------------------------------------------------- the file
 
@@ -136,7 +171,8 @@ class PersonModel:
         """A plain mapping for YAML."""
         return {"reaches": self.reaches,
                 "recent": {k: [round(v, 5) for v in self.recent.get(k, [])] for k in FIELDS},
-                "profile_mass": [round(m, 4) for m in self.profile_mass]}
+                "profile_mass": [round(m, 4) for m in self.profile_mass],
+                "rests": [[round(v, 4) for v in r] for r in self.rests]}
 
     @classmethod
     def from_data(cls, data: Any, source: str) -> "PersonModel":
@@ -144,10 +180,10 @@ class PersonModel:
         if data is None:
             return cls()
         if not isinstance(data, dict):
-            raise TreeError(source, "", "expected a mapping (reaches, recent, profile_mass)")
-        unknown = sorted(str(k) for k in data if k not in ("reaches", "recent", "profile_mass"))
+            raise TreeError(source, "", "expected a mapping (reaches, recent, profile_mass, rests)")
+        unknown = sorted(str(k) for k in data if k not in ("reaches", "recent", "profile_mass", "rests"))
         if unknown:
-            raise TreeError(source, unknown[0], "unknown key (expected reaches, recent, profile_mass)")
+            raise TreeError(source, unknown[0], "unknown key (expected reaches, recent, profile_mass, rests)")
         reaches = data.get("reaches", 0)
         if isinstance(reaches, bool) or not isinstance(reaches, int) or reaches < 0:
             raise TreeError(source, "reaches", "expected a whole number >= 0, got %r" % (reaches,))
@@ -160,6 +196,15 @@ class PersonModel:
                 raise TreeError(source, "recent/%s" % key, "unknown key (expected one of %s)" % ", ".join(FIELDS))
             model.recent[key] = _numbers(values, source, "recent/%s" % key)[-KEPT:]
         model.profile_mass = _numbers(data.get("profile_mass") or [], source, "profile_mass")
+        rests = data.get("rests") or []
+        if not isinstance(rests, list):
+            raise TreeError(source, "rests", "expected a list of [x, y] in metres")
+        for k, place in enumerate(rests):
+            xy = _numbers(place, source, "rests/%d" % k)
+            if len(xy) != 2:
+                raise TreeError(source, "rests/%d" % k, "expected [x, y] in metres, got %r" % (place,))
+            model.rests.append(xy)
+        del model.rests[:-KEPT]
         return model
 
     @classmethod

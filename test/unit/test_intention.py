@@ -658,6 +658,44 @@ def test_learning_can_be_switched_off_and_a_withdrawn_started_teaches_nothing():
     assert track.started is None and track.person.reaches == 0
 
 
+def rests_learned(start, rest_s, **changes):
+    """The rest places a new person's tracker learns from one reach (for the teapot) from `start`
+    after `rest_s` at rest there."""
+    person = PersonModel()
+    feed(IntentionTracker(TEA, replace(IntentionConfig(), **changes), person),
+         *reach_track(np.asarray(start, dtype=float), TEAPOT + (0.04, 0.0, 0.05), rest_s=rest_s))
+    return person.rests
+
+
+def test_where_the_hand_rested_before_a_movement_is_learned_as_a_rest_place_away_from_objects():
+    assert rests_learned(REST_AT, 0.8) == [pytest.approx(list(REST_AT[:2]), abs=0.02)]   # (the onset pulls it)
+    assert rests_learned(REST_AT, 0.2) == []                   # 0.2 s still: a pause, not a rest
+    assert rests_learned(REST_AT, 0.8, learn=False) == []
+    beside_cup = CUP + (0.08, 0.0, 0.05)                       # at an object: about to take it, maybe
+    assert rests_learned(beside_cup, 0.8) == []
+    assert len(rests_learned(beside_cup, 0.8, reach_radius=0.05)) == 1
+
+
+def test_learned_rest_places_make_a_reach_away_from_them_less_likely_to_be_no_object():
+    times, hands = reach_track(REST_AT, CUP + (0.04, 0.0, 0.05))
+    track = [(float(t), h) for t, h in zip(times, hands) if t <= 0.45]
+    objects = np.array([TEA[n].start for n in TEA])
+    person = PersonModel()
+    nulls = []
+    for _ in range(2):
+        priors = person.priors((-0.04, 0.03), (0.0, 0.04), (0.0, 0.045), (0.0, 0.1), 3)
+        rule = BayesRule(IntentionConfig(), Episode(track[:-1], REST_AT, 0.1, 0.005, priors))
+        rule.update(track[-1][1], track[-1][0])
+        posterior, _, null = rule.score(track[-1][1], objects)
+        assert posterior.sum() + math.exp(null) == pytest.approx(1.0)
+        nulls.append(math.exp(null))
+        stop = rule.stop_posterior(REST_AT + (0.02, 0.0, 0.0), objects, np.ones(len(objects), dtype=bool))
+        assert stop.sum() < 0.5                                # resting where it rests: no object
+        for k in range(6):                                     # this person rests around REST_AT
+            person.learn_rest(REST_AT[0] + 0.02 * (k % 3 - 1), REST_AT[1] + 0.03 * (k % 2))
+    assert nulls[1] < nulls[0] / 1.5
+
+
 # --------------------------------------------------------------------------- the reach rule
 
 

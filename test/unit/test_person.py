@@ -69,7 +69,30 @@ def test_the_person_file_round_trips(tmp_path):
     assert open(path).read().startswith("# hrc_tree intention")
 
 
+def test_rest_places_give_where_movements_for_no_object_end_and_round_trip(tmp_path):
+    person = PersonModel()
+    assert person.priors(*WIDE).rests is None                    # none learned: anywhere
+    person.learn_rest(0.55, 0.10)
+    (mean, sd, share) = person.rest_places()
+    assert mean == pytest.approx((0.55, 0.10)) and sd[0] > 0.1 and share == pytest.approx(1 / 3)
+    for k in range(KEPT + 5):
+        person.learn_rest(0.60 + 0.01 * (k % 3 - 1), -0.20 + 0.01 * (k % 5 - 2))
+    person.learn_rest(float("nan"), 0.0)                         # not a place
+    assert len(person.rests) == KEPT
+    (mean, sd, share) = person.priors(*WIDE).rests
+    assert mean == pytest.approx((0.60, -0.20), abs=0.005) and 0.03 <= min(sd) and max(sd) < 0.04
+    assert share == pytest.approx(0.5)                           # the others may end anywhere
+    path = str(tmp_path / "ann.yaml")
+    person.save(path)
+    again = PersonModel.load(path)
+    (mean2, sd2, share2), (mean, sd, share) = again.rest_places(), person.rest_places()
+    assert mean2 == pytest.approx(mean, abs=1e-3) and sd2 == pytest.approx(sd, abs=1e-3) and share2 == share
+
+
 @pytest.mark.parametrize("body, where", [
+    ("rests: {x: 1}\n", "rests: expected a list of [x, y]"),
+    ("rests: [[0.5, 0.1], [0.5]]\n", "rests/1: expected [x, y]"),
+    ("rests: [[0.5, north]]\n", "rests/0: expected a list of finite numbers"),
     ("[1, 2]\n", "expected a mapping"),
     ("reaches: -1\n", "reaches: expected a whole number"),
     ("reaches: 1\ncolour: red\n", "colour: unknown key"),
