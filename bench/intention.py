@@ -54,6 +54,7 @@ TENTHS = tuple(round(0.1 * k, 1) for k in range(1, 11))
 HALF = TENTHS.index(0.5)
 CONFIDENT = 0.95         # the oracle's posterior of the target that counts as sure
 DECIDE = 0.98            # the oracle decides (its Started) once its posterior of an object is this high
+WIDE_QUADRATURE = 768    # points of the wide-prior oracle (model (a)'s shape, the issue's wide ranges)
 SKIN = (120, 160, 220)   # BGR of the synthetic hand (HSV 9, 116, 220)
 RED = (0, 0, 200)        # BGR of Baxter's arm: skin for the HSV range, outside the workspace
 
@@ -193,21 +194,25 @@ def _add_oracle(tally: Dict[str, Any], post: np.ndarray, j: int, number: int) ->
     tally["map"] += best == j
     tally["sure"] += post[:, j] >= CONFIDENT
     decided = np.nonzero(post.max(axis=1) >= DECIDE)[0]
+    by_half = False
     if decided.size:
         k = int(decided[0])
         if best[k] == j:
             tally["decided"][k:] += 1
+            by_half = k <= HALF
         else:
             tally["decided_wrong"] += 1
-    slot = tally["by_reach"].setdefault(number, [0, 0])
+    slot = tally["by_reach"].setdefault(number, [0, 0, 0])
     slot[0] += 1
     slot[1] += int(best[HALF] == j)
+    slot[2] += int(by_half)
 
 
 def _oracle_row(tally: Dict[str, Any], n: int) -> Dict[str, Any]:
     return {"map": list(tally["map"] / n), "sure": list(tally["sure"] / n), "decided": list(tally["decided"] / n),
             "decided_wrong": tally["decided_wrong"] / n,
-            "by_reach": {str(k): v[1] / v[0] for k, v in sorted(tally["by_reach"].items())}}
+            "by_reach": {str(k): v[1] / v[0] for k, v in sorted(tally["by_reach"].items())},
+            "by_reach_decided": {str(k): v[2] / v[0] for k, v in sorted(tally["by_reach"].items())}}
 
 
 def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
@@ -227,6 +232,11 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
                                                "first_started": 0, "withdrawn": 0, "last_right": 0, "taken_right": 0,
                                                "spurious": 0, "by_reach": {}} for rule in rules}
     oracles = {"model": _oracle_tally(), "person": _oracle_tally()}
+    wide = task.get("wide") and task["model"] == "reach"       # the wide-prior oracle of model (a)
+    if wide:
+        oracles["wide"] = _oracle_tally()
+        wide_person = persons.wide_reach_person()
+        wide_draws = model.draws(WIDE_QUADRATURE, None)
     crowd_rng = np.random.default_rng(list(task["seed"]) + [7])
     size = int(round(model.population * task["population"]))
     crowd = persons.stack([model.draw_person(crowd_rng) for _ in range(size)])
@@ -256,7 +266,10 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
             for i, (reach, onset, _) in enumerate(windows):
                 candidates = [j for j in range(len(names)) if placed_at.get(j, math.inf) > onset]
                 j = candidates.index(reach.target)
-                for key, (who, draws) in (("model", (crowd, crowd_draws)), ("person", (person, own_draws))):
+                which = [("model", (crowd, crowd_draws)), ("person", (person, own_draws))]
+                if wide:
+                    which.append(("wide", (wide_person, wide_draws)))
+                for key, (who, draws) in which:
                     post = oracle_posteriors(model, who, draws, person["noise"], reach, onset, positions, candidates,
                                              times, seen, missing)
                     _add_oracle(oracles[key], post, j, number + i)
@@ -288,6 +301,8 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
         "rest_minutes": rest_seconds / 60.0, "seconds": time.perf_counter() - started_at,
         "oracle": _oracle_row(oracles["model"], n), "oracle_person": _oracle_row(oracles["person"], n),
         "rules": {}}
+    if wide:
+        row["oracle_wide"] = _oracle_row(oracles["wide"], n)
     for rule, t in tally.items():
         row["rules"][rule] = {
             "lead": list(t["lead"] / n), "started": list(t["by"] / n), "wrong": t["wrong"] / n,
@@ -300,7 +315,8 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
 
 def intention_bench(config: IntentionConfig, models: Sequence[str], layout_names: Sequence[str],
                     rates: Sequence[float], rules: Sequence[str], persons_per_row: int, sessions: int,
-                    seed: int, jobs: int, population: int, quality: float = 1.0) -> List[Dict[str, Any]]:
+                    seed: int, jobs: int, population: int, quality: float = 1.0,
+                    wide: bool = False) -> List[Dict[str, Any]]:
     """Every model × layout × rate (the same persons and frames for every rule)."""
     all_layouts = persons.layouts(tea_table())
     tasks = []
@@ -310,7 +326,7 @@ def intention_bench(config: IntentionConfig, models: Sequence[str], layout_names
                 tasks.append({"model": model, "layout": layout, "objects": all_layouts[layout], "rate": rate,
                               "persons": persons_per_row, "sessions": sessions, "reaches": 2,
                               "seed": [seed, m, k, int(rate)], "config": config, "rules": list(rules),
-                              "quality": quality, "population": population})
+                              "quality": quality, "population": population, "wide": wide})
     if jobs > 1:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
             return list(pool.map(run_row, tasks))
@@ -422,6 +438,26 @@ def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name:
                 100 * np.mean([r["rules"]["bayes"]["by_reach"][key]["started"] for r in have]),
                 100 * np.mean([r["oracle"]["by_reach"][key] for r in have]),
                 100 * np.mean([r["oracle_person"]["by_reach"][key] for r in have])))
+    wide_rows = [r for r in rows if "oracle_wide" in r]
+    if wide_rows:
+        lines += ["", "the wide-prior oracle of (a): it knows model (a)'s shape, the onset and the start, and of the "
+                  "person only the issue's wide ranges (durations 0.6-2.0 s, a stop 0-8 cm short of or beside the "
+                  "object, a curve of up to ±8 cm). Deciding at %.2f: right by half, wrong in all; beside it the "
+                  "model oracle deciding, the rule's Started by half; and on the person's first reach" % DECIDE]
+        for layout in layout_names:
+            chosen = [r for r in wide_rows if r["layout"] == layout]
+            if not chosen:
+                continue
+            first = [r for r in chosen if "0" in r["oracle_wide"]["by_reach"]]
+            lines.append("  %-9s: wide %3.0f %%, wrong %4.1f %% | model oracle %3.0f %% | %s %3.0f %% | first reach: "
+                         "wide %3.0f %%, model oracle %3.0f %%, %s %3.0f %%" % (
+                             layout, 100 * pooled(rows, "reach", layout, "decided", "oracle_wide")[HALF],
+                             100 * pooled(rows, "reach", layout, "decided_wrong", "oracle_wide"),
+                             100 * pooled(rows, "reach", layout, "decided")[HALF], rules[0],
+                             100 * pooled(rows, "reach", layout, "started", rules[0])[HALF],
+                             100 * np.mean([r["oracle_wide"]["by_reach_decided"]["0"] for r in first]),
+                             100 * np.mean([r["oracle"]["by_reach_decided"]["0"] for r in first]), rules[0],
+                             100 * np.mean([r["rules"][rules[0]]["by_reach"]["0"]["started"] for r in first])))
     minutes = sum(r["rest_minutes"] for r in rows)
     for rule in rules:
         spurious = sum(r["rules"][rule]["spurious"] for r in rows)
@@ -447,6 +483,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     parser.add_argument("--population", type=float, default=None,
                         help="scale of the model oracle's points (a person each; default 1, 1/16 quick)")
     parser.add_argument("--quadrature", type=float, default=1.0, help="scale of the person oracle's quadrature")
+    parser.add_argument("--wide-oracle", action="store_true",
+                        help="also the wide-prior oracle on model (a): its shape, only the issue's wide ranges")
     parser.add_argument("--config", default=None, help="settings (default config/intention.yaml)")
     parser.add_argument("--report", default=None, metavar="JSON", help="print the report of a saved --json run")
     args = parser.parse_args(argv)
@@ -469,7 +507,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     hand = hand_bench(hand_config, frames=40 if args.quick else 600, repeats=1 if args.quick else 5)
     rows = intention_bench(config, models, layout_names, rates, rules,
                            args.persons or (1 if args.quick else 25), args.sessions or (1 if args.quick else 4),
-                           args.seed, args.jobs, args.population or (1 / 16 if args.quick else 1.0), args.quadrature)
+                           args.seed, args.jobs, args.population or (1 / 16 if args.quick else 1.0), args.quadrature,
+                           args.wide_oracle)
     if args.json:
         print(json.dumps({"hand": hand, "intention": rows, "config": config_path or "defaults", "args": vars(args)}))
     else:

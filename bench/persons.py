@@ -308,6 +308,16 @@ class ReachModel(Model):
                      uniform=(-high, high))
 
 
+def wide_reach_person() -> Person:
+    """Model (a)'s person for an observer who knows the model's shape but, of a person never
+    measured, only the issue's wide ranges: durations 0.6-2.0 s, a stop 0-8 cm from the object's
+    centre at any bearing on the hand's side (short of it or beside it), a lateral curve of up to
+    ±8 cm (the lift and the stop above it are off the table plane). The oracle of this one person
+    bounds what any rule with those priors can do on model (a)."""
+    return {"d_low": DURATION_RANGE[0], "d_high": DURATION_RANGE[1], "beside_low": 0.0, "beside_high": 0.08,
+            "curve_max": 0.08, "spread": math.pi / 2}
+
+
 class LognormalModel(Model):
     """(b) a lognormal velocity profile: an early peak, a long deceleration."""
 

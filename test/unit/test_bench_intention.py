@@ -20,8 +20,8 @@ import persons  # noqa: E402
 def test_the_intention_bench_runs_and_reports_speed_and_the_rules_beside_the_oracles(tmp_path):
     env = dict(os.environ, PYTHONPATH=SRC)
     saved = tmp_path / "run.json"
-    result = subprocess.run([sys.executable, os.path.join(ROOT, "bench", "intention.py"), "--quick", "--json"],
-                            env=env, capture_output=True, text=True, timeout=300)
+    result = subprocess.run([sys.executable, os.path.join(ROOT, "bench", "intention.py"), "--quick", "--json",
+                             "--wide-oracle"], env=env, capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stderr
     report = json.loads(result.stdout)
     hand = report["hand"]
@@ -33,7 +33,9 @@ def test_the_intention_bench_runs_and_reports_speed_and_the_rules_beside_the_ora
         for layout in ("tea_table", "row", "cluster") for rate in (15.0, 30.0)}
     for row in rows:
         assert row["reaches"] == 2 and set(row["rules"]) == {"bayes", "reach", "paper"}
-        for who in [row["oracle"], row["oracle_person"]] + list(row["rules"].values()):
+        assert ("oracle_wide" in row) == (row["model"] == "reach")      # the wide-prior bound of (a)
+        oracles = [row[k] for k in ("oracle", "oracle_person", "oracle_wide") if k in row]
+        for who in oracles + list(row["rules"].values()):
             shares = who.get("map") or who["lead"]
             assert len(shares) == 10 and all(0 <= v <= 1 for v in shares)
         for rule in row["rules"].values():
@@ -44,6 +46,7 @@ def test_the_intention_bench_runs_and_reports_speed_and_the_rules_beside_the_ora
                           env=env, capture_output=True, text=True, timeout=60)
     assert text.returncode == 0, text.stderr
     assert "targets at half of the reach" in text.stdout and "(e) re-aims" in text.stdout
+    assert "the wide-prior oracle of (a)" in text.stdout
 
 
 def test_the_oracle_is_the_exact_posterior_of_a_model_with_one_linear_parameter():
