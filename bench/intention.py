@@ -386,12 +386,12 @@ def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name:
     lines += ["", "targets at half of the reach, on (a)-(d): leading >= %.0f %% of the model oracle's share, "
               "a Started on the target >= %.0f %% of it, wrong Started <= %.0f %% of the reaches. Beside them: "
               "the model oracle deciding (Started once its posterior of an object reaches %.2f: right by half, "
-              "and wrong in all), the person oracle's share, and the rule's last Started by 0.5 s into the "
-              "target's carry names it"
+              "and wrong in all) and the rule's Started as a ratio to it (a commitment against a commitment), "
+              "the person oracle's share, and the rule's last Started by 0.5 s into the target's carry names it"
               % (100 * TARGETS["leading"], 100 * TARGETS["started"], 100 * TARGETS["wrong"], DECIDE)]
-    head = "%-6s %-20s %-9s | %-20s | %-20s | %-10s | %-16s | %-6s | %s" % (
-        "rule", "model", "layout", "leading rule/oracle", "Started rule/oracle", "wrong", "oracle decides", "person",
-        "once taken")
+    head = "%-6s %-20s %-9s | %-20s | %-20s | %-10s | %-16s | %-11s | %-6s | %s" % (
+        "rule", "model", "layout", "leading rule/oracle", "Started rule/oracle", "wrong", "oracle decides",
+        "Started/dec", "person", "once taken")
     lines += [head, "-" * len(head)]
     for rule in rules:
         for model in [m for m in models if m in TARGET_MODELS]:
@@ -404,12 +404,14 @@ def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name:
                 person = pooled(rows, model, layout, "map", "oracle_person")[HALF]
                 wrong = pooled(rows, model, layout, "wrong", rule)
                 rl, rs = ratio(lead, orc), ratio(started, orc)
+                rd = ratio(started, decided)
                 lines.append("%-6s %-20s %-9s | %3.0f/%3.0f %% %4.2f %s | %3.0f/%3.0f %% %4.2f %s | %4.1f %% %s | "
-                             "%3.0f %%, %4.1f %% | %3.0f %% | %3.0f %%" % (
+                             "%3.0f %%, %4.1f %% | %4.2f %-6s | %3.0f %% | %3.0f %%" % (
                                  rule, labels[model], layout, 100 * lead, 100 * orc, rl, _met(rl, TARGETS["leading"]),
                                  100 * started, 100 * orc, rs, _met(rs, TARGETS["started"]), 100 * wrong,
                                  _met(wrong, TARGETS["wrong"], below=True), 100 * decided, 100 * decided_wrong,
-                                 100 * person, 100 * pooled(rows, model, layout, "taken_right", rule)))
+                                 rd, _met(rd, TARGETS["started"]), 100 * person,
+                                 100 * pooled(rows, model, layout, "taken_right", rule)))
     if "reaim" in models:
         lines += ["", "(e) re-aims: the last Started before the target is taken names it; and by 0.5 s into its carry; "
                   "of the reaches with a Started of the object first headed for, the share in which it was withdrawn "
