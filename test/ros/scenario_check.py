@@ -145,11 +145,16 @@ class ScenarioCheck(unittest.TestCase):
 
     def check_sim_paper(self) -> None:
         """The paper's run (check_paper: the cup and the teapot ACTIVE first, the food only after both
-        are DONE, ...), and in the simulated world: every object at its goal, no ground truth read."""
+        are DONE, ...), and in the simulated world: every object at its goal, no ground truth read,
+        and no node logged an error (a correct run has none to show the user)."""
+        errors: List[Tuple[str, str]] = []
+        rospy.Subscriber("/rosout", Log, lambda m: errors.append((m.name, m.msg)) if m.level >= Log.ERROR else None,
+                         queue_size=1000)
         self.check_paper()
         self.check_objects_at_goals()
         self.check_no_ground_truth()
         self.check_baxter_api_only()
+        self.assertEqual(errors, [], "errors logged in a correct run")
 
     def check_sim_random(self) -> None:
         rec = self.rec

@@ -120,12 +120,22 @@ class ActionExecutor(Executor):
 
     def _send_goal(self) -> None:
         leaf = self.leaf
+        self._forget_goal()
         self.phase, self.acknowledged, self.resend = "", False, False
         self.sent_at = rospy.get_time()
         self.client.send_goal(PickPlaceGoal(object=self.object, use_goal_pose=True),
                               done_cb=lambda state, result: self.inbox.put(("done", (leaf, state, result))),
                               feedback_cb=lambda feedback: self.inbox.put(("feedback", feedback.phase)))
         self.sent_ids.add(self.client.gh.comm_state_machine.action_goal.goal_id.id)
+
+    def _forget_goal(self) -> None:
+        """Detach the previous goal's callbacks before a new goal: SimpleActionClient forgets it on
+        send_goal but its handle still reports the server's later transitions (the cancelled goal's
+        PREEMPTED), and each was logged as an ERROR ("a goal handle that we're not tracking")."""
+        old = self.client.gh
+        if old is not None and old.comm_state_machine is not None:
+            old.comm_state_machine.transition_cb = None
+            old.comm_state_machine.feedback_cb = None
 
     def grasped(self) -> bool:
         """Whether the arm holds the running goal's object (its state, else the feedback's phase)."""
