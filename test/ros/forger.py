@@ -8,7 +8,7 @@ object's status saying the person started it, every object at its goal, a spoken
 /hrc/audio — from a sender nobody allows. ~mode `content`:
 messages whose contents contradict what they claim, from a sender the launch allows (so that the
 content checks, not the sender check, must catch them): answers to issues never raised, to the
-real issue with another node or a winner who is not one of its agents; issues about a spoon or
+real issue with another node, another object or a winner who is not one of its agents; issues about a spoon or
 with an agent not in the run; the teapot's status on the cup's topic, out-of-range numbers,
 started and done at once, object poses in another frame or with fewer poses than names. It starts
 once /fault/forge is true.
@@ -68,8 +68,9 @@ def main() -> None:
             resolution.publish(Resolution(issue_id="robot-ffff-%d" % k, node="cup", winner="robot", heard="yes"))
             resolution.publish(Resolution(issue_id="nobody-7", node="kettle", winner="robot"))
             if real is not None:
-                resolution.publish(Resolution(issue_id=real.id, node=real.node, winner="nobody"))
-                resolution.publish(Resolution(issue_id=real.id, node="teapot", winner="robot"))
+                resolution.publish(Resolution(issue_id=real.id, node=real.node, object=real.object, winner="nobody"))
+                resolution.publish(Resolution(issue_id=real.id, node="teapot", object="teapot", winner="robot"))
+                resolution.publish(Resolution(issue_id=real.id, node=real.node, object="spoon", winner="robot"))
             issue.publish(Issue(id="robot-eeee-1", node="spoon", object="spoon", other_node="spoon",
                                 other_object="spoon", agents=["robot", "human"]))
             issue.publish(Issue(id="robot-eeee-2", node="cup", object="cup", other_node="cup",

@@ -262,6 +262,7 @@ class ScenarioCheck(unittest.TestCase):
         for node, what in (("/robot_tree", "/hrc/resolution from /forger:"),
                            ("/robot_tree", "/hrc/resolution from /forger_allowed: issue 'robot-ffff"),
                            ("/robot_tree", "winner 'nobody'"),
+                           ("/robot_tree", "object 'spoon' is not the object of"),
                            ("/human_tree", "/hrc/objects/cup/status from /forger_allowed: it names 'teapot'"),
                            ("/human_tree", "/hrc/issue from /forger_allowed: node 'spoon'"),
                            ("/dialogue", "/hrc/issue from /forger:"),

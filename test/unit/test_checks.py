@@ -14,6 +14,7 @@ from hrc_tree.tree import build_tree  # noqa: E402
 TEA = build_tree(("THEN", "tea", [("AND", "drinks", [("LEAF", "cup"), ("LEAF", "teapot")]),
                                   ("AND", "food", [("LEAF", "apple"), ("LEAF", "burger")])]))
 AGENTS = ["robot", "human"]
+OBJECTS = {leaf.name: leaf.leaf_object for leaf in TEA.leaves}
 
 
 def sent(message, caller):
@@ -70,23 +71,32 @@ def test_an_object_status_must_hold_for_its_topic(fields, cause):
 
 
 def test_a_resolution_must_answer_an_issue_of_the_run_with_its_node_and_one_of_its_agents():
-    book = checks.IssueBook()
+    book = checks.IssueBook(OBJECTS)
     book.add("robot-1a2b-1", "cup", ["robot", "human"])
-    ok = msg.Resolution(issue_id="robot-1a2b-1", node="cup", winner="human")
+    ok = msg.Resolution(issue_id="robot-1a2b-1", node="cup", object="cup", winner="human")
     assert book.problem(ok) == ("", "")
-    assert book.problem(msg.Resolution(issue_id="robot-9999-1", node="cup", winner="robot"))[0] == "issue"
-    assert book.problem(msg.Resolution(issue_id="robot-1a2b-1", node="teapot", winner="robot"))[0] == "node"
-    assert book.problem(msg.Resolution(issue_id="robot-1a2b-1", node="cup", winner="nobody"))[0] == "winner"
+    assert book.problem(msg.Resolution(issue_id="robot-9999-1", node="cup", object="cup", winner="robot"))[0] == "issue"
+    assert book.problem(msg.Resolution(issue_id="robot-1a2b-1", node="teapot", object="teapot",
+                                       winner="robot"))[0] == "node"
+    nobody = msg.Resolution(issue_id="robot-1a2b-1", node="cup", object="cup", winner="nobody")
+    assert book.problem(nobody)[0] == "winner"
+    for other in ("teapot", ""):                              # the right issue, node and winner, another object
+        assert book.problem(msg.Resolution(issue_id="robot-1a2b-1", node="cup", object=other,
+                                           winner="robot"))[0] == "object"
 
 
 def test_an_inherited_question_takes_an_earlier_incarnations_answer_on_its_node_only():
-    book = checks.IssueBook()
+    book = checks.IssueBook(OBJECTS)
     book.inherit("robot-", "cup")
     own = "robot-beef-"
-    assert book.problem(msg.Resolution(issue_id="robot-1a2b-3", node="cup", winner="robot"), own) == ("", "")
-    assert book.problem(msg.Resolution(issue_id="robot-1a2b-3", node="apple", winner="robot"), own)[0] == "issue"
-    assert book.problem(msg.Resolution(issue_id="robot-beef-9", node="cup", winner="robot"), own)[0] == "issue"
-    assert book.problem(msg.Resolution(issue_id="r2-1a2b-3", node="cup", winner="robot"), own)[0] == "issue"
+
+    def answer(issue_id, node="cup", obj="cup"):
+        return msg.Resolution(issue_id=issue_id, node=node, object=obj, winner="robot")
+    assert book.problem(answer("robot-1a2b-3"), own) == ("", "")
+    assert book.problem(answer("robot-1a2b-3", "apple", "apple"), own)[0] == "issue"
+    assert book.problem(answer("robot-beef-9"), own)[0] == "issue"
+    assert book.problem(answer("r2-1a2b-3"), own)[0] == "issue"
+    assert book.problem(answer("robot-1a2b-3", obj="teapot"), own)[0] == "object"
 
 
 def test_only_allowed_senders_pass_and_each_cause_is_logged_once(warnings):

@@ -22,7 +22,7 @@ bypasses the master (README: security).
 """
 
 import math
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import rospy
 
@@ -140,9 +140,10 @@ def object_status_problem(msg: Any, topic_object: str) -> Tuple[str, str]:
 
 class IssueBook:
     """The issues of this run one tree knows (its own, or those naming its agent), to check the
-    Resolutions that claim to answer them."""
+    Resolutions that claim to answer them; `objects` maps the task's leaves to their objects."""
 
-    def __init__(self) -> None:
+    def __init__(self, objects: Mapping[str, str]) -> None:
+        self.objects = dict(objects)
         self.issues: Dict[str, Any] = {}
         self.inherited: Optional[Tuple[str, str]] = None   # (id prefix, node): a previous incarnation's
 
@@ -156,18 +157,21 @@ class IssueBook:
         self.inherited = (prefix, node)
 
     def problem(self, msg: Any, own_prefix: str = "") -> Tuple[str, str]:
-        """(cause, reason) for a Resolution that answers none of these issues; ('', '') when fine."""
+        """(cause, reason) for a Resolution that answers none of these issues (its id, its node, a
+        winner among its agents) or names another object than its node's; ('', '') when fine."""
         known = self.issues.get(msg.issue_id)
         if known is None and self.inherited is not None:
             prefix, node = self.inherited
             if (msg.issue_id.startswith(prefix) and not (own_prefix and msg.issue_id.startswith(own_prefix))
                     and msg.node == node):
-                return "", ""
+                known = (node, ())                     # its agents unknown: any winner
         if known is None:
             return "issue", "issue %r was never raised in this run" % msg.issue_id
         node, agents = known
         if msg.node != node:
             return "node", "issue %s is about %s, not %r" % (msg.issue_id, node, msg.node)
-        if msg.winner not in agents:
+        if agents and msg.winner not in agents:
             return "winner", "winner %r is not one of the issue's agents (%s)" % (msg.winner, ", ".join(agents))
+        if msg.object != self.objects.get(node):
+            return "object", "object %r is not the object of %s (%s)" % (msg.object, node, self.objects.get(node))
         return "", ""

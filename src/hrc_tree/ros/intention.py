@@ -73,10 +73,10 @@ class IntentionNode:
         self.inbound = checks.Inbound("intention")
         self.resolution_senders = checks.senders("resolution")
         self.issue_senders = checks.senders("issue")
-        self.book = checks.IssueBook()      # the questions to this person: what a Resolution may answer
         self.tree = tree
         self.run_agents = checks.run_agents()
         self.leaf_objects = {leaf.name: leaf.leaf_object for leaf in tree.leaves}
+        self.book = checks.IssueBook(self.leaf_objects)   # the questions to this person: what they may answer
         self.pose_senders = checks.senders("object_poses")
         self.positions = {name: spec.start for name, spec in tree.objects.items()}
         self.frame = rospy.get_param("~frame", "table")
@@ -150,9 +150,6 @@ class IntentionNode:
             if not self.inbound.allowed(names.RESOLUTION, msg, self.resolution_senders):
                 continue
             cause, reason = self.book.problem(msg)
-            if not cause and msg.object != self.leaf_objects[msg.node]:
-                cause, reason = "object", "object %r is not the object of %s (%s)" % (
-                    msg.object, msg.node, self.leaf_objects[msg.node])
             if cause:
                 self.inbound.drop(names.RESOLUTION, msg, cause, reason)
                 continue

@@ -113,6 +113,7 @@ class TaskTreeNode:
             raise ValueError("parameter ~kind must be robot or human, got %r" % (self.kind,))
         tree_path = plumbing.config_param("~tree", "tea_table.yaml")
         self.tree = plumbing.tree_param(self.agent)
+        self.leaf_objects = {leaf.name: leaf.leaf_object for leaf in self.tree.leaves}
         self.peers = plumbing.list_param("~peers", [AgentKind.HUMAN] if self.kind == AgentKind.ROBOT
                                          else [AgentKind.ROBOT])
         params = engine_params()
@@ -120,7 +121,7 @@ class TaskTreeNode:
         self.inbound = checks.Inbound(self.agent)
         self.senders = {kind: checks.senders(kind) for kind in checks.DEFAULT_SENDERS}
         self.run_agents = checks.run_agents()
-        self.book = checks.IssueBook()
+        self.book = checks.IssueBook(self.leaf_objects)
         self.inbox = plumbing.Inbox()
         self.frame = rospy.get_param("~frame", "table")
         self.goals = GoalWatch({name: spec.goal for name, spec in self.tree.objects.items()},

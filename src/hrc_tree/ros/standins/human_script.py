@@ -66,7 +66,7 @@ class HumanScript:
         self.inbound = checks.Inbound(rospy.get_name().lstrip("/"))
         self.senders = {kind: checks.senders(kind) for kind in ("issue", "resolution")}
         self.run_agents = checks.run_agents()
-        self.book = checks.IssueBook()
+        self.book = checks.IssueBook({leaf.name: leaf.leaf_object for leaf in self.tree.leaves})
         self.action = ""
         self.person = simulated.SimPerson(self.agent, config.person, self.world, steps, rng, list(self.robots.values()),
                                           self._motion())
