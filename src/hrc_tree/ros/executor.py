@@ -1,9 +1,10 @@
 """The robot's executor over ROS: engine commands become `pick_place` goals and hold calls.
 
-Nothing here blocks the caller: goals go out through actionlib's non-blocking client, their
-outcome, the server's goal statuses and the arm's state (`<action>/state`, hrc_tree/ArmState) are
-queued by the callbacks and taken by `poll`, once per tick; `pick_place/hold` service calls run on
-a worker thread.
+Nothing here blocks the caller: goals go out through actionlib's ActionClient (not the simple one:
+this executor tracks its own goal handle, and a transition of a goal it has replaced is dropped
+quietly, where SimpleActionClient logged it as an error), their ends, the server's goal statuses
+and the arm's state (`<action>/state`, hrc_tree/ArmState) are queued by the callbacks and taken by
+`poll`, once per tick; `pick_place/hold` service calls run on a worker thread.
 
 The client's side of a restart (README "Faults"): a goal the server lost (it restarted) or never
 acknowledged is sent again once the server is there; a goal of another client still running on
@@ -17,6 +18,7 @@ from typing import Any, Callable, Optional, Set, Tuple
 
 import actionlib
 import rospy
+from actionlib import ClientGoalHandle, CommState
 from actionlib_msgs.msg import GoalStatus, GoalStatusArray
 from std_srvs.srv import SetBool
 
@@ -61,7 +63,8 @@ class ActionExecutor(Executor):
 
     def __init__(self, action: str, report: Callable[[ExecResult], None], log: plumbing.LogOnce) -> None:
         self.action = rospy.resolve_name(action)
-        self.client = actionlib.SimpleActionClient(action, PickPlaceAction)
+        self.client = actionlib.ActionClient(action, PickPlaceAction)
+        self.goal: Optional[ClientGoalHandle] = None  # the goal last sent: only its transitions count
         self.hold = HoldCaller(action.rstrip("/") + "/hold")
         self.report = report
         self.log = log
@@ -98,7 +101,8 @@ class ActionExecutor(Executor):
             self._send_goal()
         elif command.action == Action.CANCEL:
             if self.leaf == command.leaf:
-                self.client.cancel_goal()
+                if self.goal is not None:
+                    self.goal.cancel()
                 self.leaf = self.object = ""
                 self.resend = False
                 self.engine_hold = self.holding = False        # a cancel ends a hold
@@ -120,22 +124,17 @@ class ActionExecutor(Executor):
 
     def _send_goal(self) -> None:
         leaf = self.leaf
-        self._forget_goal()
         self.phase, self.acknowledged, self.resend = "", False, False
         self.sent_at = rospy.get_time()
-        self.client.send_goal(PickPlaceGoal(object=self.object, use_goal_pose=True),
-                              done_cb=lambda state, result: self.inbox.put(("done", (leaf, state, result))),
-                              feedback_cb=lambda feedback: self.inbox.put(("feedback", feedback.phase)))
-        self.sent_ids.add(self.client.gh.comm_state_machine.action_goal.goal_id.id)
+        self.goal = self.client.send_goal(PickPlaceGoal(object=self.object, use_goal_pose=True),
+                                          transition_cb=lambda gh: self._transition(gh, leaf),
+                                          feedback_cb=lambda gh, fb: self.inbox.put(("feedback", (gh, fb.phase))))
+        self.sent_ids.add(_goal_id(self.goal))
 
-    def _forget_goal(self) -> None:
-        """Detach the previous goal's callbacks before a new goal: SimpleActionClient forgets it on
-        send_goal but its handle still reports the server's later transitions (the cancelled goal's
-        PREEMPTED), and each was logged as an ERROR ("a goal handle that we're not tracking")."""
-        old = self.client.gh
-        if old is not None and old.comm_state_machine is not None:
-            old.comm_state_machine.transition_cb = None
-            old.comm_state_machine.feedback_cb = None
+    def _transition(self, gh: ClientGoalHandle, leaf: str) -> None:
+        """actionlib's thread (or cancel()'s caller): queue a goal's end, read as it happened."""
+        if gh.get_comm_state() == CommState.DONE:
+            self.inbox.put(("done", (gh, leaf, gh.get_goal_status(), gh.get_result())))
 
     def grasped(self) -> bool:
         """Whether the arm holds the running goal's object (its state, else the feedback's phase)."""
@@ -162,10 +161,12 @@ class ActionExecutor(Executor):
                 self.arm = item
             elif what == "status":
                 self._status(item, now)
+            elif item[0] != self.goal:       # a goal replaced since (a cancelled one's PREEMPTED)
+                continue
             elif what == "feedback":
-                self.phase = item
+                self.phase = item[1]
             else:
-                self._done(*item)
+                self._done(*item[1:])
         live = self.server_live(now)
         if not live and self.status_at is not None:
             self.log.warn("server-silent", "%s: the server is silent: a goal waits for it" % self.action)
@@ -181,7 +182,7 @@ class ActionExecutor(Executor):
 
     def _status(self, msg: GoalStatusArray, now: float) -> None:
         self.status_at = now
-        ours = self.client.gh.comm_state_machine.action_goal.goal_id.id if self.client.gh else ""
+        ours = _goal_id(self.goal) if self.goal is not None else ""
         listed = {s.goal_id.id for s in msg.status_list}
         if ours in listed:
             self.acknowledged = True
@@ -198,3 +199,8 @@ class ActionExecutor(Executor):
         if leaf == self.leaf:
             self.leaf = self.object = ""
         self.report(ExecResult(leaf, success, "" if success else reason))
+
+
+def _goal_id(goal: ClientGoalHandle) -> str:
+    """The id actionlib gave a goal (ClientGoalHandle has no accessor for it)."""
+    return goal.comm_state_machine.action_goal.goal_id.id
