@@ -18,22 +18,31 @@ A child that dies (a crash, a kill), or that answers no chunk for `hang_timeout`
 fed after the death (it catches up). The utterance the dead one was hearing, and any
 chunk it had not answered, are lost: `results()` gives one `Heard` with `lost` set and the words
 UNCLEAR in their place, so that a question is asked again, never answered by a guess.
+
+While no child reads (none could be started: the tries back off up to 30 s; or one reads slower
+than the audio comes), at most `backlog` s of audio wait: beyond it the oldest chunks are dropped
+(counted in `dropped_chunks`), never a `robot_says` or a `reset`, which keep their places. The child
+hears the drop as a gap: it forgets the utterance in progress, gives one UNCLEAR `Heard` with `gap`
+set (the question is asked again), and takes the utterance the kept audio begins in as unclear too
+(it may be the tail of an answer: "... do it" of "no, I'll do it").
 """
 
 import queue
 import threading
 import time
+from collections import deque
 from dataclasses import dataclass
 from multiprocessing.connection import Connection
-from typing import Any, List, Optional, Tuple
+from typing import Any, Deque, List, Optional, Tuple
 
 from hrc_tree.child_process import ChildProcess, child_pipe
 from hrc_tree.dialogue import DEFAULT_VOCABULARY, ASRConfig, Vocabulary
-from hrc_tree.speech import UNCLEAR, Audio, Recognition, SpeechError, YesNoRecognizer, samples_of
+from hrc_tree.speech import RATE, UNCLEAR, Audio, Recognition, SpeechError, YesNoRecognizer, samples_of
 
 START_TIMEOUT = 30.0        # s a new child may take to build its decoders (about 0.7 s on an idle machine)
 BACKOFF = (1.0, 30.0)       # s before trying again after a child failed to start, doubling up to the second
 HANG_TIMEOUT = 10.0         # s without an answer while chunks wait: the child is hung (a 5 s utterance: 2 s)
+BACKLOG = 30.0              # s of audio kept while no child reads (a question lasts 2 x answer_timeout, 10 s)
 
 
 @dataclass(frozen=True)
@@ -44,6 +53,52 @@ class Heard:
     chunk: int                  # the number feed() returned for the chunk on which it ended (or was lost)
     compute_s: float = 0.0      # the child's time on that chunk
     lost: str = ""              # how the child ended, when the utterance was lost with it (words UNCLEAR)
+    gap: float = 0.0            # s of audio dropped before its chunk while no child read (words UNCLEAR)
+
+
+class _Events:
+    """The events for the child, in order, with at most `backlog` samples of audio waiting: beyond it
+    the oldest chunk is dropped, and a ("gap", its number, samples dropped) takes its place (one for a
+    run of dropped chunks); events of other kinds are never dropped nor moved."""
+
+    def __init__(self, backlog: int) -> None:
+        self.backlog = backlog
+        self.dropped = 0                        # chunks dropped so far
+        self._items: Deque[Tuple[Any, ...]] = deque()
+        self._samples = 0                       # audio waiting
+        self._ready = threading.Condition()
+
+    def put(self, event: Tuple[Any, ...]) -> None:
+        """Add an event (a chunk: ("chunk", number, bytes)), dropping the oldest audio beyond the backlog."""
+        with self._ready:
+            self._items.append(event)
+            if event[0] == "chunk":
+                self._samples += len(event[2]) // 2
+                while self._samples > self.backlog:
+                    self._drop_oldest_chunk()
+            self._ready.notify()
+
+    def get(self) -> Tuple[Any, ...]:
+        """The oldest event, waiting for one."""
+        with self._ready:
+            self._ready.wait_for(lambda: bool(self._items))
+            event = self._items.popleft()
+            if event[0] == "chunk":
+                self._samples -= len(event[2]) // 2
+            return event
+
+    def _drop_oldest_chunk(self) -> None:
+        i = next(i for i, e in enumerate(self._items) if e[0] == "chunk")
+        _, number, data = self._items[i]
+        samples = len(data) // 2
+        self._samples -= samples
+        self.dropped += 1
+        before = self._items[i - 1] if i else None
+        if before is not None and before[0] == "gap":
+            self._items[i - 1] = ("gap", number, before[2] + samples)
+            del self._items[i]
+        else:
+            self._items[i] = ("gap", number, samples)
 
 
 class _Child:
@@ -66,7 +121,8 @@ class RecognizerProcess:
     thread (an audio callback) and robot_says(), reset() and results() from one thread (the tick)."""
 
     def __init__(self, config: Optional[ASRConfig] = None, vocabulary: Vocabulary = DEFAULT_VOCABULARY,
-                 start_timeout: float = START_TIMEOUT, hang_timeout: float = HANG_TIMEOUT) -> None:
+                 start_timeout: float = START_TIMEOUT, hang_timeout: float = HANG_TIMEOUT,
+                 backlog: float = BACKLOG) -> None:
         self.config = config or ASRConfig()
         self.vocabulary = vocabulary
         self.start_timeout = start_timeout
@@ -74,7 +130,7 @@ class RecognizerProcess:
         self.restarts = 0              # children replaced
         self.failed_starts = 0         # new children that could not be started (tried again, with a backoff)
         self.last_death = ""           # how the last one ended, or why the last new one did not start
-        self._events: "queue.SimpleQueue[Tuple[Any, ...]]" = queue.SimpleQueue()
+        self._events = _Events(int(backlog * RATE))
         self._results: "queue.SimpleQueue[Tuple[int, Heard]]" = queue.SimpleQueue()
         self._epoch = 0                # resets so far (the tick's thread)
         self._fed = 0                  # chunks fed so far (the feeding thread)
@@ -123,6 +179,11 @@ class RecognizerProcess:
                 return out
             if epoch == self._epoch:
                 out.append(heard)
+
+    @property
+    def dropped_chunks(self) -> int:
+        """Chunks dropped so far because more than `backlog` s of audio waited for a child."""
+        return self._events.dropped
 
     @property
     def in_speech(self) -> bool:
@@ -188,7 +249,12 @@ class RecognizerProcess:
             if message[0] == "error":
                 child.error = message[1]
                 break
-            _, epoch, number, in_speech, recognition, compute_s = message
+            if message[0] == "gap":
+                _, epoch, number, samples = message
+                recognition, in_speech, compute_s = None, False, 0.0
+                self._results.put((epoch, Heard(Recognition(UNCLEAR, None, ""), number, gap=samples / RATE)))
+            else:
+                _, epoch, number, in_speech, recognition, compute_s = message
             with self._progress:
                 self._waiting_since = time.monotonic()
                 child.answered, child.answered_epoch, child.in_speech = number, epoch, in_speech
@@ -217,7 +283,7 @@ class RecognizerProcess:
                 epoch = event[1]
             if child is None:            # closing while no child could be started
                 continue
-            if kind == "chunk":
+            if kind in ("chunk", "gap"):
                 child.sent, child.sent_epoch = event[1], epoch
             try:
                 child.process.pipe.send(event)
@@ -283,12 +349,13 @@ def serve(fd: int) -> None:
             return
         recognizer.robot_says(robot)
         pipe.send(("ready",))
+        listener = _Listener(recognizer, epoch, pipe)
         while True:
             event = pipe.recv()
             if event is None:
                 return
             try:
-                epoch = _run(recognizer, event, epoch, pipe)
+                listener.run(event)
             except Exception as err:            # the parent says so and starts a new recogniser
                 pipe.send(("error", "%s: %s" % (type(err).__name__, err)))
                 return
@@ -296,19 +363,40 @@ def serve(fd: int) -> None:
         return
 
 
-def _run(recognizer: YesNoRecognizer, event: Tuple[Any, ...], epoch: int, pipe: Connection) -> int:
-    """One event on the child's recogniser; the epoch after it."""
-    kind = event[0]
-    if kind == "chunk":
-        start = time.perf_counter()
-        recognition = None
-        if recognizer.feed(event[2]):
-            recognizer.end_of_utterance()
-            recognition = recognizer.last
-        pipe.send(("heard", epoch, event[1], recognizer.in_speech, recognition, time.perf_counter() - start))
-    elif kind == "say":
-        recognizer.robot_says(event[1])
-    elif kind == "reset":
-        recognizer.reset(event[2])
-        epoch = event[1]
-    return epoch
+class _Listener:
+    """The child's recogniser and what it knows of the stream: the epoch of the last reset, and
+    whether the utterance in progress began before a gap (audio dropped: its start is missing)."""
+
+    def __init__(self, recognizer: YesNoRecognizer, epoch: int, pipe: Connection) -> None:
+        self.recognizer = recognizer
+        self.epoch = epoch
+        self.pipe = pipe
+        self.after_gap = False
+
+    def run(self, event: Tuple[Any, ...]) -> None:
+        """One event; a chunk or a gap is answered."""
+        kind, recognizer = event[0], self.recognizer
+        if kind == "chunk":
+            start = time.perf_counter()
+            recognition = None
+            if recognizer.feed(event[2]):
+                recognizer.end_of_utterance()
+                recognition = recognizer.last
+                if self.after_gap and recognition is not None and recognition.words not in ("", UNCLEAR):
+                    recognition = Recognition(UNCLEAR, None, recognition.hypothesis, recognition.margin,
+                                              recognition.free)
+                self.after_gap = False
+            elif not recognizer.in_speech:
+                self.after_gap = False
+            self.pipe.send(("heard", self.epoch, event[1], recognizer.in_speech, recognition,
+                            time.perf_counter() - start))
+        elif kind == "gap":
+            recognizer.reset()
+            self.after_gap = True
+            self.pipe.send(("gap", self.epoch, event[1], event[2]))
+        elif kind == "say":
+            recognizer.robot_says(event[1])
+        elif kind == "reset":
+            recognizer.reset(event[2])
+            self.epoch = event[1]
+            self.after_gap = False

@@ -14,7 +14,7 @@ import pytest
 from conftest import ROOT
 from hrc_tree import dialogue, speech
 from hrc_tree.dialogue import YES
-from hrc_tree.recognizer_process import RecognizerProcess
+from hrc_tree.recognizer_process import RecognizerProcess, _Events
 
 RATE = speech.RATE
 needs_espeak = pytest.mark.skipif(shutil.which("espeak-ng") is None, reason="espeak-ng is not installed")
@@ -276,3 +276,79 @@ def test_audio_in_the_wrong_format_is_refused_by_the_caller(child):
     with pytest.raises(ValueError, match="int16"):
         child.feed(np.zeros(160, dtype=np.float32))
     assert child.restarts == 0
+
+
+def test_the_event_queue_keeps_at_most_its_backlog_of_audio_and_every_other_event_in_order():
+    events = _Events(backlog=3 * 1600)                 # three 0.1 s chunks
+    chunk = np.zeros(1600, dtype=np.int16).tobytes()
+    events.put(("say", "shall i take the cup"))
+    for n in range(1, 4):
+        events.put(("chunk", n, chunk))
+    events.put(("reset", 1, False))
+    for n in range(4, 9):                              # two more than fit: 1 and 2 go, then 3 and 4
+        events.put(("chunk", n, chunk))
+    events.put(("say", ""))
+    events.put(("chunk", 9, chunk))
+    assert events.dropped == 6
+    assert [e[:3] if e[0] == "gap" else e[:2] for e in (events.get() for _ in range(7))] == [
+        ("say", "shall i take the cup"), ("gap", 3, 4800), ("reset", 1), ("gap", 6, 4800),
+        ("chunk", 7), ("chunk", 8), ("say", "")]
+    assert events.get()[:2] == ("chunk", 9)
+    events.put(("chunk", 10, chunk))                    # taken ones no longer count
+    assert events.dropped == 6 and events.get()[:2] == ("chunk", 10)
+
+
+def test_audio_beyond_the_backlog_while_no_child_runs_is_dropped_and_heard_as_unclear_not_guessed():
+    """No child can start (a broken install) while 9 s of audio come, three "yes" in it; the queue
+    keeps the last 4.2 s, which begin inside the second "yes": that gap, and the tail of the "yes" it
+    cut, are unclear; the third "yes", after a pause, is heard."""
+    recognizer = RecognizerProcess(backlog=4.2)
+    try:
+        recognizer.vocabulary = dialogue.Vocabulary(yes=("yes",), no=("xyzzyq",), fillers=())
+        os.kill(recognizer.pid, signal.SIGKILL)
+        deadline = time.monotonic() + 30.0
+        while not recognizer.failed_starts and time.monotonic() < deadline:
+            time.sleep(0.05)
+        yes = wav_yes()
+        stream = speech.chunks(in_stream(2.0, yes, 1.5, yes, 1.5, yes, 1.5))
+        for c in stream:
+            recognizer.feed(c)
+        kept = 4.2 * RATE - len(stream[-1])              # (the last chunk is short)
+        dropped = len(stream) - 1 - int(kept // 1600)
+        assert recognizer.dropped_chunks == dropped
+        cut = 0.1 * dropped - 2.0 - len(yes) / RATE - 1.5            # s into the second "yes"
+        assert 0.05 < cut < len(yes) / RATE - 0.2, cut
+        recognizer.vocabulary = dialogue.DEFAULT_VOCABULARY
+        assert recognizer.wait(60.0)
+        heard = recognizer.results()
+        assert heard[0].gap == pytest.approx(0.1 * dropped) and heard[0].recognition.words == speech.UNCLEAR
+        assert [h.recognition.answer for h in heard[1:]] in ([None, YES], [YES]), heard
+        assert heard[-1].gap == 0.0 and heard[-1].chunk >= 66, heard        # the third "yes" (from 6.65 s)
+    finally:
+        recognizer.close()
+
+
+def test_the_utterance_a_gap_cut_into_is_unclear_in_a_child_that_heard_the_audio_before():
+    """A child that reads too slowly (here: stopped, shorter than hang_timeout) while 17 s come:
+    the socket takes some, the queue keeps the last 4.45 s, which begin 0.2 s into a "yes". A child
+    that knows the room would hear the rest of it as a yes; it is unclear, and the next one is heard."""
+    recognizer = RecognizerProcess(backlog=4.5)
+    try:
+        yes = wav_yes()
+        recognizer.feed(in_stream(1.0))
+        assert recognizer.wait(30.0)                      # it knows the room's noise
+        stream = speech.chunks(in_stream(12.0, yes, 1.5, yes, 1.5))
+        kept = len(stream[-1]) + (4.5 * RATE - len(stream[-1])) // 1600 * 1600     # whole chunks
+        cut = len(yes) / RATE - (kept - len(yes)) / RATE + 3.0        # s into the first "yes": the kept audio
+        assert 0.15 < cut < 0.3, cut
+        pause(recognizer)
+        for c in stream:
+            recognizer.feed(c)
+        resume(recognizer)
+        assert recognizer.wait(60.0) and recognizer.restarts == 0
+        heard = recognizer.results()
+        assert recognizer.dropped_chunks > 0 and heard[0].gap > 0.0
+        assert [(h.recognition.words, h.recognition.answer) for h in heard[1:]] == \
+            [(speech.UNCLEAR, None), ("yes", YES)], heard
+    finally:
+        recognizer.close()

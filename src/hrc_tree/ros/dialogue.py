@@ -61,6 +61,7 @@ class DialogueNode:
         self.listening = False
         self.restarts = 0           # of the recogniser's process, logged
         self.failed_starts = 0
+        self.dropped_chunks = 0
         # The robot's own voice can reach the microphone only when it speaks aloud (~tts espeak): only
         # then are its words a path of the recogniser's grammars (they cost a yes some of its margin).
         self.echoes = self.recognizer is not None and tts == "espeak"
@@ -195,6 +196,11 @@ class DialogueNode:
             self.failed_starts = recognizer.failed_starts
             rospy.logerr_throttle(60.0, "dialogue: a new speech recogniser's process did not start (%s): tried again; "
                                   "until one starts, nothing is heard" % recognizer.last_death)
+        if recognizer.dropped_chunks != self.dropped_chunks:
+            self.dropped_chunks = recognizer.dropped_chunks
+            rospy.logwarn_throttle(60.0, "dialogue: no speech recogniser's process read the audio: its oldest "
+                                   "chunks were dropped (%d so far), what was said then is taken as unclear"
+                                   % self.dropped_chunks)
 
     def _act(self, action: Any, now: float) -> None:
         if isinstance(action, dialogue.Say):
