@@ -9,7 +9,8 @@ of espeak-ng, in noise, off-question speech, barge-in, and the latency to the Re
 
 Held out from tuning: half of the voices, every other variant and every other phrasing (see
 HELD_OUT_VOICES, `held_out`); tune the ASR thresholds of config/dialogue.yaml on the tune rows only
-(`--split tune` runs just those); the held-out rows are reported apart.
+(`--split tune` runs just those, with off-question sentences of its own, TUNE_OFF_QUESTION, said by the
+tune voices in every condition); the held-out rows, and OFF_QUESTION, are reported apart.
 """
 
 import argparse
@@ -40,6 +41,14 @@ OFF_QUESTION = ("hold on", "where is the cup", "what?", "wait a second", "hello"
                 "what did you say", "say that again", "just a moment", "sorry", "can you repeat that",
                 "who are you", "good morning", "is it hot", "the teapot", "hmm, let me think", "banana",
                 "thank you", "okay")
+# Off-question speech of other wording, for --split tune only (OFF_QUESTION is held out from tuning).
+TUNE_OFF_QUESTION = ("give me a minute", "one moment please", "what was that", "pardon", "excuse me", "come again",
+                     "which one", "the red one", "over there", "let me see", "I'm not sure", "perhaps", "could be",
+                     "what do you mean", "how are you", "nice to meet you", "is this the sugar", "where did I put it",
+                     "it's cold in here", "the spoon is on the left", "wait", "stop", "listen to me", "never mind",
+                     "I forgot", "huh", "hi there", "good evening", "it is raining", "is that the kettle",
+                     "I need to think", "ask me later", "what time is it", "where is the robot going", "the blue cup",
+                     "apple", "sandwich", "tell me again", "how does this work", "look at that")
 BABBLE = ("the weather was nice yesterday afternoon", "she put the books on the shelf by the window",
           "we are meeting at the station at nine", "my brother plays the piano every evening",
           "turn left after the second traffic light", "the train was late again this morning")
@@ -198,7 +207,11 @@ def answer_once(recognizer: Recognizer, config: DialogueConfig, stream: np.ndarr
         compute = time.perf_counter() - start
         if resolved is None:
             if any(isinstance(a, dialogue.Say) for a in actions):     # unclear: asked again
-                return {"heard": heard, "answer": None, "caller_s": caller}
+                last = recognitions[-1]
+                polarity = dialogue.classify(" ".join(w for w in last.hypothesis.split()
+                                                      if not w.startswith(speech.ECHO)), config.answers)
+                return {"heard": heard, "answer": None, "caller_s": caller,
+                        "rejected": last.rejected, "rejected_polarity": polarity}
             continue
         answer = YES if resolved.resolution.winner == "robot" else NO
         if position < end:
@@ -240,13 +253,23 @@ def _run(args: argparse.Namespace, config: DialogueConfig, recognizer: Recognize
             result = answer_once(recognizer, config, *stream_of(clip, condition, rng, babble))
             rows.append(dict(item, condition=condition, **result))
     oov = []
-    for n, text in enumerate(OFF_QUESTION[::10] if args.quick else OFF_QUESTION):
+    tune = args.split == "tune"
+    tune_voices = [v for v in voices if v not in HELD_OUT_VOICES]
+    off_question = TUNE_OFF_QUESTION if tune else OFF_QUESTION
+    for n, text in enumerate(off_question[::10] if args.quick else off_question):
         for k in range(1 if args.quick else 3):
-            voice, variant = voices[(n + 3 * k) % len(voices)], variants[(5 * n + 11 * k) % len(variants)]
+            if tune:          # the tune voices and variants, in every condition in turn
+                voice = tune_voices[(n + 3 * k) % len(tune_voices)]
+                variant = variants[2 * ((5 * n + 11 * k) % (len(variants) // 2))]
+                off_conditions = [conditions[(n + k + j) % len(conditions)] for j in range(2)]
+            else:
+                voice, variant = voices[(n + 3 * k) % len(voices)], variants[(5 * n + 11 * k) % len(variants)]
+                off_conditions = list(conditions[:2])
             clip = speech.synthesize(text, voice_name(voice, variant), 120 + 37 * (n + k) % 100, 10 + 29 * (n + k) % 80)
-            for condition in conditions[:2] if not args.quick else conditions[:1]:
+            for condition in off_conditions if not args.quick else conditions[:1]:
                 result = answer_once(recognizer, config, *stream_of(clip, condition, rng, babble))
-                oov.append({"text": text, "voice": voice, "variant": variant, "condition": condition, **result})
+                oov.append({"text": text, "truth": None, "voice": voice, "variant": variant, "condition": condition,
+                            **result})
     barge = barge_in(recognizer, config, items[::3 if args.quick else 9], rng, babble, 2 if args.quick else 10)
     return summarize(rows, oov, barge, synth_s, config, args)
 
@@ -294,6 +317,21 @@ def _tally(rows: List[Dict[str, Any]]) -> Dict[str, Any]:
             "rate": round(right / n, 4) if n else None}
 
 
+def _checks(rows: List[Dict[str, Any]], oov: List[Dict[str, Any]]) -> Dict[str, Dict[str, int]]:
+    """For each confidence check (an ASRConfig key, or words): the answers it made unclear whose
+    polarity was right, those whose polarity was wrong, and the off-question utterances."""
+    out: Dict[str, Dict[str, int]] = {}
+    for r in rows + oov:
+        check = r.get("rejected")
+        if check:
+            tally = out.setdefault(check, {"answers_right": 0, "answers_wrong": 0, "off_question": 0})
+            if r["truth"] is None:
+                tally["off_question"] += 1
+            else:
+                tally["answers_right" if r["rejected_polarity"] == r["truth"] else "answers_wrong"] += 1
+    return dict(sorted(out.items()))
+
+
 def summarize(rows: List[Dict[str, Any]], oov: List[Dict[str, Any]], barge: Dict[str, Any],
               synth_s: List[float], config: DialogueConfig, args: argparse.Namespace) -> Dict[str, Any]:
     """The figures of a run."""
@@ -330,6 +368,7 @@ def summarize(rows: List[Dict[str, Any]], oov: List[Dict[str, Any]], barge: Dict
                          "yes": sum(r["answer"] == YES for r in oov),
                          "taken_rows": [{k: r[k] for k in ("text", "voice", "variant", "condition", "heard", "answer")}
                                         for r in oov if r["answer"] is not None]},
+        "checks": _checks(rows, oov),
         "barge_in": barge,
         "latency_ms": _quantiles(total_ms),
         "endpoint_ms": _quantiles([1000 * r["endpoint_s"] for r in resolved]),
@@ -388,6 +427,10 @@ def report(res: Dict[str, Any]) -> None:
     for m in o["taken_rows"]:
         print("    taken: %-24r %s+%s %-12s heard %r -> %s" % (m["text"], m["voice"], m["variant"], m["condition"],
                                                                m["heard"], m["answer"]))
+    print("unclear by the check that failed (answers whose polarity was right / wrong; off-question):")
+    for check, t in res["checks"].items():
+        print("  %-12s answers %3d / %3d   off-question %3d" % (check, t["answers_right"], t["answers_wrong"],
+                                                                t["off_question"]))
     b = res["barge_in"]
     print("barge-in: the robot's question alone in the microphone: %d of %d taken as an answer; an answer "
           "begun 0.5 s before the question ends: %d of %d right, yes-for-no %d"

@@ -19,7 +19,7 @@ def describe(t: float, r: speech.Recognition, config: dialogue.ASRConfig) -> str
         return "%6.2f s  the robot's own words (%s): not an answer" % (t, r.hypothesis)
     polarity = r.answer or "unclear (asked again)"
     if r.answer is None and r.words == speech.UNCLEAR:
-        why = "low confidence"
+        why = "low confidence: %s" % r.rejected if r.rejected and r.rejected != "words" else "low confidence"
     elif r.answer is None:
         why = "not an answer of the vocabulary"
     else:

@@ -358,6 +358,7 @@ class Recognition:
     hypothesis: str             # the best path of the winning polarity, the robot's own words marked robot_
     margin: float = 0.0         # how much the winning polarity's best path beats the other's, per frame
     free: float = 0.0           # how much the free phone loop beats the winning path, per frame
+    rejected: str = ""          # UNCLEAR: the check it failed (an ASRConfig key: yes_margin, ...; or words)
 
     @property
     def echo(self) -> bool:
@@ -527,12 +528,20 @@ class YesNoRecognizer:
         margin = (found[best] - other) / frames if other is not None else math.inf
         free = free_score / frames - found[best] / max(1, g.samples // FRAME) if free_score is not None else 0.0
         answer = classify(heard, self.vocabulary)
-        c = self.config
-        trusted = answer == best and (margin >= c.yes_margin and free <= c.yes_free if best == YES
-                                      else margin >= c.no_margin and free <= c.no_free)
-        if not trusted:
-            return Recognition(UNCLEAR, None, hypothesis, margin, free)
+        rejected = "words" if answer != best else self._failed_check(best, margin, free)
+        if rejected:
+            return Recognition(UNCLEAR, None, hypothesis, margin, free, rejected)
         return Recognition(heard, answer, hypothesis, margin, free)
+
+    def _failed_check(self, polarity: str, margin: float, free: float) -> str:
+        """The first confidence check that `polarity` winning by `margin`, with the phone loop `free`
+        above it, fails (its ASRConfig key); '' if it passes them all."""
+        c = self.config
+        if polarity == YES:
+            checks = (("yes_margin", margin >= c.yes_margin), ("yes_free", free <= c.yes_free))
+        else:
+            checks = (("no_margin", margin >= c.no_margin), ("no_free", free <= c.no_free))
+        return next((name for name, passed in checks if not passed), "")
 
     # ------------------------------------------------------------------ a stream
 

@@ -239,6 +239,28 @@ def test_decode_takes_one_utterance_whatever_voice_spoke_before_and_steady_noise
 
 
 @needs_espeak
+def test_each_confidence_check_can_make_an_answer_unclear_and_names_itself(answers):
+    """A yes needs its margin and the phone loop within yes_free, a no its margin and the phone loop
+    within no_free. Each check just above the answer's own figure makes it unclear and is named
+    (bench/dialogue.py counts them); just below, the answer stands."""
+    free_rein = dict(yes_margin=-1e9, yes_free=1e9, no_margin=-1e9, no_free=1e9)
+    for text, polarity in (("yes", YES), ("i'll do it", NO)):
+        clip = cut(next(a for a in answers if a[0] == text and a[1] == "en-us")[-1])
+        first = speech.YesNoRecognizer(dialogue.ASRConfig(**free_rein)).recognize(clip)
+        assert first.answer == polarity and not first.rejected
+        m, f = first.margin, first.free
+        if polarity == YES:
+            figures = {"yes_margin": (m - 0.5, m + 0.5), "yes_free": (f + 0.5, f - 0.5)}
+        else:
+            figures = {"no_margin": (m - 0.5, m + 0.5), "no_free": (f + 0.5, f - 0.5)}
+        for key, (passes, fails) in figures.items():
+            heard = speech.YesNoRecognizer(dialogue.ASRConfig(**dict(free_rein, **{key: passes}))).recognize(clip)
+            assert (heard.answer, heard.rejected) == (polarity, ""), key
+            heard = speech.YesNoRecognizer(dialogue.ASRConfig(**dict(free_rein, **{key: fails}))).recognize(clip)
+            assert (heard.words, heard.answer, heard.rejected) == (speech.UNCLEAR, None, key)
+
+
+@needs_espeak
 def test_a_streamed_answer_reaches_a_waiting_negotiator(recognizer, answers):
     clip = next(a for a in answers if a[0] == "i'll do it" and a[1] == "en-gb")[-1]
     negotiator = Negotiator()
