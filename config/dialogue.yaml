@@ -34,7 +34,9 @@ asr:                       # the yes/no recogniser (hrc_tree.speech.YesNoRecogni
                            # the bench's tune split (bench/README.md); a yes must be clear, a no less so
                            # (a no yields the object to the person, as an unanswered question does).
   yes_margin: 12.0         # a yes beats the best no path by at least this ...
-  yes_free: 12.0           # ... and the phone loop beats it by at most this
+  yes_free: 12.0           # ... the phone loop beats it by at most this ...
+  yes_score: 9.0           # ... and the first less the second is at least this (off-question speech
+                           #     passed the first two as a yes: "what was that" heard as "go for it")
   no_margin: 0.1           # a no beats the best yes path by at least this ...
   no_free: 100.0           # ... and the phone loop beats it by at most this (in effect off)
 

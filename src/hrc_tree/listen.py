@@ -29,6 +29,8 @@ def describe(t: float, r: speech.Recognition, config: dialogue.ASRConfig) -> str
         figures = "margin %.1f (needs %.1f), phone loop %+.1f (needs <= %.1f)" % (
             r.margin, config.yes_margin if yes else config.no_margin,
             r.free, config.yes_free if yes else config.no_free)
+        if yes:
+            figures += ", margin - phone loop %.1f (needs %.1f)" % (r.margin - r.free, config.yes_score)
     else:
         figures = ""
     heard = " ".join(w for w in r.hypothesis.split() if not w.startswith(speech.ECHO)) or "(nothing)"

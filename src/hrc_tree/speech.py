@@ -400,8 +400,9 @@ class YesNoRecognizer:
     utterance three times, side by side: with a grammar of the yes phrasings, with one of the no
     phrasings, and with a free phone loop. The polarity whose grammar explains the audio best is the
     answer if it beats the other polarity by `yes_margin` / `no_margin` and the phone loop does not
-    beat it by more than `yes_free` / `no_free` (per frame); otherwise the answer is unclear. Its
-    words must also read as that polarity as a whole (hrc_tree.dialogue.classify).
+    beat it by more than `yes_free` / `no_free` (per frame), and a yes's margin less the phone loop's
+    lead is at least `yes_score`; otherwise the answer is unclear. Its words must also read as that
+    polarity as a whole (hrc_tree.dialogue.classify).
 
     The grammars take the whole utterance at once (its own cepstral mean: +9 points right on the
     bench against decoding it as it comes, with the last voice's mean); in a stream they decode it as
@@ -537,8 +538,10 @@ class YesNoRecognizer:
         """The first confidence check that `polarity` winning by `margin`, with the phone loop `free`
         above it, fails (its ASRConfig key); '' if it passes them all."""
         c = self.config
+        checks: Tuple[Tuple[str, bool], ...]
         if polarity == YES:
-            checks = (("yes_margin", margin >= c.yes_margin), ("yes_free", free <= c.yes_free))
+            checks = (("yes_margin", margin >= c.yes_margin), ("yes_free", free <= c.yes_free),
+                      ("yes_score", margin - free >= c.yes_score))
         else:
             checks = (("no_margin", margin >= c.no_margin), ("no_free", free <= c.no_free))
         return next((name for name, passed in checks if not passed), "")

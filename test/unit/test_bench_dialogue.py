@@ -30,7 +30,7 @@ def test_the_dialogue_bench_runs_and_reports_recognition_held_out_rows_and_laten
     off = report["off_question"]
     assert 0 <= off["yes"] <= off["taken"] <= off["utterances"] == 2
     checks = report["checks"]                       # why answers and off-question speech came out unclear
-    assert set(checks) <= {"yes_margin", "yes_free", "no_margin", "no_free", "words"}
+    assert set(checks) <= {"yes_margin", "yes_free", "yes_score", "no_margin", "no_free", "words"}
     assert sum(t["answers_right"] + t["answers_wrong"] for t in checks.values()) <= report["unclear"]
     assert sum(t["off_question"] for t in checks.values()) <= off["utterances"] - off["taken"]
     barge = report["barge_in"]

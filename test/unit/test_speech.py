@@ -240,17 +240,19 @@ def test_decode_takes_one_utterance_whatever_voice_spoke_before_and_steady_noise
 
 @needs_espeak
 def test_each_confidence_check_can_make_an_answer_unclear_and_names_itself(answers):
-    """A yes needs its margin and the phone loop within yes_free, a no its margin and the phone loop
-    within no_free. Each check just above the answer's own figure makes it unclear and is named
-    (bench/dialogue.py counts them); just below, the answer stands."""
-    free_rein = dict(yes_margin=-1e9, yes_free=1e9, no_margin=-1e9, no_free=1e9)
+    """A yes needs its margin, the phone loop within yes_free, and the margin less the phone loop's
+    lead at least yes_score; a no its margin and the phone loop within no_free. Each check just
+    above the answer's own figure makes it unclear and is named (bench/dialogue.py counts them);
+    just below, the answer stands."""
+    free_rein = dict(yes_margin=-1e9, yes_free=1e9, yes_score=-1e9, no_margin=-1e9, no_free=1e9)
     for text, polarity in (("yes", YES), ("i'll do it", NO)):
         clip = cut(next(a for a in answers if a[0] == text and a[1] == "en-us")[-1])
         first = speech.YesNoRecognizer(dialogue.ASRConfig(**free_rein)).recognize(clip)
         assert first.answer == polarity and not first.rejected
         m, f = first.margin, first.free
         if polarity == YES:
-            figures = {"yes_margin": (m - 0.5, m + 0.5), "yes_free": (f + 0.5, f - 0.5)}
+            figures = {"yes_margin": (m - 0.5, m + 0.5), "yes_free": (f + 0.5, f - 0.5),
+                       "yes_score": (m - f - 0.5, m - f + 0.5)}
         else:
             figures = {"no_margin": (m - 0.5, m + 0.5), "no_free": (f + 0.5, f - 0.5)}
         for key, (passes, fails) in figures.items():
