@@ -19,7 +19,7 @@ def describe(t: float, r: speech.Recognition, config: dialogue.ASRConfig) -> str
         return "%6.2f s  the robot's own words (%s): not an answer" % (t, r.hypothesis)
     polarity = r.answer or "unclear (asked again)"
     if r.answer is None and r.words == speech.UNCLEAR:
-        why = "low confidence"
+        why = "low confidence: %s" % r.rejected if r.rejected and r.rejected != "words" else "low confidence"
     elif r.answer is None:
         why = "not an answer of the vocabulary"
     else:
@@ -29,6 +29,8 @@ def describe(t: float, r: speech.Recognition, config: dialogue.ASRConfig) -> str
         figures = "margin %.1f (needs %.1f), phone loop %+.1f (needs <= %.1f)" % (
             r.margin, config.yes_margin if yes else config.no_margin,
             r.free, config.yes_free if yes else config.no_free)
+        if yes:
+            figures += ", margin - phone loop %.1f (needs %.1f)" % (r.margin - r.free, config.yes_score)
     else:
         figures = ""
     heard = " ".join(w for w in r.hypothesis.split() if not w.startswith(speech.ECHO)) or "(nothing)"
