@@ -67,7 +67,7 @@ built from.
 import math
 from collections import deque
 from dataclasses import dataclass
-from typing import Any, Deque, Dict, List, Mapping, Optional, Sequence, Set, Tuple
+from typing import Any, Callable, Deque, Dict, List, Mapping, Optional, Sequence, Set, Tuple
 
 import numpy as np
 
@@ -126,6 +126,8 @@ class IntentionConfig:
     bayes_null: float = 0.3            # rule bayes: prior probability of a movement for no object
     bayes_null_spread: float = 0.4     # m: rule bayes, spread of where such a movement ends
     bayes_odds: float = 20.0           # rule bayes: hypotheses within this factor of the most likely tie
+    bayes_two: float = 0.15            # rule bayes: prior share of reaches made of two submovements
+    bayes_via_spread: float = 0.08     # m: rule bayes, spread of their intermediate point across the way
 
     def __post_init__(self) -> None:
         if self.rule not in RULES:
@@ -337,6 +339,59 @@ def _logsumexp(values: np.ndarray, axis: int = 0) -> np.ndarray:
     return top + np.log(np.exp(values - np.expand_dims(top, axis)).sum(axis=axis))
 
 
+class _Family:
+    """One family of :class:`BayesRule`'s reach hypotheses: a grid of timings (each with an onset)
+    and, per sample, three basis functions of the path on each axis, z = m·δ + g·G + b·X (δ where
+    the movement starts off the rest, G where it stops, X the family's third term), with the
+    weighted sums of their products that the Gaussian integrals need."""
+
+    def __init__(self, onsets: np.ndarray, per_onset: int, t0: np.ndarray, log_prior: np.ndarray,
+                 bases: Callable[[float], Tuple[np.ndarray, np.ndarray, np.ndarray]]) -> None:
+        self.onsets = onsets
+        self.per_onset = per_onset
+        self.t0 = t0                    # each hypothesis's onset (rows: onset-major)
+        self.log_prior = log_prior
+        self.bases = bases
+        self.alive: np.ndarray = np.ones(onsets.size, dtype=bool)
+        n = t0.size
+        self.mm, self.mg, self.mb = np.zeros(n), np.zeros(n), np.zeros(n)     # Σ w·m², Σ w·m·g, …
+        self.gg, self.gb, self.bb = np.zeros(n), np.zeros(n), np.zeros(n)
+        self.mz, self.gz, self.bz = np.zeros((n, 2)), np.zeros((n, 2)), np.zeros((n, 2))   # Σ w·m·z, …
+
+    def update(self, weight: float, t: float, z: np.ndarray) -> None:
+        """Add one sample z (off the rest) at time t with weight `weight`."""
+        m, g, b = self.bases(t)
+        wm, wg, wb = weight * m, weight * g, weight * b
+        self.mm += wm * m
+        self.mg += wm * g
+        self.mb += wm * b
+        self.gg += wg * g
+        self.gb += wg * b
+        self.bb += wb * b
+        self.mz += wm[:, None] * z[None, :]
+        self.gz += wg[:, None] * z[None, :]
+        self.bz += wb[:, None] * z[None, :]
+
+    def products(self, rows: np.ndarray) -> Tuple[np.ndarray, ...]:
+        """Σ w·m², Σ w·m·g, Σ w·m·b, Σ w·g², Σ w·g·b, Σ w·b² of the hypotheses `rows`."""
+        return tuple(x[rows] for x in (self.mm, self.mg, self.mb, self.gg, self.gb, self.bb))
+
+    def active(self, last_t: float) -> np.ndarray:
+        """The hypotheses scored: their onset at or before the last sample, and not pruned."""
+        onsets = max(1, int(np.searchsorted(self.onsets, last_t, side="right")))
+        alive = np.nonzero(self.alive[:onsets])[0]
+        return (alive[:, None] * self.per_onset + np.arange(self.per_onset)[None, :]).ravel()
+
+    def prune(self, rows: np.ndarray, best: np.ndarray, floor: float) -> None:
+        """Onsets whose every hypothesis (best: per row) is below `floor` are dropped for good: their
+        misfit only grows with more samples."""
+        onset = rows // self.per_onset
+        top = np.full(self.alive.size, -np.inf)
+        np.maximum.at(top, onset, best)
+        scored = np.unique(onset)
+        self.alive[scored] &= top[scored] >= floor
+
+
 class BayesRule:
     """``rule: bayes``: the posterior of each object being the reach's goal, and of *no object*,
     from reach models fitted to the hand's path on the table plane.
@@ -357,14 +412,28 @@ class BayesRule:
     enter linearly, so the evidence of a hypothesis is a closed-form Gaussian integral over a few
     running sums. t0 runs over a grid from 0.6 s before the movement was detected to 1 s after, T over
     ``bayes_duration`` (log-spaced, weighted by the person's durations), p by the person's profiles.
+
+    A share ``bayes_two`` of the reaches is made of two submovements (a first one towards an
+    intermediate point P, then a second one from P to the stop, superposed on the first or after a
+    pause: a via point round an obstacle, a correction, a hesitation)::
+
+        z(t) = (1 − s₁)·δ + (s₁ − s₂)·P + s₂·((L_i + a)·u_i + q·n_i)
+
+    s₁ = minimum-jerk((t − t0)/T₁), s₂ = minimum-jerk((t − t0 − r·T₁)/T₂): T₁ and T₂ over
+    _SUB_DURATIONS, the second starting at r ∈ _SUB_STARTS of the first (r < 1: superposed, r > 1: a
+    pause). P is Gaussian around the middle of the way (_VIA_ALONG × L_i along it, ``bayes_via_spread``
+    across), so a path that first heads elsewhere still tells its target once it turns towards it.
+
     *No object* (a return, a fidget): the movement ends anywhere (``bayes_null_spread`` around the
-    rest) and bows either way; once the person's rest places are learned (where their movements for
+    rest) and bows either way (or passes any intermediate point, in the same share of two
+    submovements); once the person's rest places are learned (where their movements for
     no object came to rest, :meth:`hrc_tree.person.PersonModel.rest_places`), mostly there; its
     prior is ``bayes_null``. When even the best hypothesis fits the
     path worse than the noise (χ² per degree of freedom κ > 1), the likelihood is tempered by 1/κ: a
     path none of the models follows is weaker evidence than its frames' count.
     SimScore_i = P(i | path); rank = log P(i | path), the rank of *no object* log P(none | path);
-    hypotheses within a factor ``bayes_odds`` of the most likely one tie.
+    hypotheses within a factor ``bayes_odds`` of the most likely one tie. The person's reach is
+    learned from the single-submovement hypotheses (:meth:`estimate`).
     """
 
     _T0_STEP = 0.04     # s: grid of onsets
@@ -372,6 +441,10 @@ class BayesRule:
     _T0_AFTER = 1.0     # s: and after
     _T_RATIO = 1.08     # successive durations of the grid
     _PRUNE = 25.0       # nats below the best: an onset that far behind is dropped
+    _SUB_T0_STEP = 0.08                       # s: onsets of the two-submovement hypotheses
+    _SUB_DURATIONS = (0.3, 0.48, 0.75, 1.2)   # s: each submovement's duration
+    _SUB_STARTS = (0.4, 0.6, 0.8, 1.0, 1.3, 1.7)   # the second's start, × the first's duration
+    _VIA_ALONG = (0.5, 0.3)                   # the intermediate point along the way: mean, sd (× L_i)
     cumulative = False  # the posterior already sums the evidence: Started goes by it alone
 
     def __init__(self, config: IntentionConfig, episode: Episode) -> None:
@@ -383,6 +456,7 @@ class BayesRule:
         self.priors = priors
         self._prior_rest = config.bayes_rest ** -2
         self._prior_null_end = config.bayes_null_spread ** -2
+        self._prior_via = config.bayes_via_spread ** -2
         # where a movement for no object ends (off the rest, per axis): anywhere around the rest, or,
         # once the person's rest places are learned, mostly there
         wide = (np.zeros(2), np.full(2, self._prior_null_end))
@@ -395,45 +469,72 @@ class BayesRule:
                                 np.asarray(sd, dtype=float) ** -2)]
         self._log_null = math.log(config.bayes_null) if config.bayes_null > 0 else -math.inf
         self._log_object = math.log(max(1.0 - config.bayes_null, 1e-12))
+        self._tables = velocity_profiles(config.bayes_profiles)
+        self._noise_time = config.bayes_noise_time
+        self._last_t: Optional[float] = None
+        self._sw = 0.0                  # Σ w
+        self._wz = np.zeros(2)          # Σ w·z
+        self._wzz = np.zeros((2, 2))    # Σ w·z·zᵀ
+        self._objects: Optional[np.ndarray] = None
+        self._object_prior = episode.objects
+        self.kappa = 1.0                # the last score's misfit (see misfit)
+        two = config.bayes_two
+        self.single = self._single_family(config, episode, math.log(1.0 - two))
+        self.families = [self.single]
+        if two > 0:
+            self.families.append(self._two_family(episode, math.log(two)))
+        for t, position in episode.track:
+            self.update(np.asarray(position, dtype=float), t)
+
+    def _single_family(self, config: IntentionConfig, episode: Episode, log_share: float) -> _Family:
+        """Single-submovement reaches: onset × duration × velocity profile."""
         short, long = config.bayes_duration
         count = max(1, int(round(math.log(long / short) / math.log(self._T_RATIO))) + 1)
         durations = np.geomspace(short, long, count) if count > 1 else np.array([short])
         self.durations = durations
-        self._tables = velocity_profiles(config.bayes_profiles)
         n_profiles = len(config.bayes_profiles)
         onsets = np.arange(episode.detected - self._T0_LEAD, episode.detected + self._T0_AFTER + 1e-9,
                            self._T0_STEP)
         self.onsets = onsets
-        self._alive: np.ndarray = np.ones(onsets.size, dtype=bool)
         grid_t0, grid_t, grid_k = np.meshgrid(onsets, durations, np.arange(n_profiles), indexing="ij")
-        self._t0 = grid_t0.ravel()
-        self._inv_t = 1.0 / grid_t.ravel()
+        t0 = grid_t0.ravel()
+        inv_t = 1.0 / grid_t.ravel()
         self._log_t = np.log(grid_t.ravel())
-        self._k = grid_k.ravel()
-        self._per_onset = count * n_profiles
+        self._k = k = grid_k.ravel()
+        per_onset = count * n_profiles
+        priors = episode.priors
         log_weight_t = np.log(np.maximum(priors.duration_weights(list(durations)), 1e-300))
         log_weight_k = np.log(np.maximum(np.asarray(priors.profiles if len(priors.profiles) == n_profiles
                                                     else [1.0] * n_profiles), 1e-300))
-        self._log_prior = (log_weight_t[:, None] + log_weight_k[None, :]).ravel()[
-            np.tile(np.arange(self._per_onset), onsets.size)] - math.log(onsets.size)
-        self._noise_time = config.bayes_noise_time
-        self._last_t: Optional[float] = None
-        n = self._t0.size
-        self._sw = 0.0                  # Σ w
-        self._wz = np.zeros(2)          # Σ w·z
-        self._wzz = np.zeros((2, 2))    # Σ w·z·zᵀ
-        self._ws = np.zeros(n)          # Σ w·s
-        self._wss = np.zeros(n)         # Σ w·s²
-        self._wb = np.zeros(n)          # Σ w·b   (b = sin(π s))
-        self._wsb = np.zeros(n)         # Σ w·s·b
-        self._wbb = np.zeros(n)         # Σ w·b²
-        self._wsz = np.zeros((n, 2))    # Σ w·s·z
-        self._wbz = np.zeros((n, 2))    # Σ w·b·z
-        self._objects: Optional[np.ndarray] = None
-        self._object_prior = episode.objects
-        self.kappa = 1.0                # the last score's misfit (see misfit)
-        for t, position in episode.track:
-            self.update(np.asarray(position, dtype=float), t)
+        log_prior = (log_weight_t[:, None] + log_weight_k[None, :]).ravel()[
+            np.tile(np.arange(per_onset), onsets.size)] - math.log(onsets.size) + log_share
+        tables = self._tables
+
+        def bases(t: float) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+            s = _table_lookup(tables, k, (t - t0) * inv_t)
+            return 1.0 - s, s, np.sin(math.pi * s)
+
+        return _Family(onsets, per_onset, t0, log_prior, bases)
+
+    def _two_family(self, episode: Episode, log_share: float) -> _Family:
+        """Two-submovement reaches: onset × the first's duration × the second's start × its duration."""
+        onsets = np.arange(episode.detected - self._T0_LEAD, episode.detected + self._T0_AFTER + 1e-9,
+                           self._SUB_T0_STEP)
+        grid_t0, grid_t1, grid_r, grid_t2 = np.meshgrid(onsets, self._SUB_DURATIONS, self._SUB_STARTS,
+                                                        self._SUB_DURATIONS, indexing="ij")
+        t0 = grid_t0.ravel()
+        inv_t1 = 1.0 / grid_t1.ravel()
+        start2 = t0 + grid_r.ravel() * grid_t1.ravel()
+        inv_t2 = 1.0 / grid_t2.ravel()
+        per_onset = t0.size // onsets.size
+        log_prior = np.full(t0.size, log_share - math.log(t0.size))
+
+        def bases(t: float) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+            s1 = min_jerk((t - t0) * inv_t1)
+            s2 = min_jerk((t - start2) * inv_t2)
+            return 1.0 - s1, s2, s1 - s2
+
+        return _Family(onsets, per_onset, t0, log_prior, bases)
 
     def update(self, hand: np.ndarray, t: float) -> None:
         """One more sample of the hand on the table plane, weighted by the share of a noise
@@ -441,105 +542,79 @@ class BayesRule:
         weight = 1.0 if self._last_t is None else min(1.0, max(t - self._last_t, 0.0) / self._noise_time)
         self._last_t = t
         z = hand[:2] - self.origin
-        s = _table_lookup(self._tables, self._k, (t - self._t0) * self._inv_t)
-        b = np.sin(math.pi * s)
-        ws, wb = weight * s, weight * b
         self._sw += weight
         self._wz += weight * z
         self._wzz += weight * np.outer(z, z)
-        self._ws += ws
-        self._wss += ws * s
-        self._wb += wb
-        self._wsb += ws * b
-        self._wbb += wb * b
-        self._wsz += ws[:, None] * z[None, :]
-        self._wbz += wb[:, None] * z[None, :]
+        for family in self.families:
+            family.update(weight, t, z)
 
-    def _active(self) -> np.ndarray:
-        """The hypotheses scored: their onset at or before the last sample, and not pruned."""
-        if self._last_t is None:
-            return np.zeros(0, dtype=np.int64)
-        onsets = max(1, int(np.searchsorted(self.onsets, self._last_t, side="right")))
-        alive = np.nonzero(self._alive[:onsets])[0]
-        return (alive[:, None] * self._per_onset + np.arange(self._per_onset)[None, :]).ravel()
+    def _third_prior(self, family: _Family, length: np.ndarray) -> Tuple[np.ndarray, np.ndarray, float, float]:
+        """The prior of a family's third term per object: (mean, precision) along the way, across it."""
+        if family is self.single:       # the skew (× L_i) and the curve
+            (mean_k, sd_k), (mean_c, sd_c) = self.priors.skew, self.priors.curve
+            return mean_k * length, (sd_k * length) ** -2, mean_c, sd_c ** -2
+        along, spread = self._VIA_ALONG  # the intermediate point
+        return along * length, (spread * length) ** -2, 0.0, self._prior_via
 
-    def _prune(self, rows: np.ndarray, best: np.ndarray) -> None:
-        """Onsets whose every hypothesis is _PRUNE below the best one are dropped for good: their
-        misfit only grows with more samples."""
-        onset = rows // self._per_onset
-        top = np.full(self._alive.size, -np.inf)
-        np.maximum.at(top, onset, best)
-        scored = np.unique(onset)
-        self._alive[scored] &= top[scored] >= float(best.max()) - self._PRUNE
-
-    def _object_evidence(self, objects: np.ndarray, rows: np.ndarray) -> Dict[str, np.ndarray]:
-        """For each active hypothesis × object: χ² of the best fit (with its prior's penalty) and the
-        log normaliser (log evidence = −χ²/2 + normaliser), and the posterior means of the stop
-        (along, across), the curve and the skew."""
+    def _object_evidence(self, family: _Family, objects: np.ndarray, rows: np.ndarray) -> Dict[str, np.ndarray]:
+        """For each active hypothesis of `family` × object: χ² of the best fit (with its prior's
+        penalty) and the log normaliser (log evidence = −χ²/2 + normaliser), and the posterior means
+        of the stop (along, across) and the third term (along: `third_u`, across: `third_n`)."""
         w = self._inv_noise2
         priors = self.priors
-        (mean_a, sd_a), (mean_q, sd_q), (mean_c, sd_c) = priors.stop_along, priors.stop_across, priors.curve
-        pa, pq, pc, pr = sd_a ** -2, sd_q ** -2, sd_c ** -2, self._prior_rest
+        (mean_a, sd_a), (mean_q, sd_q) = priors.stop_along, priors.stop_across
+        pa, pq, pr = sd_a ** -2, sd_q ** -2, self._prior_rest
         path = objects[:, :2] - self.origin
         length = np.linalg.norm(path, axis=1)
         u = np.where(length[:, None] > _EPS, path / np.maximum(length, _EPS)[:, None], np.array([1.0, 0.0]))
         normal = np.stack([-u[:, 1], u[:, 0]], axis=1)
-        ws, wss, wb, wsb, wbb = (x[rows, None] for x in (self._ws, self._wss, self._wb, self._wsb, self._wbb))
-        wsz, wbz = self._wsz[rows], self._wbz[rows]
-        sw = self._sw
-        s_mm = sw - 2.0 * ws + wss
-        s_ms = ws - wss
-        s_mb = wb - wsb
-        ysu, ysn, ybu, ybn = wsz @ u.T, wsz @ normal.T, wbz @ u.T, wbz @ normal.T   # (hyp, objects)
-        zu = self._wz @ u.T
-        zn = self._wz @ normal.T
+        mm, mg, mb, gg, gb, bb = (x[:, None] for x in family.products(rows))
+        mzu, mzn = family.mz[rows] @ u.T, family.mz[rows] @ normal.T        # (hyp, objects)
+        gzu, gzn = family.gz[rows] @ u.T, family.gz[rows] @ normal.T
+        bzu, bzn = family.bz[rows] @ u.T, family.bz[rows] @ normal.T
         zuzu = np.einsum("ij,jk,ik->i", u, self._wzz, u)
         znzn = np.einsum("ij,jk,ik->i", normal, self._wzz, normal)
         L = length[None, :]
-        # along u: z_u − L·s = (1 − s)·δ_u + s·a + sin(π s)·k (k: the profile's skew, a share of L)
-        mean_k, sd_k = priors.skew
-        pk = (sd_k * L) ** -2
-        mk = mean_k * L
-        e_s = ysu - L * wss                                                   # Σ w·s·e_u
-        e_m = (zu - L * ws) - e_s                                             # Σ w·(1 − s)·e_u
-        e_b = ybu - L * wsb                                                   # Σ w·b·e_u
-        q_u = zuzu - 2.0 * L * ysu + L * L * wss                              # Σ w·e_u²
-        quad_u, det_u, post_a, post_k = _gauss3(w * s_mm + pr, w * s_ms, w * s_mb, w * wss + pa, w * wsb,
-                                                w * wbb + pk, w * e_m, w * e_s + pa * mean_a, w * e_b + pk * mk)
-        chi2 = w * q_u + pa * mean_a ** 2 + pk * mk * mk - quad_u
-        log_norm = -0.5 * det_u + 0.5 * np.log(pr * pa * pk)
-        # across u: z_n = (1 − s)·δ_n + s·q + sin(π s)·c
-        quad_n, det_n, post_q, post_c = _gauss3(w * s_mm + pr, w * s_ms, w * s_mb, w * wss + pq, w * wsb,
-                                                w * wbb + pc, w * (zn - ysn), w * ysn + pq * mean_q,
-                                                w * ybn + pc * mean_c)
-        chi2 += w * znzn + pq * mean_q ** 2 + pc * mean_c ** 2 - quad_n
-        log_norm += -0.5 * det_n + 0.5 * math.log(pr * pq * pc)
-        return {"chi2": chi2, "log_norm": log_norm, "along": post_a, "across": post_q, "curve": post_c,
-                "skew": post_k / np.maximum(L, _EPS)}
+        mean_u, p_u, mean_n, p_n = self._third_prior(family, L)
+        # along u: e = z_u − L·g = m·δ_u + g·a + b·X_u
+        q_u = zuzu - 2.0 * L * gzu + L * L * gg                               # Σ w·e²
+        quad_u, det_u, post_a, post_u = _gauss3(w * mm + pr, w * mg, w * mb, w * gg + pa, w * gb, w * bb + p_u,
+                                                w * (mzu - L * mg), w * (gzu - L * gg) + pa * mean_a,
+                                                w * (bzu - L * gb) + p_u * mean_u)
+        chi2 = w * q_u + pa * mean_a ** 2 + p_u * mean_u * mean_u - quad_u
+        log_norm = -0.5 * det_u + 0.5 * np.log(pr * pa * p_u)
+        # across u: z_n = m·δ_n + g·q + b·X_n
+        quad_n, det_n, post_q, post_n = _gauss3(w * mm + pr, w * mg, w * mb, w * gg + pq, w * gb, w * bb + p_n,
+                                                w * mzn, w * gzn + pq * mean_q, w * bzn + p_n * mean_n)
+        chi2 += w * znzn + pq * mean_q ** 2 + p_n * mean_n ** 2 - quad_n
+        log_norm += -0.5 * det_n + 0.5 * math.log(pr * pq * p_n)
+        return {"chi2": chi2, "log_norm": log_norm, "along": post_a, "across": post_q, "third_u": post_u,
+                "third_n": post_n, "length": L}
 
-    def _null_evidence(self, rows: np.ndarray, end: np.ndarray,
+    def _null_evidence(self, family: _Family, rows: np.ndarray, end: np.ndarray,
                        end_precision: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
-        """χ² and log normaliser of *no object* per active hypothesis, its movement ending around
-        `end` (off the rest, per axis) with `end_precision`: per axis z = (1 − s)·δ + s·E
-        + sin(π s)·C."""
+        """χ² and log normaliser of *no object* per active hypothesis of `family`, its movement
+        ending around `end` (off the rest, per axis) with `end_precision`: per axis z = m·δ + g·E
+        + b·C (C: the curve, or an intermediate point anywhere around the rest)."""
         w = self._inv_noise2
-        pr, pc = self._prior_rest, self.priors.curve[1] ** -2
-        ws, wss, wb, wsb, wbb = (x[rows] for x in (self._ws, self._wss, self._wb, self._wsb, self._wbb))
-        s_mm, s_ms, s_mb = self._sw - 2.0 * ws + wss, ws - wss, wb - wsb
+        pr = self._prior_rest
+        pc = self.priors.curve[1] ** -2 if family is self.single else self._prior_null_end
+        mm, mg, mb, gg, gb, bb = family.products(rows)
         chi2 = np.zeros(rows.size)
         log_norm = np.zeros(rows.size)
         for axis in (0, 1):
             pe, me = float(end_precision[axis]), float(end[axis])
-            ys, yb = self._wsz[rows, axis], self._wbz[rows, axis]
-            quad, det, _, _ = _gauss3(w * s_mm + pr, w * s_ms, w * s_mb, w * wss + pe, w * wsb, w * wbb + pc,
-                                      w * (self._wz[axis] - ys), w * ys + pe * me, w * yb)
+            quad, det, _, _ = _gauss3(w * mm + pr, w * mg, w * mb, w * gg + pe, w * gb, w * bb + pc,
+                                      w * family.mz[rows, axis], w * family.gz[rows, axis] + pe * me,
+                                      w * family.bz[rows, axis])
             chi2 += w * self._wzz[axis, axis] + pe * me * me - quad
             log_norm += -0.5 * det + 0.5 * math.log(pr * pe * pc)
         return chi2, log_norm
 
-    def _tempered(self, chi2: np.ndarray, log_norm: np.ndarray, kappa: float, rows: np.ndarray) -> np.ndarray:
+    def _tempered(self, family: _Family, chi2: np.ndarray, log_norm: np.ndarray, kappa: float,
+                  rows: np.ndarray) -> np.ndarray:
         """log evidence + log prior of each hypothesis, the likelihood tempered by 1/kappa."""
-        log_prior = self._log_prior[rows]
+        log_prior = family.log_prior[rows]
         return (-0.5 * chi2 + log_norm) / kappa + (log_prior[:, None] if chi2.ndim == 2 else log_prior)
 
     def misfit(self, chi2_min: float) -> float:
@@ -551,27 +626,39 @@ class BayesRule:
 
     def score(self, hand: np.ndarray, objects: np.ndarray) -> Tuple[np.ndarray, np.ndarray, float]:
         """(SimScore, rank) of each object and the rank of *no object*."""
-        rows = self._active()
-        if rows.size == 0:
+        if self._last_t is None:
             flat = np.full(len(objects), 1.0 / len(objects))
             return flat, np.log(flat), -math.inf
         self._objects = objects.copy()
-        fit = self._object_evidence(objects, rows)
-        nulls = [(log_share, self._null_evidence(rows, end, precision))
-                 for log_share, end, precision in self._null_ends]
-        kappa = self.misfit(min([float(fit["chi2"].min())] + [float(chi2.min()) for _, (chi2, _) in nulls]))
+        fits = []
+        for family in self.families:
+            rows = family.active(self._last_t)
+            if rows.size == 0:          # every onset of this family pruned
+                continue
+            nulls = [(log_share, self._null_evidence(family, rows, end, precision))
+                     for log_share, end, precision in self._null_ends]
+            fits.append((family, rows, self._object_evidence(family, objects, rows), nulls))
+        kappa = self.misfit(min(min([float(fit["chi2"].min())] + [float(chi2.min()) for _, (chi2, _) in nulls])
+                                for _, _, fit, nulls in fits))
         self.kappa = kappa
-        each = self._tempered(fit["chi2"], fit["log_norm"], kappa, rows)
-        null_each = _logsumexp(np.array([log_share + self._tempered(chi2, norm, kappa, rows)
-                                         for log_share, (chi2, norm) in nulls]), axis=0)
-        self._prune(rows, np.maximum(each.max(axis=1), null_each))
-        per_object = _logsumexp(each, axis=0)
+        per_object, null_parts, bests = [], [], []
+        for family, rows, fit, nulls in fits:
+            each = self._tempered(family, fit["chi2"], fit["log_norm"], kappa, rows)
+            null_each = _logsumexp(np.array([log_share + self._tempered(family, chi2, norm, kappa, rows)
+                                             for log_share, (chi2, norm) in nulls]), axis=0)
+            bests.append(np.maximum(each.max(axis=1), null_each))
+            per_object.append(_logsumexp(each, axis=0))
+            null_parts.append(float(_logsumexp(null_each)))
+        floor = max(float(best.max()) for best in bests) - self._PRUNE
+        for (family, rows, _, _), best in zip(fits, bests):
+            family.prune(rows, best, floor)
+        objects_log = _logsumexp(np.array(per_object), axis=0)
         if self._object_prior is not None and len(self._object_prior) == len(objects):
-            per_object += self._log_object + np.log(np.maximum(self._object_prior, 1e-12))
+            objects_log += self._log_object + np.log(np.maximum(self._object_prior, 1e-12))
         else:
-            per_object += self._log_object - math.log(len(objects))
-        null = float(_logsumexp(null_each)) + self._log_null
-        everything = np.append(per_object, null)
+            objects_log += self._log_object - math.log(len(objects))
+        null = float(_logsumexp(np.array(null_parts))) + self._log_null
+        everything = np.append(objects_log, null)
         log_post = everything - float(_logsumexp(everything))
         return np.exp(log_post[:-1]), log_post[:-1], float(log_post[-1])
 
@@ -607,19 +694,21 @@ class BayesRule:
 
     def estimate(self, target: int) -> Optional[ReachEstimate]:
         """The reach's duration, stop, curve and profiles, given that object `target` (an index into
-        the objects of the last score) was its goal; None before any score."""
-        if self._objects is None:
+        the objects of the last score) was its goal, as the single-submovement hypotheses see it;
+        None before any score."""
+        if self._objects is None or self._last_t is None:
             return None
-        rows = self._active()
-        fit = self._object_evidence(self._objects, rows)
-        log_ev = self._tempered(fit["chi2"][:, target], fit["log_norm"][:, target], self.kappa, rows)
+        family = self.single            # every onset so far, pruned or not (the sums are kept)
+        rows = np.arange(family.per_onset * max(1, int(np.searchsorted(family.onsets, self._last_t, side="right"))))
+        fit = self._object_evidence(family, self._objects, rows)
+        log_ev = self._tempered(family, fit["chi2"][:, target], fit["log_norm"][:, target], self.kappa, rows)
         p = np.exp(log_ev - float(_logsumexp(log_ev)))
         profiles = np.bincount(self._k[rows], weights=p, minlength=self._tables.shape[0])
         return ReachEstimate(duration=float(math.exp(p @ self._log_t[rows])),
                              stop_along=float(p @ fit["along"][:, target]),
                              stop_across=float(p @ fit["across"][:, target]),
-                             curve=float(p @ fit["curve"][:, target]),
-                             skew=float(p @ fit["skew"][:, target]),
+                             curve=float(p @ fit["third_n"][:, target]),
+                             skew=float(p @ (fit["third_u"] / np.maximum(fit["length"], _EPS))[:, target]),
                              profiles=tuple(float(v) for v in profiles))
 
 
@@ -1079,6 +1168,8 @@ INTENTION_FIELDS: Dict[str, FieldParser] = {
     "bayes_null": in_range(0.0, 0.99),
     "bayes_null_spread": in_range(0.0, low_open=True),
     "bayes_odds": in_range(1.0),
+    "bayes_two": in_range(0.0, 0.99),
+    "bayes_via_spread": in_range(0.0, low_open=True),
 }
 
 
