@@ -69,6 +69,7 @@ intention:                     # SimScore / Chance / Started / Done (hrc_tree.in
   bayes_null_spread: 0.4       # m: spread of where such a movement ends (around where it started; once
                                # the person's rest places are learned, up to half of them end there)
   bayes_odds: 20               # Started once an object is this many times as likely as all else together
-  bayes_two: 0.15              # prior share of reaches made of two submovements (a first one towards an
-                               # intermediate point, then one to the stop: a via point, a hesitation); 0: none
+  bayes_two: 0.0               # prior share of reaches made of two submovements (a first one towards an
+                               # intermediate point, then one to the stop: a via point, a hesitation); 0: none.
+                               # 0.15: fewer wrong Started, but later ones (bench/README, "Two submovements")
   bayes_via_spread: 0.08       # m: spread of that intermediate point across the way (along it: 0.5 ± 0.3 of it)

@@ -126,7 +126,7 @@ class IntentionConfig:
     bayes_null: float = 0.3            # rule bayes: prior probability of a movement for no object
     bayes_null_spread: float = 0.4     # m: rule bayes, spread of where such a movement ends
     bayes_odds: float = 20.0           # rule bayes: hypotheses within this factor of the most likely tie
-    bayes_two: float = 0.15            # rule bayes: prior share of reaches made of two submovements
+    bayes_two: float = 0.0             # rule bayes: prior share of reaches made of two submovements
     bayes_via_spread: float = 0.08     # m: rule bayes, spread of their intermediate point across the way
 
     def __post_init__(self) -> None:
@@ -413,7 +413,8 @@ class BayesRule:
     running sums. t0 runs over a grid from 0.6 s before the movement was detected to 1 s after, T over
     ``bayes_duration`` (log-spaced, weighted by the person's durations), p by the person's profiles.
 
-    A share ``bayes_two`` of the reaches is made of two submovements (a first one towards an
+    Opt-in (``bayes_two`` > 0, measured in bench/README: fewer wrong Started, later Started): a share
+    ``bayes_two`` of the reaches is made of two submovements (a first one towards an
     intermediate point P, then a second one from P to the stop, superposed on the first or after a
     pause: a via point round an obstacle, a correction, a hesitation)::
 

@@ -413,12 +413,12 @@ def test_a_started_object_carried_by_the_hand_stays_started_until_it_is_done():
 
 def test_a_hand_that_stops_elsewhere_withdraws_the_started_after_withdraw_after():
     track = IntentionTracker(TEA, IntentionConfig(withdraw_after=1.0))
-    times, hands = reach_track(REST_AT, APPLE + (0.04, 0.0, 0.05), after_s=0.0)
+    times, hands = reach_track(REST_AT, TEAPOT + (0.04, 0.0, 0.05), after_s=0.0)
     first, _ = feed(track, times, hands, stop=0.8)
-    assert first == "apple"
-    stop = hands[int(np.searchsorted(times, 0.8))] + (0.12, -0.1, 0.0)     # it stops 20 cm away from it
+    assert first == "teapot"
+    stop = hands[int(np.searchsorted(times, 0.8))] + (0.12, 0.1, 0.0)      # it stops 20 cm away from it
     run(track, [stop] * 20, t0=0.85)
-    assert track.started == "apple"                           # a pause is not a change of mind
+    assert track.started == "teapot"                          # a pause is not a change of mind
     run(track, [stop] * 30, t0=0.85 + 20 * DT)
     assert track.started is None
 
@@ -684,7 +684,7 @@ def test_learned_rest_places_make_a_reach_away_from_them_less_likely_to_be_no_ob
     nulls = []
     for _ in range(2):
         priors = person.priors((-0.04, 0.03), (0.0, 0.04), (0.0, 0.045), (0.0, 0.1), 3)
-        rule = BayesRule(IntentionConfig(bayes_two=0.0), Episode(track[:-1], REST_AT, 0.1, 0.005, priors))
+        rule = BayesRule(IntentionConfig(), Episode(track[:-1], REST_AT, 0.1, 0.005, priors))
         rule.update(track[-1][1], track[-1][0])
         posterior, _, null = rule.score(track[-1][1], objects)
         assert posterior.sum() + math.exp(null) == pytest.approx(1.0)

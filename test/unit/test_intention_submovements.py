@@ -18,7 +18,8 @@ OBJECTS = np.array([TEA[n].start for n in NAMES])
 REST_AT = np.array([0.55, 0.0, 0.12])
 GRASP = np.array([0.04, 0.0, 0.05])      # the hand stops this far from an object's centre
 WIDE = ((-0.04, 0.03), (0.0, 0.04), (0.0, 0.045), (0.0, 0.1), 3)
-SINGLE = IntentionConfig(bayes_two=0.0)  # the single-submovement models only
+SINGLE = IntentionConfig()               # the default: the single-submovement models only
+TWO = IntentionConfig(bayes_two=0.15)    # and a share of two-submovement ones
 
 
 def two_part(via, end, first_s, second_at, second_s, rate=30.0):
@@ -55,7 +56,7 @@ def test_a_via_point_reach_is_started_earlier_with_two_submovements(via, end, fi
     times, hands, duration = two_part(via, end, first_s, second_at, second_s)
     target = NAMES[int(np.argmin(np.linalg.norm(OBJECTS[:, :2] - end[:2], axis=1)))]
     (single, single_at), _ = first_started(SINGLE, times, hands)
-    (two, two_at), last = first_started(IntentionConfig(), times, hands)
+    (two, two_at), last = first_started(TWO, times, hands)
     assert single == target and two == target and last == target
     assert two_at <= 0.85 * duration < single_at      # named before the end, not only once the hand stopped
 
@@ -63,14 +64,14 @@ def test_a_via_point_reach_is_started_earlier_with_two_submovements(via, end, fi
 def test_the_single_submovement_rule_is_the_default_with_no_share_of_two():
     episode = Episode([], REST_AT, 0.0, 0.005, PersonModel().priors(*WIDE))
     assert len(BayesRule(SINGLE, episode).families) == 1
-    assert len(BayesRule(IntentionConfig(), episode).families) == 2
+    assert len(BayesRule(TWO, episode).families) == 2
 
 
 def test_a_hesitation_midway_names_nothing_wrong_and_its_target_in_the_end():
     apple = TEA["apple"].start + GRASP
     for second_at in (0.4, 0.8):               # a slow-down, a pause of 0.3 s
         times, hands, _ = two_part(REST_AT + 0.45 * (apple - REST_AT), apple, 0.5, second_at, 0.6)
-        tracker = IntentionTracker(TEA, IntentionConfig())
+        tracker = IntentionTracker(TEA, TWO)
         named = set()
         for t, hand in zip(times, hands):
             tracker.update_hand(hand, float(t))
