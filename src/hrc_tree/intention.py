@@ -699,8 +699,11 @@ class BayesRule:
         None before any score."""
         if self._objects is None or self._last_t is None:
             return None
-        family = self.single            # every onset so far, pruned or not (the sums are kept)
-        rows = np.arange(family.per_onset * max(1, int(np.searchsorted(family.onsets, self._last_t, side="right"))))
+        family = self.single
+        rows = family.active(self._last_t)
+        if rows.size == 0:              # all pruned (two submovements fitted better): every onset so far
+            rows = np.arange(family.per_onset * max(1, int(np.searchsorted(family.onsets, self._last_t,
+                                                                           side="right"))))
         fit = self._object_evidence(family, self._objects, rows)
         log_ev = self._tempered(family, fit["chi2"][:, target], fit["log_norm"][:, target], self.kappa, rows)
         p = np.exp(log_ev - float(_logsumexp(log_ev)))
