@@ -8,9 +8,10 @@ import pytest
 
 from conftest import config_path
 from hrc_tree.geometry import min_jerk
-from hrc_tree.intention import BayesRule, Episode, IntentionConfig, IntentionTracker
+from hrc_tree.intention import BayesRule, Episode, IntentionConfig, IntentionTracker, load_intention_config
 from hrc_tree.person import PersonModel
 from hrc_tree.task_file import load_tree
+from hrc_tree.tree import TreeError
 
 TEA = load_tree(config_path("tea_table.yaml")).objects
 NAMES = list(TEA)
@@ -78,3 +79,15 @@ def test_a_hesitation_midway_names_nothing_wrong_and_its_target_in_the_end():
             if tracker.started:
                 named.add(tracker.started)
         assert named == {"apple"} and tracker.started == "apple"
+
+
+def test_the_share_of_two_and_its_spread_load_from_the_config_and_bad_ones_are_named(tmp_path):
+    path = tmp_path / "two.yaml"
+    path.write_text("intention: {bayes_two: 0.15, bayes_via_spread: 0.05}\n")
+    config = load_intention_config(str(path))
+    assert config.bayes_two == 0.15 and config.bayes_via_spread == 0.05
+    for body, where in (("intention: {bayes_two: 1.0}\n", "intention/bayes_two"),
+                        ("intention: {bayes_via_spread: 0}\n", "intention/bayes_via_spread")):
+        path.write_text(body)
+        with pytest.raises(TreeError, match=where):
+            load_intention_config(str(path))
