@@ -339,7 +339,7 @@ def test_a_faster_camera_weighs_each_frame_less_in_the_bayes_rule():
             for t, h in zip(times, hands):
                 if 0.2 < t <= 0.6:
                     rule.update(h, float(t))
-            sums[rate, noise_time] = float(rule._wss.max())         # Σ w·s², largest over the hypotheses
+            sums[rate, noise_time] = float(rule.single.gg.max())     # Σ w·s², largest over the hypotheses
     assert sums[30.0, 1 / 15] == pytest.approx(sums[15.0, 1 / 15], rel=0.1)     # the same evidence
     assert sums[30.0, 1e-6] == pytest.approx(2 * sums[15.0, 1e-6], rel=0.1)     # unweighted: twice
 
