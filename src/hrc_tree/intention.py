@@ -1027,8 +1027,7 @@ class IntentionTracker:
         sim, rank, null = self._rule.score(hand, self._pos)
         self._sim = np.where(candidates, sim, 0.0)
         if self._motion.moving and not self._rule.cumulative and self._claim < 0:
-            among = np.where(candidates, np.exp(rank - rank[candidates].max()), 0.0)
-            self._heading = (t, among / among.sum())   # where the hand was heading, among the objects
+            self._heading = (t, _posterior_among(rank, candidates))   # where the hand was heading
         best = max(float(rank[candidates].max()), null)
         if best == -np.inf:                    # no candidate fits this frame
             return
@@ -1180,3 +1179,14 @@ INTENTION_FIELDS: Dict[str, FieldParser] = {
 def load_intention_config(path: str) -> IntentionConfig:
     """The `intention:` section of a config file such as config/intention.yaml."""
     return settings.load_section(path, "intention", IntentionConfig(), INTENTION_FIELDS, CONFIG_SECTIONS)
+
+
+def _posterior_among(rank: np.ndarray, candidates: np.ndarray) -> np.ndarray:
+    """The objects' posterior from their log-scores, over the candidates only (0 elsewhere); a
+    non-candidate's score, however high, is never exponentiated (it overflowed), and candidates that
+    all score -inf share it evenly."""
+    among = np.zeros(len(rank))
+    ranks = rank[candidates]
+    top = ranks.max()
+    among[candidates] = np.exp(ranks - top) if np.isfinite(top) else 1.0
+    return among / among.sum()

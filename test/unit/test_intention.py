@@ -2,6 +2,7 @@
 zone, the three rules, learning the person, and the config file."""
 
 import math
+import warnings
 from dataclasses import replace
 
 import numpy as np
@@ -10,7 +11,7 @@ import pytest
 from conftest import config_path
 from hrc_tree.geometry import min_jerk
 from hrc_tree.intention import (BayesRule, Episode, IntentionConfig, IntentionTracker, ReachRule,
-                                load_intention_config, paper_scores, velocity_profiles)
+                                _posterior_among, load_intention_config, paper_scores, velocity_profiles)
 from hrc_tree.person import PersonModel
 from hrc_tree.reach import HandPath
 from hrc_tree.task_file import load_tree
@@ -783,3 +784,14 @@ def test_missing_keys_keep_their_defaults(tmp_path):
     config = load_intention_config(str(path))
     assert config.margin_frames() == 7 and config.rule == "paper" and config.bayes_profiles == (0.5,)
     assert config.goal_tolerance == IntentionConfig().goal_tolerance
+
+
+def test_where_the_hand_was_heading_is_a_posterior_over_the_candidates_only():
+    """A done or excluded object may score far above every candidate: it must not overflow (a
+    RuntimeWarning in the node's log) nor take any share; candidates that all score -inf share evenly."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        among = _posterior_among(np.array([2000.0, 1.0, 0.0]), np.array([False, True, True]))
+        assert among[0] == 0.0 and among.sum() == pytest.approx(1.0) and among[1] > among[2]
+        even = _posterior_among(np.array([5.0, -np.inf, -np.inf]), np.array([False, True, True]))
+        assert even.tolist() == [0.0, 0.5, 0.5]
