@@ -66,6 +66,7 @@ intention:                     # SimScore / Chance / Started / Done (hrc_tree.in
   bayes_skew: 0.1              # spread of the profile's skew: a bump along the reach, × its length
   bayes_rest: 0.015            # m: spread of where the movement starts around the rest position
   bayes_null: 0.3              # prior probability of a movement for no object (a return, a fidget)
+                               # (cheaper, e.g. 0.1: earlier Started, more wrong ones; bench/README)
   bayes_null_spread: 0.4       # m: spread of where such a movement ends (around where it started; once
                                # the person's rest places are learned, up to half of them end there)
   bayes_odds: 20               # Started once an object is this many times as likely as all else together
