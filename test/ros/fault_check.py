@@ -14,7 +14,10 @@ every run must:
   reaching for or grasping it.
 
 ~placed ({arm: [...], person: [...]}): who placed what, in the fake world; ~expect_logs: lines
-"<node> <text>" some /rosout message of that node must contain.
+"<node> <text>" some log line of that node must contain: a /rosout message, or a line of the node's
+own log file in this run's log directory. (A respawned node logs its first lines on /rosout before
+this test has connected to its new publisher, and rospy's publisher latches only the last one;
+roslaunch appends a respawned node's lines to the same file.)
 
 ~faults lists the faults, each `<trigger> <action>`: triggers `question:<object>` (the dialogue has
 asked about it; `any`: about anything), `carry:<object>` (the arm carries it: pick_place feedback while
@@ -24,6 +27,7 @@ launch respawns it), `camera_off:<seconds>` (sets /fault/camera_off for the came
 Each fault fires once, when its moment comes.
 """
 
+import glob
 import os
 import signal
 import subprocess
@@ -34,6 +38,7 @@ import xmlrpc.client
 from typing import Dict, List, Tuple
 
 import rosgraph
+import rospkg
 import rospy
 import rostest
 from std_msgs.msg import String
@@ -48,6 +53,17 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from scenario_check import Recorder  # noqa: E402  (a sibling test script)
 
 GOAL_DISTANCE = 0.03
+
+
+def log_file_lines(node: str) -> List[str]:
+    """The lines of `node`'s log files (roslaunch's `<name>-<n>.log`) in this run's log directory."""
+    run = os.path.join(rospkg.get_log_dir(), str(rospy.get_param("/run_id", "")))
+    lines: List[str] = []
+    for path in glob.glob(os.path.join(run, node.strip("/").replace("/", "-") + "-[0-9]*.log")):
+        if not path.endswith(("-stdout.log", "-stderr.log")):
+            with open(path, errors="replace") as f:
+                lines.extend(f)
+    return lines
 
 
 class World:
@@ -169,8 +185,9 @@ class FaultCheck(unittest.TestCase):
             self.assertEqual((by_arm, by_person), (sorted(placed["arm"]), sorted(placed["person"])))
         for line in rospy.get_param("~expect_logs", []):
             node, text = line.split(" ", 1)
-            self.assertTrue(any(name == node and text in msg for name, msg in self.logs),
-                            "%s never logged %r" % (node, text))
+            self.assertTrue(any(name == node and text in msg for name, msg in self.logs)
+                            or any(text in logged for logged in log_file_lines(node)),
+                            "%s never logged %r (on /rosout nor in its log file)" % (node, text))
 
     # ---------------------------------------------------------------- the invariants
 
