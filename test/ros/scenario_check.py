@@ -32,6 +32,22 @@ from hrc_tree.task_file import load_tree
 Transition = Tuple[float, str, str, str]   # time, node, old state, new state
 
 
+def wait_connected(subscriber: rospy.Subscriber, timeout: float = 10.0) -> None:
+    """Wait until `subscriber` is connected to every other node the master lists as publishing its
+    topic: a line published before the connection is lost to it (under load, more than half a second
+    after subscribing)."""
+    master = rosgraph.Master(rospy.get_name())
+    deadline = rospy.get_time() + timeout
+    while not rospy.is_shutdown() and rospy.get_time() < deadline:
+        publishers, _, _ = master.getSystemState()
+        others = [n for topic, nodes in publishers if topic == subscriber.resolved_name
+                  for n in nodes if n != rospy.get_name()]
+        if subscriber.get_num_connections() >= len(others):
+            return
+        rospy.sleep(0.05)
+    raise AssertionError("%s: not connected to every publisher within %.0f s" % (subscriber.resolved_name, timeout))
+
+
 class Recorder:
     """Every state change of every node of the watched trees, and every issue and answer."""
 
@@ -251,8 +267,7 @@ class ScenarioCheck(unittest.TestCase):
         """Junk, then the paper's run under forgeries at 50 Hz: the run is the paper's, and each
         node logs each cause of a drop once (with the topic, the sender and the reason)."""
         logs: List[Tuple[str, str]] = []
-        rospy.Subscriber("/rosout", Log, lambda m: logs.append((m.name, m.msg)), queue_size=1000)
-        rospy.sleep(0.5)
+        wait_connected(rospy.Subscriber("/rosout", Log, lambda m: logs.append((m.name, m.msg)), queue_size=1000))
         rospy.set_param("/fault/forge", True)
         self.check_bad_input()
         self.assertGreater(len(self.rec.forged), 100, "the forgers did not run")
