@@ -252,7 +252,8 @@ class RecognizerProcess:
             if message[0] == "gap":
                 _, epoch, number, samples = message
                 recognition, in_speech, compute_s = None, False, 0.0
-                self._results.put((epoch, Heard(Recognition(UNCLEAR, None, ""), number, gap=samples / RATE)))
+                unclear = Recognition(UNCLEAR, None, "", rejected="gap")
+                self._results.put((epoch, Heard(unclear, number, gap=samples / RATE)))
             else:
                 _, epoch, number, in_speech, recognition, compute_s = message
             with self._progress:
@@ -384,7 +385,7 @@ class _Listener:
                 recognition = recognizer.last
                 if self.after_gap and recognition is not None and recognition.words not in ("", UNCLEAR):
                     recognition = Recognition(UNCLEAR, None, recognition.hypothesis, recognition.margin,
-                                              recognition.free)
+                                              recognition.free, "gap")
                 self.after_gap = False
             elif not recognizer.in_speech:
                 self.after_gap = False

@@ -358,7 +358,8 @@ class Recognition:
     hypothesis: str             # the best path of the winning polarity, the robot's own words marked robot_
     margin: float = 0.0         # how much the winning polarity's best path beats the other's, per frame
     free: float = 0.0           # how much the free phone loop beats the winning path, per frame
-    rejected: str = ""          # UNCLEAR: the check it failed (an ASRConfig key: yes_margin, ...; or words)
+    rejected: str = ""          # UNCLEAR: the check it failed (an ASRConfig key: yes_margin, ...), words, or gap
+    #                             (audio was dropped within the utterance)
 
     @property
     def echo(self) -> bool:

@@ -322,6 +322,7 @@ def test_audio_beyond_the_backlog_while_no_child_runs_is_dropped_and_heard_as_un
         assert recognizer.wait(60.0)
         heard = recognizer.results()
         assert heard[0].gap == pytest.approx(0.1 * dropped) and heard[0].recognition.words == speech.UNCLEAR
+        assert heard[0].recognition.rejected == "gap"
         assert [h.recognition.answer for h in heard[1:]] in ([None, YES], [YES]), heard
         assert heard[-1].gap == 0.0 and heard[-1].chunk >= 66, heard        # the third "yes" (from 6.65 s)
     finally:
@@ -348,7 +349,7 @@ def test_the_utterance_a_gap_cut_into_is_unclear_in_a_child_that_heard_the_audio
         assert recognizer.wait(60.0) and recognizer.restarts == 0
         heard = recognizer.results()
         assert recognizer.dropped_chunks > 0 and heard[0].gap > 0.0
-        assert [(h.recognition.words, h.recognition.answer) for h in heard[1:]] == \
-            [(speech.UNCLEAR, None), ("yes", YES)], heard
+        assert [(h.recognition.words, h.recognition.answer, h.recognition.rejected) for h in heard[1:]] == \
+            [(speech.UNCLEAR, None, "gap"), ("yes", YES, "")], heard
     finally:
         recognizer.close()
