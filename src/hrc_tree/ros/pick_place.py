@@ -249,7 +249,8 @@ class PickPlaceNode:
                                    "dead_zone": self.config.gripper.dead_zone}, now)
         rospy.Service(self.hold_service, SetBool, self._hold)
         self.server.start()
-        self.started = True
+        rospy.on_shutdown(self.server.stop)     # before rospy closes the topics: actionlib's status timer
+        self.started = True                     # published to a closed one at times (a traceback at Ctrl-C)
         rospy.loginfo("pick_place: serving %s with both arms of Baxter (IK service, joint commands, grippers)",
                       rospy.resolve_name(self.action))
 

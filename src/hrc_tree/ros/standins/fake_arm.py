@@ -82,6 +82,7 @@ class FakeArm:
         self._publish_state(self.last)
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), plumbing.timer_callback(self._update))
         self.server.start()
+        rospy.on_shutdown(self.server.action_server.stop)     # see pick_place: no status after the topics close
         rospy.loginfo("fake_arm: %s serving %s for %s", self.ee_frame, rospy.resolve_name(action),
                       ", ".join(sorted(self.tree.objects)))
 
