@@ -54,7 +54,8 @@ TENTHS = tuple(round(0.1 * k, 1) for k in range(1, 11))
 HALF = TENTHS.index(0.5)
 CONFIDENT = 0.95         # the oracle's posterior of the target that counts as sure
 DECIDE = 0.98            # the oracle decides (its Started) once its posterior of an object is this high
-WIDE_QUADRATURE = 768    # points of the wide-prior oracle (model (a)'s shape, the issue's wide ranges)
+WIDE_QUADRATURE = 768    # points of the wide-prior oracle of (a) (model (a)'s shape, the issue's wide ranges)
+WIDE_MODELS = ("reach", "lognormal", "via", "hesitant")      # the models with a wide-prior oracle
 SKIN = (120, 160, 220)   # BGR of the synthetic hand (HSV 9, 116, 220)
 RED = (0, 0, 200)        # BGR of Baxter's arm: skin for the HSV range, outside the workspace
 
@@ -232,11 +233,17 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
                                                "first_started": 0, "withdrawn": 0, "last_right": 0, "taken_right": 0,
                                                "spurious": 0, "by_reach": {}} for rule in rules}
     oracles = {"model": _oracle_tally(), "person": _oracle_tally()}
-    wide = task.get("wide") and task["model"] == "reach"       # the wide-prior oracle of model (a)
-    if wide:
+    wide = task.get("wide") and task["model"] in WIDE_MODELS
+    if wide:                      # the wide-prior oracle: the model's shape, the issue's wide ranges
         oracles["wide"] = _oracle_tally()
-        wide_person = persons.wide_reach_person()
-        wide_draws = model.draws(WIDE_QUADRATURE, None)
+        if task["model"] == "reach":            # one "person" whose uniform ranges span them
+            wide_person = persons.wide_reach_person()
+            wide_draws = model.draws(WIDE_QUADRATURE, None)
+        else:                                   # a crowd: the model's shape parameters, wide_traits
+            wide_rng = np.random.default_rng(list(task["seed"]) + [8])
+            wide_size = int(round(model.population * task["population"]))
+            wide_person = persons.stack([model.draw_person(wide_rng, persons.wide_traits) for _ in range(wide_size)])
+            wide_draws = model.draws(wide_size, wide_rng)
     crowd_rng = np.random.default_rng(list(task["seed"]) + [7])
     size = int(round(model.population * task["population"]))
     crowd = persons.stack([model.draw_person(crowd_rng) for _ in range(size)])
@@ -350,6 +357,9 @@ def ratio(rule_share: float, oracle_share: float) -> float:
 
 
 def _met(value: float, target: float, below: bool = False) -> str:
+    """met / NOT against a target; "-" where the ratio is undefined (the reference's share is 0)."""
+    if math.isnan(value):
+        return "-"
     return "met" if (value <= target if below else value >= target) else "NOT"
 
 
@@ -441,25 +451,47 @@ def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name:
                 100 * np.mean([r["oracle"]["by_reach"][key] for r in have]),
                 100 * np.mean([r["oracle_person"]["by_reach"][key] for r in have])))
     wide_rows = [r for r in rows if "oracle_wide" in r]
+    wide_models = [m for m in models if any(r["model"] == m for r in wide_rows)]
     if wide_rows:
-        lines += ["", "the wide-prior oracle of (a): it knows model (a)'s shape, the onset and the start, and of the "
-                  "person only the issue's wide ranges (durations 0.6-2.0 s, a stop 0-8 cm short of or beside the "
-                  "object, a curve of up to ±8 cm). Deciding at %.2f: right by half, wrong in all; beside it the "
-                  "model oracle deciding, the rule's Started by half; and on the person's first reach" % DECIDE]
-        for layout in layout_names:
-            chosen = [r for r in wide_rows if r["layout"] == layout]
-            if not chosen:
-                continue
-            first = [r for r in chosen if "0" in r["oracle_wide"]["by_reach"]]
-            lines.append("  %-9s: wide %3.0f %%, wrong %4.1f %% | model oracle %3.0f %% | %s %3.0f %% | first reach: "
-                         "wide %3.0f %%, model oracle %3.0f %%, %s %3.0f %%" % (
-                             layout, 100 * pooled(rows, "reach", layout, "decided", "oracle_wide")[HALF],
-                             100 * pooled(rows, "reach", layout, "decided_wrong", "oracle_wide"),
-                             100 * pooled(rows, "reach", layout, "decided")[HALF], rules[0],
-                             100 * pooled(rows, "reach", layout, "started", rules[0])[HALF],
-                             100 * np.mean([r["oracle_wide"]["by_reach_decided"]["0"] for r in first]),
-                             100 * np.mean([r["oracle"]["by_reach_decided"]["0"] for r in first]), rules[0],
-                             100 * np.mean([r["rules"][rules[0]]["by_reach"]["0"]["started"] for r in first])))
+        lines += ["", "the wide-prior oracle of %s: it knows the model's shape (for (b)-(d) its own shape parameters "
+                  "at their model ranges), the onset and the start, and of the person only the issue's wide ranges "
+                  "(durations 0.6-2.0 s, a stop 0-8 cm short of or beside the object, a curve of up to ±8 cm). At "
+                  "half of the reach: deciding at %.2f (right by half), and its ratio to the model oracle deciding "
+                  "(the bound of the Started target, %.2f), wrong in all; the same on the person's first reach; "
+                  "its most likely target against the model oracle's (the bound of the leading target, %.2f); "
+                  "beside them the rule %s" % (", ".join(labels[m].split()[0] for m in wide_models), DECIDE,
+                                               TARGETS["started"], TARGETS["leading"], rules[0])]
+        head = "%-21s %-9s | %-22s | %-7s | %-22s | %-22s | %s" % (
+            "model", "layout", "decides wide/model", "wrong", "first reach wide/model", "most likely wide/model",
+            "rule: Started, 1st, leading")
+        lines += [head, "-" * len(head)]
+        for model in wide_models:
+            for layout in layout_names:
+                chosen = [r for r in wide_rows if r["model"] == model and r["layout"] == layout]
+                if not chosen:
+                    continue
+                first = [r for r in chosen if "0" in r["oracle_wide"]["by_reach"]]
+                wide_decided = pooled(rows, model, layout, "decided", "oracle_wide")[HALF]
+                decided = pooled(rows, model, layout, "decided")[HALF]
+                wide_first = float(np.mean([r["oracle_wide"]["by_reach_decided"]["0"] for r in first]))
+                model_first = float(np.mean([r["oracle"]["by_reach_decided"]["0"] for r in first]))
+                wide_map = pooled(rows, model, layout, "map", "oracle_wide")[HALF]
+                model_map = pooled(rows, model, layout, "map")[HALF]
+                lines.append("%-21s %-9s | %3.0f/%3.0f %% = %4.2f %-3s | %4.1f %% | %3.0f/%3.0f %% = %4.2f %-3s | "
+                             "%3.0f/%3.0f %% = %4.2f %-3s | %3.0f %%, %3.0f %%, %3.0f %%" % (
+                                 labels[model], layout, 100 * wide_decided, 100 * decided,
+                                 ratio(wide_decided, decided), _met(ratio(wide_decided, decided), TARGETS["started"]),
+                                 100 * pooled(rows, model, layout, "decided_wrong", "oracle_wide"),
+                                 100 * wide_first, 100 * model_first, ratio(wide_first, model_first),
+                                 _met(ratio(wide_first, model_first), TARGETS["started"]),
+                                 100 * wide_map, 100 * model_map, ratio(wide_map, model_map),
+                                 _met(ratio(wide_map, model_map), TARGETS["leading"]),
+                                 100 * pooled(rows, model, layout, "started", rules[0])[HALF],
+                                 100 * np.mean([r["rules"][rules[0]]["by_reach"]["0"]["started"] for r in first]),
+                                 100 * pooled(rows, model, layout, "lead", rules[0])[HALF]))
+        lines.append("(met / NOT: whether the bound leaves room for the target; NOT: the target is beyond any rule "
+                     "with those priors on that row, for a person never measured; -: the model oracle decides in "
+                     "none of them)")
     minutes = sum(r["rest_minutes"] for r in rows)
     for rule in rules:
         spurious = sum(r["rules"][rule]["spurious"] for r in rows)
@@ -486,7 +518,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                         help="scale of the model oracle's points (a person each; default 1, 1/16 quick)")
     parser.add_argument("--quadrature", type=float, default=1.0, help="scale of the person oracle's quadrature")
     parser.add_argument("--wide-oracle", action="store_true",
-                        help="also the wide-prior oracle on model (a): its shape, only the issue's wide ranges")
+                        help="also the wide-prior oracle on models (a)-(d): the model's shape, only the issue's wide "
+                        "ranges of the person")
     parser.add_argument("--config", default=None, help="settings (default config/intention.yaml)")
     parser.add_argument("--report", default=None, metavar="JSON", help="print the report of a saved --json run")
     args = parser.parse_args(argv)

@@ -40,6 +40,7 @@ REST_BOX = ((0.40, 0.70), (-0.35, 0.35), (0.03, 0.20))   # where persons rest th
 OBSTACLE_NEAR = 0.15              # m: an object this close beside the way is gone round (model c)
 Person = Dict[str, Any]           # name -> a number, or an array (one person per quadrature point)
 Draws = Dict[str, np.ndarray]     # standard draws of theta, one per quadrature point
+Traits = Optional[Callable[[np.random.Generator], Person]]    # draw_traits or wide_traits
 
 
 def _erf(x: np.ndarray) -> np.ndarray:
@@ -113,16 +114,33 @@ class Terms:
 
 def draw_traits(rng: np.random.Generator) -> Person:
     """What every model's person has: noise, fidget, dropouts, durations, stop, curve, lift."""
-    along, across = rng.uniform(-0.08, 0.0), rng.uniform(-0.05, 0.05)
+    return _traits(rng, (0.75, 1.6), 0.05, 0.06)
+
+
+def wide_traits(rng: np.random.Generator) -> Person:
+    """A person's generic traits drawn from the issue's wide ranges for a person never measured, in
+    place of draw_traits' narrower ones: a median duration of 0.6-2.0 s (durations() clips to
+    DURATION_RANGE), a stop within 8 cm of the object's centre at any bearing on the hand's side
+    (0-8 cm short of it, up to 8 cm beside it), a curve of up to ±8 cm; the spreads, noise, lift and
+    the stop above as draw_traits. A crowd of these, with a model's own shape parameters, is the
+    wide-prior oracle's (bench/intention.py --wide-oracle)."""
+    return _traits(rng, DURATION_RANGE, 0.08, 0.08)
+
+
+def _traits(rng: np.random.Generator, duration: Tuple[float, float], beside: float, curve: float) -> Person:
+    """The traits with a median duration uniform on `duration`, a stop up to `beside` to either side
+    (within 8 cm of the centre) and a curve uniform on ±`curve`; the same draws in the same order
+    whatever the ranges."""
+    along, across = rng.uniform(-0.08, 0.0), rng.uniform(-beside, beside)
     offset = math.hypot(along, across)
     if offset > 0.08:                                   # the stop stays within 8 cm of the centre
         along, across = along * 0.08 / offset, across * 0.08 / offset
     return {
         "noise": rng.uniform(0.005, 0.015), "fidget": rng.uniform(0.01, 0.03), "dropout": rng.uniform(0.01, 0.05),
-        "duration": rng.uniform(0.75, 1.6), "duration_sd": rng.uniform(0.05, 0.15), "fitts": rng.uniform(0.0, 0.5),
+        "duration": rng.uniform(*duration), "duration_sd": rng.uniform(0.05, 0.15), "fitts": rng.uniform(0.0, 0.5),
         "along": along, "along_sd": rng.uniform(0.005, 0.015), "across": across,
-        "across_sd": rng.uniform(0.005, 0.015), "curve": rng.uniform(-0.06, 0.06), "curve_sd": rng.uniform(0.005, 0.02),
-        "lift": rng.uniform(0.0, 0.15), "above": rng.uniform(0.0, 0.08),
+        "across_sd": rng.uniform(0.005, 0.015), "curve": rng.uniform(-curve, curve),
+        "curve_sd": rng.uniform(0.005, 0.02), "lift": rng.uniform(0.0, 0.15), "above": rng.uniform(0.0, 0.08),
     }
 
 
@@ -166,8 +184,10 @@ class Model:
     population = 4096      # the model oracle's points (a person each): enough to agree with 4× as many
     normals: Tuple[str, ...] = ("T",)    # draws that are standard normal (the rest: uniform on [0, 1))
 
-    def draw_person(self, rng: np.random.Generator) -> Person:
-        return draw_traits(rng)
+    def draw_person(self, rng: np.random.Generator, traits: Traits = None) -> Person:
+        """A person of the model: generic traits (draw_traits, or wide_traits for the wide-prior
+        oracle's crowd) and the model's own shape parameters."""
+        return (traits or draw_traits)(rng)
 
     def draws(self, count: int, rng: Optional[np.random.Generator]) -> Draws:
         """Standard draws: random (rng), or a quadrature: quantiles of the first, the rest random
@@ -252,8 +272,8 @@ class ReachModel(Model):
     normals = ()
     uniforms = ("T", "side", "angle")
 
-    def draw_person(self, rng):
-        person = draw_traits(rng)
+    def draw_person(self, rng, traits=None):
+        person = (traits or draw_traits)(rng)
         low = rng.uniform(0.6, 1.4)
         beside = rng.uniform(0.0, 0.05)
         above = rng.uniform(0.0, 0.04)
@@ -324,8 +344,8 @@ class LognormalModel(Model):
     name, label = "lognormal", "(b) lognormal profile"
     population = 8192
 
-    def draw_person(self, rng):
-        person = draw_traits(rng)
+    def draw_person(self, rng, traits=None):
+        person = (traits or draw_traits)(rng)
         person["sigma"] = rng.uniform(0.25, 0.45)
         return person
 
@@ -349,8 +369,8 @@ class ViaModel(Model):
     quadrature = 256
     normals = ("T", "share", "overlap")
 
-    def draw_person(self, rng):
-        person = draw_traits(rng)
+    def draw_person(self, rng, traits=None):
+        person = (traits or draw_traits)(rng)
         person.update(clearance=rng.uniform(0.07, 0.12), first_share=rng.uniform(0.45, 0.6),
                       overlap=rng.uniform(0.4, 0.8), via_sd=rng.uniform(0.005, 0.02))
         return person
@@ -414,8 +434,8 @@ class HesitantModel(Model):
     population = 16384
     normals = ("T", "at", "pause", "first")
 
-    def draw_person(self, rng):
-        person = draw_traits(rng)
+    def draw_person(self, rng, traits=None):
+        person = (traits or draw_traits)(rng)
         person.update(pause_at=rng.uniform(0.3, 0.65), pause=rng.uniform(-0.25, 0.35),
                       first_part=rng.uniform(0.4, 0.6))
         return person
@@ -442,8 +462,8 @@ class ReaimModel(Model):
     quadrature = 48
     normals = ("T1", "T2", "switch")
 
-    def draw_person(self, rng):
-        person = draw_traits(rng)
+    def draw_person(self, rng, traits=None):
+        person = (traits or draw_traits)(rng)
         person["switch"] = rng.uniform(0.3, 0.6)
         return person
 

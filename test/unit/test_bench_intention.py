@@ -33,7 +33,7 @@ def test_the_intention_bench_runs_and_reports_speed_and_the_rules_beside_the_ora
         for layout in ("tea_table", "row", "cluster") for rate in (15.0, 30.0)}
     for row in rows:
         assert row["reaches"] == 2 and set(row["rules"]) == {"bayes", "reach", "paper"}
-        assert ("oracle_wide" in row) == (row["model"] == "reach")      # the wide-prior bound of (a)
+        assert ("oracle_wide" in row) == (row["model"] != "reaim")      # the wide-prior bound of (a)-(d)
         oracles = [row[k] for k in ("oracle", "oracle_person", "oracle_wide") if k in row]
         for who in oracles + list(row["rules"].values()):
             shares = who.get("map") or who["lead"]
@@ -46,7 +46,31 @@ def test_the_intention_bench_runs_and_reports_speed_and_the_rules_beside_the_ora
                           env=env, capture_output=True, text=True, timeout=60)
     assert text.returncode == 0, text.stderr
     assert "targets at half of the reach" in text.stdout and "(e) re-aims" in text.stdout
-    assert "the wide-prior oracle of (a)" in text.stdout
+    assert "the wide-prior oracle of (a), (b), (c), (d)" in text.stdout
+    lines = text.stdout.splitlines()
+    wide_table = lines[next(i for i, x in enumerate(lines) if x.startswith("the wide-prior oracle of")):]
+    for label in ("(a) hrc_tree.reach", "(b) lognormal", "(c) via point", "(d) hesitation"):
+        assert any(x.startswith(label) and "wide/model" not in x for x in wide_table), label
+
+
+def test_wide_traits_span_the_issues_ranges_and_contain_every_measured_persons():
+    """The wide-prior crowd's generic traits cover the issue's ranges for a person never measured,
+    and so every person the bench draws (draw_traits); they take the same draws in the same order,
+    so a model's own shape parameters that follow are drawn alike."""
+    wide = [persons.wide_traits(np.random.default_rng(k)) for k in range(3000)]
+    narrow = [persons.draw_traits(np.random.default_rng(k)) for k in range(3000)]
+    for key, low, high in (("duration", 0.6, 2.0), ("curve", -0.08, 0.08), ("across", -0.08, 0.08)):
+        values = [p[key] for p in wide]
+        assert low <= min(values) < low + 0.02 and high - 0.02 < max(values) <= high, key
+        inner = [p[key] for p in narrow]
+        assert low < min(inner) and max(inner) < high, key
+    assert all(math.hypot(p["along"], p["across"]) <= 0.08 + 1e-12 and p["along"] <= 0 for p in wide)
+    for model in persons.MODELS.values():
+        one, two = np.random.default_rng(5), np.random.default_rng(5)
+        plain, broad = model.draw_person(one), model.draw_person(two, persons.wide_traits)
+        assert set(plain) == set(broad) and one.random() == two.random(), model.name
+        shape = set(plain) - set(persons.draw_traits(np.random.default_rng(0)))
+        assert all(plain[k] == broad[k] for k in shape), model.name       # the model's own parameters alike
 
 
 def test_the_oracle_is_the_exact_posterior_of_a_model_with_one_linear_parameter():
