@@ -324,11 +324,15 @@ def intention_bench(config: IntentionConfig, models: Sequence[str], layout_names
                     rates: Sequence[float], rules: Sequence[str], persons_per_row: int, sessions: int,
                     seed: int, jobs: int, population: int, quality: float = 1.0,
                     wide: bool = False) -> List[Dict[str, Any]]:
-    """Every model × layout × rate (the same persons and frames for every rule)."""
+    """Every model × layout × rate (the same persons and frames for every rule). A row's seed holds
+    the model's and the layout's places in the full lists, so a run of some of them draws the same
+    persons on those rows as the full run."""
     all_layouts = persons.layouts(tea_table())
     tasks = []
-    for m, model in enumerate(models):
-        for k, layout in enumerate(layout_names):
+    for model in models:
+        m = list(persons.MODELS).index(model)
+        for layout in layout_names:
+            k = list(all_layouts).index(layout)
             for rate in rates:
                 tasks.append({"model": model, "layout": layout, "objects": all_layouts[layout], "rate": rate,
                               "persons": persons_per_row, "sessions": sessions, "reaches": 2,

@@ -13,8 +13,10 @@ import pytest
 from conftest import ROOT, SRC
 
 sys.path.insert(0, os.path.join(ROOT, "bench"))
+import intention  # noqa: E402
 import oracle  # noqa: E402
 import persons  # noqa: E402
+from hrc_tree.intention import IntentionConfig  # noqa: E402
 
 
 def test_the_intention_bench_runs_and_reports_speed_and_the_rules_beside_the_oracles(tmp_path):
@@ -92,3 +94,14 @@ def test_the_oracle_is_the_exact_posterior_of_a_model_with_one_linear_parameter(
     _, logdet = np.linalg.slogdet(cov)
     want = -0.5 * (r @ np.linalg.solve(cov, r) + logdet + mu.size * math.log(2 * math.pi))
     assert got == pytest.approx(want, rel=1e-9, abs=1e-6)
+
+
+def test_a_run_of_some_models_and_layouts_draws_the_same_persons_on_their_rows_as_a_wider_run():
+    def rows(models, layouts):
+        found = intention.intention_bench(IntentionConfig(), models, layouts, [15.0], ["bayes"], 1, 1, 3, 1, 1 / 64)
+        return {(r["model"], r["layout"]): {k: v for k, v in r.items() if k != "seconds"} for r in found}
+
+    wide = rows(["reach", "lognormal"], ["tea_table", "row"])
+    alone = rows(["lognormal"], ["row"])
+    assert alone[("lognormal", "row")] == wide[("lognormal", "row")]
+    assert wide[("lognormal", "row")] != wide[("reach", "row")]
