@@ -233,6 +233,7 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
                                                "first_started": 0, "withdrawn": 0, "last_right": 0, "taken_right": 0,
                                                "spurious": 0, "by_reach": {}} for rule in rules}
     oracles = {"model": _oracle_tally(), "person": _oracle_tally()}
+    size = int(round(model.population * task["population"]))      # the model oracle's crowd, and the wide one's
     wide = task.get("wide") and task["model"] in WIDE_MODELS
     if wide:                      # the wide-prior oracle: the model's shape, the wide ranges
         oracles["wide"] = _oracle_tally()
@@ -241,11 +242,9 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
             wide_draws = model.draws(WIDE_QUADRATURE, None)
         else:                                   # a crowd: the model's shape parameters, wide_traits
             wide_rng = np.random.default_rng(list(task["seed"]) + [8])
-            wide_size = int(round(model.population * task["population"]))
-            wide_person = persons.stack([model.draw_person(wide_rng, persons.wide_traits) for _ in range(wide_size)])
-            wide_draws = model.draws(wide_size, wide_rng)
+            wide_person = persons.stack([model.draw_person(wide_rng, persons.wide_traits) for _ in range(size)])
+            wide_draws = model.draws(size, wide_rng)
     crowd_rng = np.random.default_rng(list(task["seed"]) + [7])
-    size = int(round(model.population * task["population"]))
     crowd = persons.stack([model.draw_person(crowd_rng) for _ in range(size)])
     crowd_draws = model.draws(size, crowd_rng)
     own_draws = model.draws(max(4, int(round(model.quadrature * task["quality"]))), None)
