@@ -244,6 +244,9 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
             wide_rng = np.random.default_rng(list(task["seed"]) + [8])
             wide_person = persons.stack([model.draw_person(wide_rng, persons.wide_traits) for _ in range(size)])
             wide_draws = model.draws(size, wide_rng)
+        if task["model"] == "via":              # the same crowd, not knowing the side each person takes
+            oracles["wide_sides"] = _oracle_tally()
+            sides_person = persons.either_side(wide_person, np.random.default_rng(list(task["seed"]) + [9]))
     crowd_rng = np.random.default_rng(list(task["seed"]) + [7])
     crowd = persons.stack([model.draw_person(crowd_rng) for _ in range(size)])
     crowd_draws = model.draws(size, crowd_rng)
@@ -275,6 +278,8 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
                 which = [("model", (crowd, crowd_draws)), ("person", (person, own_draws))]
                 if wide:
                     which.append(("wide", (wide_person, wide_draws)))
+                if "wide_sides" in oracles:
+                    which.append(("wide_sides", (sides_person, wide_draws)))
                 for key, (who, draws) in which:
                     post = oracle_posteriors(model, who, draws, person["noise"], reach, onset, positions, candidates,
                                              times, seen, missing)
@@ -309,6 +314,8 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
         "rules": {}}
     if wide:
         row["oracle_wide"] = _oracle_row(oracles["wide"], n)
+    if "wide_sides" in oracles:
+        row["oracle_wide_sides"] = _oracle_row(oracles["wide_sides"], n)
     for rule, t in tally.items():
         row["rules"][rule] = {
             "lead": list(t["lead"] / n), "started": list(t["by"] / n), "wrong": t["wrong"] / n,
@@ -364,6 +371,31 @@ def _met(value: float, target: float, below: bool = False) -> str:
     if math.isnan(value):
         return "-"
     return "met" if (value <= target if below else value >= target) else "NOT"
+
+
+def _wide_line(rows: List[Dict[str, Any]], chosen: List[Dict[str, Any]], model: str, layout: str, key: str,
+               label: str, rule: str) -> str:
+    """One line of the wide-prior table: oracle `key` against the model oracle at half of the reach,
+    with the rule beside it."""
+    first = [r for r in chosen if "0" in r[key]["by_reach"]]
+    wide_decided = pooled(rows, model, layout, "decided", key)[HALF]
+    decided = pooled(rows, model, layout, "decided")[HALF]
+    wide_first = float(np.mean([r[key]["by_reach_decided"]["0"] for r in first]))
+    model_first = float(np.mean([r["oracle"]["by_reach_decided"]["0"] for r in first]))
+    wide_map = pooled(rows, model, layout, "map", key)[HALF]
+    model_map = pooled(rows, model, layout, "map")[HALF]
+    return ("%-21s %-9s | %3.0f/%3.0f %% = %4.2f %-3s | %4.1f %% | %3.0f/%3.0f %% = %4.2f %-3s | "
+            "%3.0f/%3.0f %% = %4.2f %-3s | %3.0f %%, %3.0f %%, %3.0f %%" % (
+                label, layout, 100 * wide_decided, 100 * decided,
+                ratio(wide_decided, decided), _met(ratio(wide_decided, decided), TARGETS["started"]),
+                100 * pooled(rows, model, layout, "decided_wrong", key),
+                100 * wide_first, 100 * model_first, ratio(wide_first, model_first),
+                _met(ratio(wide_first, model_first), TARGETS["started"]),
+                100 * wide_map, 100 * model_map, ratio(wide_map, model_map),
+                _met(ratio(wide_map, model_map), TARGETS["leading"]),
+                100 * pooled(rows, model, layout, "started", rule)[HALF],
+                100 * np.mean([r["rules"][rule]["by_reach"]["0"]["started"] for r in first]),
+                100 * pooled(rows, model, layout, "lead", rule)[HALF]))
 
 
 def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name: str, args: Dict[str, Any]) -> str:
@@ -469,32 +501,14 @@ def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name:
             "rule: Started, 1st, leading")
         lines += [head, "-" * len(head)]
         for model in wide_models:
-            for layout in layout_names:
-                chosen = [r for r in wide_rows if r["model"] == model and r["layout"] == layout]
-                if not chosen:
-                    continue
-                first = [r for r in chosen if "0" in r["oracle_wide"]["by_reach"]]
-                wide_decided = pooled(rows, model, layout, "decided", "oracle_wide")[HALF]
-                decided = pooled(rows, model, layout, "decided")[HALF]
-                wide_first = float(np.mean([r["oracle_wide"]["by_reach_decided"]["0"] for r in first]))
-                model_first = float(np.mean([r["oracle"]["by_reach_decided"]["0"] for r in first]))
-                wide_map = pooled(rows, model, layout, "map", "oracle_wide")[HALF]
-                model_map = pooled(rows, model, layout, "map")[HALF]
-                lines.append("%-21s %-9s | %3.0f/%3.0f %% = %4.2f %-3s | %4.1f %% | %3.0f/%3.0f %% = %4.2f %-3s | "
-                             "%3.0f/%3.0f %% = %4.2f %-3s | %3.0f %%, %3.0f %%, %3.0f %%" % (
-                                 labels[model], layout, 100 * wide_decided, 100 * decided,
-                                 ratio(wide_decided, decided), _met(ratio(wide_decided, decided), TARGETS["started"]),
-                                 100 * pooled(rows, model, layout, "decided_wrong", "oracle_wide"),
-                                 100 * wide_first, 100 * model_first, ratio(wide_first, model_first),
-                                 _met(ratio(wide_first, model_first), TARGETS["started"]),
-                                 100 * wide_map, 100 * model_map, ratio(wide_map, model_map),
-                                 _met(ratio(wide_map, model_map), TARGETS["leading"]),
-                                 100 * pooled(rows, model, layout, "started", rules[0])[HALF],
-                                 100 * np.mean([r["rules"][rules[0]]["by_reach"]["0"]["started"] for r in first]),
-                                 100 * pooled(rows, model, layout, "lead", rules[0])[HALF]))
+            for key, label in (("oracle_wide", labels[model]), ("oracle_wide_sides", "(c) either side")):
+                for layout in layout_names:
+                    chosen = [r for r in wide_rows if r["model"] == model and r["layout"] == layout and key in r]
+                    if chosen:
+                        lines.append(_wide_line(rows, chosen, model, layout, key, label, rules[0]))
         lines.append("(met / NOT: whether the bound leaves room for the target; NOT: the target is beyond any rule "
                      "with those priors on that row, for a person never measured; -: the model oracle decides in "
-                     "none of them)")
+                     "none of them; (c) either side: the same crowd, each person's side of the way at random)")
     minutes = sum(r["rest_minutes"] for r in rows)
     for rule in rules:
         spurious = sum(r["rules"][rule]["spurious"] for r in rows)

@@ -127,6 +127,14 @@ def wide_traits(rng: np.random.Generator) -> Person:
     return _traits(rng, DURATION_RANGE, 0.08, 0.08)
 
 
+def either_side(crowd: Person, rng: np.random.Generator) -> Person:
+    """The crowd (stacked persons of model (c)) with each person's side of the way drawn at random,
+    +1 (the generator's: round an object on the side of the straight way, a bow to the left) or −1
+    (the other): an oracle of it does not know which side a person takes, as no rule does."""
+    count = len(np.atleast_1d(crowd["clearance"]))
+    return dict(crowd, side=rng.choice([-1.0, 1.0], count))
+
+
 def _traits(rng: np.random.Generator, duration: Tuple[float, float], beside: float, curve: float) -> Person:
     """The traits with a median duration uniform on `duration`, a stop up to `beside` to either side
     (within 8 cm of the centre) and a curve uniform on ±`curve`; the same draws in the same order
@@ -383,8 +391,11 @@ class ViaModel(Model):
     @staticmethod
     def via_point(person: Person, start: np.ndarray, objects: np.ndarray,
                   target: int) -> Tuple[np.ndarray, np.ndarray]:
-        """The via points (J×2, beside the nearest object in the way, on its far side; a bow of half
-        the clearance if none is) and the direction their linear parameter moves them along."""
+        """The via points (J×2, beside the nearest object in the way, on the side of the straight way;
+        a bow of half the clearance to the left if none is) and the direction their linear parameter
+        moves them along. A person with ``side`` −1 (only in a crowd of the side-agnostic oracle,
+        :func:`either_side`; the persons drawn have none, +1) passes on the object's other side and
+        bows to the right."""
         obj = objects[target]
         u, n, length = _frame(start, obj)
         best = None
@@ -397,12 +408,13 @@ class ViaModel(Model):
                 if best is None or abs(lateral) < abs(best[1]):
                     best = (along, lateral)
         clearance = np.atleast_1d(np.asarray(person["clearance"], dtype=float))
+        side = np.asarray(person.get("side", 1.0), dtype=float)
         if best is None:
-            offset = 0.5 * clearance
+            offset = side * 0.5 * clearance
             along = 0.5 * length
         else:
             along, lateral = best
-            offset = lateral + (-1.0 if lateral >= 0 else 1.0) * clearance
+            offset = lateral + side * (-1.0 if lateral >= 0 else 1.0) * clearance
         return start[None, :2] + along * u[None, :] + offset[:, None] * n[None, :], n
 
     def path(self, person, d, start, objects, target, first, times):

@@ -36,6 +36,7 @@ def test_the_intention_bench_runs_and_reports_speed_and_the_rules_beside_the_ora
     for row in rows:
         assert row["reaches"] == 2 and set(row["rules"]) == {"bayes", "reach", "paper"}
         assert ("oracle_wide" in row) == (row["model"] != "reaim")      # the wide-prior bound of (a)-(d)
+        assert ("oracle_wide_sides" in row) == (row["model"] == "via")   # and of (c), not knowing the side
         oracles = [row[k] for k in ("oracle", "oracle_person", "oracle_wide") if k in row]
         for who in oracles + list(row["rules"].values()):
             shares = who.get("map") or who["lead"]
@@ -51,8 +52,30 @@ def test_the_intention_bench_runs_and_reports_speed_and_the_rules_beside_the_ora
     assert "the wide-prior oracle of (a), (b), (c), (d)" in text.stdout
     lines = text.stdout.splitlines()
     wide_table = lines[next(i for i, x in enumerate(lines) if x.startswith("the wide-prior oracle of")):]
-    for label in ("(a) hrc_tree.reach", "(b) lognormal", "(c) via point", "(d) hesitation"):
+    for label in ("(a) hrc_tree.reach", "(b) lognormal", "(c) via point", "(c) either side", "(d) hesitation"):
         assert any(x.startswith(label) and "wide/model" not in x for x in wide_table), label
+
+
+def test_a_via_point_of_the_other_side_passes_the_obstacle_on_its_other_side_or_bows_the_other_way():
+    """Model (c)'s side: +1 (the persons drawn, who have none) round an object on the side of the
+    straight way, −1 (in the side-agnostic oracle's crowd) round its other side, at the same
+    clearance; with nothing in the way the bow flips."""
+    model = persons.MODELS["via"]
+    person = model.draw_person(np.random.default_rng(4))
+    assert "side" not in person
+    start = np.array([0.6, 0.0, 0.1])
+    objects = np.array([[0.0, 0.0, 0.0], [0.3, 0.03, 0.0], [0.3, 0.5, 0.0]])   # object 1 in the way to 0
+    crowd = persons.either_side(persons.stack([person, person]), np.random.default_rng(0))
+    crowd["side"] = np.array([1.0, -1.0])
+    own, _ = model.via_point(person, start, objects, 0)
+    both, _ = model.via_point(crowd, start, objects, 0)
+    assert both[0] == pytest.approx(own[0])
+    lateral = both[:, 1] - objects[1, 1]                      # the way runs along x: across is y
+    assert lateral[0] < 0 < lateral[1] and abs(lateral) == pytest.approx([person["clearance"]] * 2)
+    bow = model.via_point(crowd, start, objects, 2)[0] - model.via_point(dict(person, side=0.0), start, objects, 2)[0]
+    assert bow[0] == pytest.approx(-bow[1]) and np.linalg.norm(bow[0]) == pytest.approx(0.5 * person["clearance"])
+    sides = persons.either_side(persons.stack([person] * 400), np.random.default_rng(1))["side"]
+    assert set(sides) == {-1.0, 1.0} and 150 < np.sum(sides > 0) < 250
 
 
 def test_wide_traits_span_the_issues_ranges_and_contain_every_measured_persons():
