@@ -37,7 +37,7 @@ def test_the_intention_bench_runs_and_reports_speed_and_the_rules_beside_the_ora
         assert row["reaches"] == 2 and set(row["rules"]) == {"bayes", "reach", "paper"}
         assert ("oracle_wide" in row) == (row["model"] != "reaim")      # the wide-prior bound of (a)-(d)
         assert ("oracle_wide_sides" in row) == (row["model"] == "via")   # and of (c), not knowing the side
-        oracles = [row[k] for k in ("oracle", "oracle_person", "oracle_wide") if k in row]
+        oracles = [row[k] for k in ("oracle", "oracle_person", "oracle_wide", "oracle_wide_sides") if k in row]
         for who in oracles + list(row["rules"].values()):
             shares = who.get("map") or who["lead"]
             assert len(shares) == 10 and all(0 <= v <= 1 for v in shares)
@@ -65,8 +65,7 @@ def test_a_via_point_of_the_other_side_passes_the_obstacle_on_its_other_side_or_
     assert "side" not in person
     start = np.array([0.6, 0.0, 0.1])
     objects = np.array([[0.0, 0.0, 0.0], [0.3, 0.03, 0.0], [0.3, 0.5, 0.0]])   # object 1 in the way to 0
-    crowd = persons.either_side(persons.stack([person, person]), np.random.default_rng(0))
-    crowd["side"] = np.array([1.0, -1.0])
+    crowd = dict(persons.stack([person, person]), side=np.array([1.0, -1.0]))
     own, _ = model.via_point(person, start, objects, 0)
     both, _ = model.via_point(crowd, start, objects, 0)
     assert both[0] == pytest.approx(own[0])
