@@ -8,7 +8,8 @@ every run must:
   in the fake graph) or, in simulation (~world sim), each object arriving at its goal once and
   staying there;
 - let nobody but the person answer: every answer on /hrc/resolution comes from an allowed sender
-  with words the person said (or none, after silence, yielding to the person), and the robot's
+  with words the person said (on /hrc/dialogue, or in the log file of ~person_node, default
+  /human_script: a link cut can lose the line; or none, after silence, yielding to the person), and the robot's
   leaf stays WORKING, its arm held, from an issue until its answer;
 - take no object from the person's reach: when the arm closes on an object, the person is not
   reaching for or grasping it.
@@ -29,6 +30,7 @@ Each fault fires once, when its moment comes.
 
 import glob
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -53,6 +55,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from scenario_check import Recorder  # noqa: E402  (a sibling test script)
 
 GOAL_DISTANCE = 0.03
+SAID = re.compile(r"said to \S+: (.*)$")     # the person's own record of an answer (human_script)
 
 
 def log_file_lines(node: str) -> List[str]:
@@ -125,6 +128,7 @@ class FaultCheck(unittest.TestCase):
         self.rec = Recorder(self.agents)
         self.world = World(self.rec)
         self.timeout = float(rospy.get_param("~timeout", 120.0))
+        self.person_node = rospy.get_param("~person_node", "/human_script")
         self.master = rosgraph.Master(rospy.get_name())
         self.fired: List[Tuple[float, str]] = []
         self.logs: List[Tuple[str, str]] = []
@@ -206,6 +210,7 @@ class FaultCheck(unittest.TestCase):
 
     def check_answers(self) -> None:
         said = {e.text for _, e in self.world.lines if e.kind == DialogueEvent.ANSWER}
+        said |= {m.group(1) for m in (SAID.search(line) for line in log_file_lines(self.person_node)) if m}
         answers = dialogue.load_config(config_file("dialogue.yaml")).answers
         polarities = {dialogue.classify(words, answers) for words in said}       # the recogniser may add fillers
         for r in self.rec.resolutions:

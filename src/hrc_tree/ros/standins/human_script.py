@@ -206,6 +206,7 @@ class HumanScript:
             self.due.remove((when, words, issue_id))
             line = dialogue.Line(now, self.agent, LineKind.ANSWER, words, issue_id)
             self.dialogue_pub.publish(convert.dialogue_event_msg(line))
+            rospy.loginfo("human_script: said to %s: %s", issue_id, words)   # (a record a cut link cannot lose)
             if self.answers == "topic":
                 self.answer_pub.publish(String(words))
             else:
