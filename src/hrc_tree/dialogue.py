@@ -122,6 +122,8 @@ class Vocabulary:
                 out.append("%r is both a %s and a %s" % (p, kind[a], kind[b]))
         for y in self.yes:
             yw = y.split()
+            if not yw:
+                continue                                # (said above: a phrasing without words)
             if set(yw) & set(NEGATIONS):
                 out.append("the yes phrasing %r holds a negation (%s): a 'no' misheard by one word would read "
                            "as a 'yes'" % (y, ", ".join(w for w in yw if w in NEGATIONS)))
@@ -291,8 +293,11 @@ def vocabulary_from_data(data: Any, source: str) -> Vocabulary:
         where = "answers/%s" % key
         if key not in ("yes", "no", "fillers"):
             raise TreeError(source, where, "unknown key (expected one of yes, no, fillers)")
-        if not isinstance(value, list) or not all(isinstance(p, str) for p in value):
+        if not isinstance(value, list):
             raise TreeError(source, where, "expected a list of phrasings (strings), got %r" % (value,))
+        for i, phrasing in enumerate(value):
+            if not isinstance(phrasing, str):
+                raise TreeError(source, "%s[%d]" % (where, i), "expected a phrasing (a string), got %r" % (phrasing,))
         lists[key] = tuple(value)
     vocabulary = replace(DEFAULT_VOCABULARY, **lists)
     problems = vocabulary.problems()
@@ -309,7 +314,11 @@ def config_from_data(data: Any, source: str) -> DialogueConfig:
     if isinstance(data, dict) and "answers" in data:
         data = dict(data)
         config = replace(config, answers=vocabulary_from_data(data.pop("answers"), source))
-    return settings.fill(config, data, source, "", positive=True)
+    config = settings.fill(config, data, source, "", positive=True)
+    if config.asr.min_speech >= config.asr.max_speech:
+        raise TreeError(source, "asr/min_speech", "%g s is not shorter than asr/max_speech (%g s): no utterance "
+                        "would ever be heard" % (config.asr.min_speech, config.asr.max_speech))
+    return config
 
 
 def default_config_path() -> str:

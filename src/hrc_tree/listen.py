@@ -25,7 +25,7 @@ def describe(t: float, r: speech.Recognition, config: dialogue.ASRConfig) -> str
     else:
         why = ""
     if r.answer is not None or r.words == speech.UNCLEAR:
-        yes = r.answer == dialogue.YES or (r.answer is None and r.margin > 0 and "yes" in r.hypothesis)
+        yes = r.best == dialogue.YES          # the thresholds of the polarity the checks were applied to
         figures = "margin %.1f (needs %.1f), phone loop %+.1f (needs <= %.1f)" % (
             r.margin, config.yes_margin if yes else config.no_margin,
             r.free, config.yes_free if yes else config.no_free)
@@ -51,7 +51,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     try:
         path = args.config or dialogue.default_config_path()
         config = dialogue.load_config(path) if path else dialogue.DialogueConfig()
-        recognizer = speech.YesNoRecognizer(config.asr, config.answers)
+        try:
+            recognizer = speech.YesNoRecognizer(config.asr, config.answers)
+        except speech.SpeechError as err:
+            raise speech.SpeechError("%s: %s" % (path or "the default dialogue settings", err)) from None
         if args.mic:
             mic = audio_in.open_source(args.device, 0.1)
             print("listening to %s (Ctrl-C to stop)" % mic.name, flush=True)

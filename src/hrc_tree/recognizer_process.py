@@ -385,7 +385,7 @@ class _Listener:
                 recognition = recognizer.last
                 if self.after_gap and recognition is not None and recognition.words not in ("", UNCLEAR):
                     recognition = Recognition(UNCLEAR, None, recognition.hypothesis, recognition.margin,
-                                              recognition.free, "gap")
+                                              recognition.free, "gap", recognition.best)
                 self.after_gap = False
             elif not recognizer.in_speech:
                 self.after_gap = False

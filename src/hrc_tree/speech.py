@@ -360,6 +360,7 @@ class Recognition:
     free: float = 0.0           # how much the free phone loop beats the winning path, per frame
     rejected: str = ""          # UNCLEAR: the check it failed (an ASRConfig key: yes_margin, ...), words, or gap
     #                             (audio was dropped within the utterance)
+    best: str = ""              # the polarity whose grammar won (YES or NO), whatever the checks said; '' if none
 
     @property
     def echo(self) -> bool:
@@ -433,8 +434,10 @@ class YesNoRecognizer:
         self._free.activate_search("free")
         missing = [w for w in vocabulary.words if self._free.lookup_word(w) is None]
         if missing:
-            raise SpeechError("the pocketsphinx dictionary lacks %s: take them out of the answers "
-                              "(config/dialogue.yaml answers:)" % ", ".join(missing))
+            where = ["%r (in %r)" % (w, next(p for p in vocabulary.yes + vocabulary.no + vocabulary.fillers
+                                             if w in p.split())) for w in missing]
+            raise SpeechError("answers: the pocketsphinx dictionary lacks %s: take them out of the phrasings"
+                              % ", ".join(where))
         self._robot_words: Tuple[str, ...] = ()
         self._grammar_words: Optional[Tuple[str, ...]] = None      # the robot's words in the grammars
         self._decoding = 0                  # samples of the utterance in progress given to the phone loop
@@ -532,8 +535,8 @@ class YesNoRecognizer:
         answer = classify(heard, self.vocabulary)
         rejected = "words" if answer != best else self._failed_check(best, margin, free)
         if rejected:
-            return Recognition(UNCLEAR, None, hypothesis, margin, free, rejected)
-        return Recognition(heard, answer, hypothesis, margin, free)
+            return Recognition(UNCLEAR, None, hypothesis, margin, free, rejected, best)
+        return Recognition(heard, answer, hypothesis, margin, free, best=best)
 
     def _failed_check(self, polarity: str, margin: float, free: float) -> str:
         """The first confidence check that `polarity` winning by `margin`, with the phone loop `free`

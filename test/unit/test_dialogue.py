@@ -396,6 +396,8 @@ def test_the_shipped_config_holds_the_defaults_and_natural_answers():
     ("tts: {voice: ''}", "tts/voice: expected a non-empty string"),
     ("tts: 3", "tts: expected a mapping"),
     ("[1, 2]", "expected a mapping"),
+    ("answers: {no: ['nope', 5]}", "answers/no[1]: expected a phrasing (a string), got 5"),
+    ("asr: {min_speech: 6, max_speech: 5}", "asr/min_speech: 6 s is not shorter than asr/max_speech (5 s)"),
 ])
 def test_config_mistakes_name_the_file_and_the_key(tmp_path, text, where):
     path = tmp_path / "dialogue.yaml"
@@ -418,6 +420,7 @@ def test_a_partial_config_keeps_the_other_defaults(tmp_path):
     ({"yes": ["take it"], "no": ["i'll take it"]}, "the yes phrasing 'take it' ends the no phrasing"),
     ({"yes": ["why not"], "no": ["no"]}, "the yes phrasing 'why not' holds a negation (not)"),
     ({"yes": ["sure"], "no": ["sure"]}, "'sure' is both a yes phrasing and a no phrasing"),
+    ({"yes": ["yes", ""], "no": ["no"]}, "yes: a phrasing without words"),
 ])
 def test_an_unsafe_list_of_answers_is_refused_naming_the_phrasing(tmp_path, answers, why):
     path = tmp_path / "dialogue.yaml"
@@ -425,3 +428,4 @@ def test_an_unsafe_list_of_answers_is_refused_naming_the_phrasing(tmp_path, answ
     with pytest.raises(TreeError) as err:
         dialogue.load_config(str(path))
     assert str(err.value).startswith(str(path)) and why in str(err.value)
+    assert str(err.value).count(why) == 1 and "'' starts" not in str(err.value)     # said once, not per phrasing

@@ -235,8 +235,8 @@ def test_a_child_that_answers_nothing_is_killed_and_replaced():
 def test_a_recogniser_the_child_cannot_build_is_a_clear_error_at_once():
     bad = dialogue.Vocabulary(yes=("yes",), no=("xyzzyq",), fillers=())
     start = time.monotonic()
-    with pytest.raises(speech.SpeechError, match="the speech recogniser's process: the pocketsphinx dictionary "
-                                                 "lacks xyzzyq"):
+    with pytest.raises(speech.SpeechError, match="the speech recogniser's process: answers: the pocketsphinx "
+                                                 "dictionary lacks 'xyzzyq' \\(in 'xyzzyq'\\)"):
         RecognizerProcess(vocabulary=bad)
     assert time.monotonic() - start < 20.0
 
@@ -250,7 +250,7 @@ def test_a_new_child_that_cannot_start_is_counted_and_tried_again():
         while not recognizer.failed_starts and time.monotonic() < deadline:
             time.sleep(0.05)
         assert recognizer.restarts == 1 and recognizer.failed_starts >= 1
-        assert "lacks xyzzyq" in recognizer.last_death
+        assert "lacks 'xyzzyq'" in recognizer.last_death
         recognizer.vocabulary = dialogue.DEFAULT_VOCABULARY       # mended: the next try (after 1 s) starts
         assert hear(recognizer, speech.chunks(in_stream(0.5, wav_yes(), 1.0))) == [YES]
     finally:

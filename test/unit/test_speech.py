@@ -353,3 +353,23 @@ def test_listen_prints_what_was_heard_the_polarity_and_the_confidence(capsys):
     out = capsys.readouterr().out
     assert "heard 'yes'" in out and "-> yes" in out and "margin" in out and "phone loop" in out
     assert cli.main(["listen", "/nowhere/x.wav"]) == 2
+
+
+def test_listen_shows_the_thresholds_of_the_polarity_that_won_even_for_a_yes_without_the_word_yes():
+    from hrc_tree import listen
+    asr = dialogue.ASRConfig()
+    line = listen.describe(1.0, speech.Recognition(speech.UNCLEAR, None, "yep", 1.5, 0.0, "yes_margin", YES), asr)
+    assert "(needs %.1f)" % asr.yes_margin in line and "margin - phone loop" in line, line
+    line = listen.describe(1.0, speech.Recognition(speech.UNCLEAR, None, "nope", 0.05, 0.0, "no_margin", NO), asr)
+    assert "(needs %.1f)" % asr.no_margin in line and "margin - phone loop" not in line, line
+
+
+def test_listen_names_the_settings_file_and_the_phrasing_of_a_word_the_dictionary_lacks(tmp_path, capsys):
+    from conftest import ROOT
+    from hrc_tree import cli
+    import os
+    path = tmp_path / "dialogue.yaml"
+    path.write_text("answers: {yes: ['yesss please', 'yes'], no: ['no']}\n")
+    assert cli.main(["listen", os.path.join(ROOT, "test", "data", "yes.wav"), "--config", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert str(path) in err and "'yesss' (in 'yesss please')" in err and "config/dialogue.yaml" not in err, err

@@ -55,9 +55,12 @@ class DialogueNode:
         try:
             self.tts: Any = (speech.EspeakTTS(voice.voice, voice.speed, voice.pitch, warn=rospy.logwarn)
                              if tts == "espeak" else speech.PrintTTS(prefix="dialogue: robot says: "))
-            self.recognizer = RecognizerProcess(self.config.asr, self.config.answers) if asr == "speech" else None
         except speech.SpeechError as err:
             raise ValueError(str(err)) from None
+        try:
+            self.recognizer = RecognizerProcess(self.config.asr, self.config.answers) if asr == "speech" else None
+        except speech.SpeechError as err:
+            raise ValueError("%s: %s" % (path or "the default dialogue settings", err)) from None
         self.listening = False
         self.restarts = 0           # of the recogniser's process, logged
         self.failed_starts = 0
