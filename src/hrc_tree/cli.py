@@ -121,5 +121,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if not argv or argv[0] in ("-h", "--help") or argv[0] not in COMMANDS:
         print("usage: python -m hrc_tree {%s} …" % ",".join(COMMANDS), file=sys.stderr)
+        if argv and argv[0] not in ("-h", "--help"):
+            print("hrc_tree: error: unknown command %r" % argv[0], file=sys.stderr)
         return 0 if argv and argv[0] in ("-h", "--help") else 2
     return COMMANDS[argv[0]](argv[1:])

@@ -41,6 +41,9 @@ class DryRunConfig:
     dialogue: DialogueConfig = field(default_factory=DialogueConfig)   # its code defaults
 
 
+MAX_TICKS = 1_000_000          # a dry run of more ticks than this (minutes of computing) is a mistake
+
+
 def config_from_data(data: Any, source: str) -> DryRunConfig:
     """Read a dry-run config mapping (see config/dry_run.yaml); unknown keys are errors."""
     config = DryRunConfig()
@@ -58,7 +61,12 @@ def config_from_data(data: Any, source: str) -> DryRunConfig:
         else:
             raise TreeError(source, key, "unknown key (expected rate, max_time, robot_spacing, %s)"
                             % ", ".join(sections))
-    return replace(config, **updates)
+    config = replace(config, **updates)
+    if config.rate * config.max_time > MAX_TICKS:
+        raise TreeError(source, "rate", "%g Hz for max_time %g s is %.3g ticks, more than a dry run takes (%d): "
+                        "lower rate or max_time" % (config.rate, config.max_time, config.rate * config.max_time,
+                                                    MAX_TICKS))
+    return config
 
 
 def load_config(path: str) -> DryRunConfig:

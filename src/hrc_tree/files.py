@@ -44,6 +44,11 @@ def read_yaml(path: str) -> Any:
             return yaml.safe_load(stream)
     except OSError as err:
         raise TreeError(path, "", "cannot read the file (%s)" % (err.strerror or err)) from None
+    except UnicodeDecodeError as err:
+        raise TreeError(path, "", "not a text YAML file (byte 0x%02x at offset %d is not UTF-8)"
+                        % (err.object[err.start], err.start)) from None
+    except RecursionError:
+        raise TreeError(path, "", "nested too deeply to read") from None
     except yaml.YAMLError as err:
         mark = getattr(err, "problem_mark", None)
         where = " at line %d, column %d" % (mark.line + 1, mark.column + 1) if mark else ""

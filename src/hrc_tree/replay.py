@@ -54,10 +54,13 @@ def read_track(path: str) -> List[Frame]:
     """The frames of a track CSV (see the module's doc); TreeError naming the file and line on a
     bad line."""
     try:
-        with open(path, "r", encoding="utf-8") as stream:
+        with open(path, "r", encoding="utf-8-sig") as stream:      # (-sig: a spreadsheet's byte-order mark)
             lines = stream.read().splitlines()
     except OSError as err:
         raise TreeError(path, "", "cannot read the file (%s)" % (err.strerror or err)) from None
+    except UnicodeDecodeError as err:
+        raise TreeError(path, "", "not a text CSV file (byte 0x%02x at offset %d is not UTF-8)"
+                        % (err.object[err.start], err.start)) from None
     frames: List[Frame] = []
     layout: Optional[Tuple[int, float, Tuple[int, int, int]]] = None
     first = True
@@ -131,12 +134,14 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         if not isinstance(data, dict) or "objects" not in data:
             raise TreeError(args.objects, "", "expected a mapping with an 'objects:' key")
         objects = objects_from_data(data["objects"], args.objects)
+        if not objects:
+            raise TreeError(args.objects, "objects", "empty: the tracker needs at least one object")
         config_path = args.config or default_config_path()
         config = load_intention_config(config_path) if config_path else IntentionConfig()
         if args.rule:
             config = replace(config, rule=args.rule)
         frames = read_track(args.track)
-        rate = args.frame_rate or track_rate(frames)
+        rate = args.frame_rate if args.frame_rate is not None else track_rate(frames)
         if rate is not None:
             if not (math.isfinite(rate) and rate > 0):
                 raise TreeError("--frame-rate", "", "expected a rate > 0 Hz, got %r" % rate)

@@ -4,6 +4,7 @@ expected a finite number`). A value is checked against its default's type, or by
 where a key needs more (a range, a choice, null allowed): see `in_range`, `vector`, `choice`, ..."""
 
 import math
+import re
 from dataclasses import is_dataclass, replace
 from typing import Any, Callable, Mapping, Optional, Sequence
 
@@ -58,10 +59,18 @@ def load_section(path: str, section: str, default: Any, parsers: Mapping[str, Fi
 def number(value: Any, source: str, path: str, positive: bool = False, signed: bool = False) -> float:
     """A finite number, >= 0 (> 0 with `positive`) unless `signed`."""
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise TreeError(source, path, "expected a finite number, got %r" % (value,))
+        raise TreeError(source, path, "expected a finite number, got %r%s" % (value, _text_number_hint(value)))
     if not signed and (value < 0 or (positive and value == 0)):
         raise TreeError(source, path, "expected a number %s 0, got %r" % (">" if positive else ">=", value))
     return float(value)
+
+
+def _text_number_hint(value: Any) -> str:
+    """Why YAML read a number with an exponent as text ('' for anything else): YAML 1.1 reads an
+    exponent only with a dot and a sign (1.0e+6, not 1e6 nor 1.0e6)."""
+    if isinstance(value, str) and re.fullmatch(r"[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+", value.strip()):
+        return " (read as text: YAML writes an exponent with a dot and a sign, as 1.0e+6)"
+    return ""
 
 
 def _value(current: Any, value: Any, source: str, where: str, positive: bool) -> Any:

@@ -31,6 +31,10 @@ class ArmConfig:
     grasp_time: float = 1.0
     place_time: float = 1.0
 
+    def __post_init__(self) -> None:
+        if self.speed <= 0:
+            raise ValueError("speed: expected a number > 0 (m/s), got %r" % (self.speed,))
+
 
 @dataclass
 class PersonConfig:
@@ -44,6 +48,10 @@ class PersonConfig:
     return_time: float = 1.0
     started_after: float = 0.4       # share of a reach after which the tracker says Started
     patience: float = 2.0            # s the hand waits at an object someone else has or goes for
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.started_after <= 1.0:
+            raise ValueError("started_after: expected a share of the reach, 0 to 1, got %r" % (self.started_after,))
 
 
 @dataclass
@@ -87,6 +95,8 @@ def load_script(path: str, tree: Tree) -> Tuple[List[Step], Dict[str, Any]]:
         bad = sorted(set(item) - {"object", "answer", "delay"})
         if bad:
             raise TreeError(path, where, "unknown key(s) %s (expected object, answer, delay)" % ", ".join(bad))
+        if not isinstance(item["object"], str):
+            raise TreeError(path, where + "/object", "expected an object name, got %r" % (item["object"],))
         if item["object"] not in objects:
             raise TreeError(path, where + "/object", "no leaf of the task acts on %r (objects: %s)"
                             % (item["object"], ", ".join(sorted(objects))))

@@ -250,6 +250,22 @@ def draw(rec: Recording, rows: Sequence[Interval], leaves_only: bool = False, ti
     return fig
 
 
+def _output_problem(output: str, bag: str) -> str:
+    """Why the figure cannot be written to `output` ('' if it can): a folder, the bag itself, or a
+    file type matplotlib does not write."""
+    import matplotlib.figure
+    if os.path.isdir(output):
+        return "a folder: give the figure's file name"
+    if os.path.exists(output) and os.path.exists(bag) and os.path.samefile(output, bag):
+        return "the bag itself: give the figure another name"
+    kinds = matplotlib.figure.Figure().canvas.get_supported_filetypes()
+    kind = os.path.splitext(output)[1].lstrip(".").lower()
+    if kind not in kinds:
+        return "matplotlib writes no %s file (give one of .%s)" % (
+            "'.%s'" % kind if kind else "extension-less", ", .".join(sorted(kinds)))
+    return ""
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     """rosrun hrc_tree timeline BAG [-o PNG] [--csv CSV] [--leaves-only] [--title TEXT]"""
     parser = argparse.ArgumentParser(prog="rosrun hrc_tree timeline",
@@ -262,6 +278,10 @@ def main(argv: Optional[List[str]] = None) -> int:
     parser.add_argument("--title", help="the figure's title (default: the bag's file name)")
     args = parser.parse_args(sys.argv[1:] if argv is None else argv)
     output = args.output or os.path.splitext(args.bag)[0] + ".png"
+    problem = _output_problem(output, args.bag)
+    if problem:
+        print("hrc_tree: error: -o %s: %s" % (output, problem), file=sys.stderr)
+        return 2
     try:
         rec = read_bag(args.bag)
         rows = intervals(rec.snapshots, rec.end)

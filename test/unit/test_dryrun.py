@@ -117,6 +117,21 @@ def test_user_mistakes_exit_2_with_one_clear_line(argv, message, tmp_path, capsy
     assert "Traceback" not in err[0]
 
 
+@pytest.mark.parametrize("option,text,message", [
+    ("--human-script", "steps:\n  - object: [cup]\n", "steps[0]/object: expected an object name, got ['cup']"),
+    ("--config", "arm: {speed: 0}\n", "arm: speed: expected a number > 0 (m/s), got 0"),
+    ("--config", "person: {started_after: 5}\n", "person: started_after: expected a share of the reach, 0 to 1"),
+    ("--config", "rate: 1.0e+6\n", "rate: 1e+06 Hz for max_time 600 s is 6e+08 ticks, more than a dry run takes"),
+])
+def test_a_file_a_run_could_not_use_is_one_clear_line_before_the_run(option, text, message, tmp_path, capsys):
+    path = tmp_path / "file.yaml"
+    path.write_text(text)
+    person = ["--human", "random"] if option == "--config" else []
+    assert main(["dry-run", config_path("tea_table.yaml"), option, str(path)] + person) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("hrc_tree: error: %s: %s" % (path, message)), err
+
+
 def test_script_answers_accept_yaml_booleans_and_repeats(tmp_path):
     tree = load_tree(config_path("tea_table.yaml"))
     script = tmp_path / "s.yaml"
@@ -146,3 +161,9 @@ def test_the_wrapper_passes_every_option_to_the_tool():
         pytest.skip("the environment is not built (make build)")
     result = subprocess.run([wrapper, "dry-run", "--help"], capture_output=True, text=True, timeout=60)
     assert result.returncode == 0 and "usage: python -m hrc_tree dry-run" in result.stdout, result.stderr
+
+
+def test_an_unknown_command_is_named(capsys):
+    assert main(["frob"]) == 2
+    assert "hrc_tree: error: unknown command 'frob'" in capsys.readouterr().err
+    assert main(["--help"]) == 0 and "unknown command" not in capsys.readouterr().err

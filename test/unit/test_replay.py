@@ -85,6 +85,23 @@ def test_a_bad_objects_file_exits_2_with_one_line(tmp_path, capsys):
     bad_pose.write_text("objects:\n  cup: {start: [0, 0], goal: [0, 0, 0]}\n")
     assert replay.main(["--objects", str(bad_pose), "--track", track]) == 2
     assert "objects/cup/start: expected a position [x, y, z]" in capsys.readouterr().err
+    empty = tmp_path / "empty.yaml"
+    empty.write_text("objects: {}\n")
+    assert replay.main(["--objects", str(empty), "--track", track]) == 2
+    assert "%s: objects: empty" % empty in capsys.readouterr().err
+
+
+def test_a_track_that_is_not_text_exits_2_and_a_byte_order_mark_is_read(tmp_path, capsys):
+    binary = tmp_path / "track.csv"
+    binary.write_bytes(b"t,x,y,z\n0.0,\xdd0.5,0.0,0.1\n")
+    assert replay.main(["--objects", TEA_TABLE, "--track", str(binary)]) == 2
+    err = capsys.readouterr().err
+    assert err == "hrc_tree: error: %s: not a text CSV file (byte 0xdd at offset 12 is not UTF-8)\n" % binary
+    marked = tmp_path / "marked.csv"
+    marked.write_bytes(b"\xef\xbb\xbf" + open(teapot_track(tmp_path / "reach.csv"), "rb").read())
+    assert len(replay.read_track(str(marked))) == 60
+    assert replay.main(["--objects", TEA_TABLE, "--track", str(marked), "--frame-rate", "0"]) == 2
+    assert "--frame-rate: expected a rate > 0 Hz, got 0.0" in capsys.readouterr().err
 
 
 def test_a_bad_config_exits_2(tmp_path, capsys):

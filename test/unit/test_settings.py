@@ -37,6 +37,8 @@ def test_values_replace_the_defaults_keeping_the_rest():
     ({"name": ""}, "f.yaml: name: expected a non-empty string"),
     ({"inner": {"gain": -1}}, "f.yaml: inner/gain: expected a number >= 0"),
     ({"inner": {"gain": float("nan")}}, "f.yaml: inner/gain: expected a finite number"),
+    ({"inner": {"gain": "1.0e6"}}, "inner/gain: expected a finite number, got '1.0e6' (read as text: YAML writes "
+                                   "an exponent with a dot and a sign, as 1.0e+6)"),
     ({"inner": {"gian": 1}}, "f.yaml: inner/gian: unknown key (expected one of gain, offset)"),
     ([1], "f.yaml: expected a mapping, got list"),
 ])
@@ -79,3 +81,16 @@ def test_a_section_of_a_file_fills_its_dataclass_and_other_sections_are_refused(
     assert settings.load_section(str(path), "b", Part(), {}, ("a", "b")) == Part()
     with pytest.raises(TreeError, match=r"unknown section\(s\) b \(expected a\)"):
         settings.load_section(str(path), "a", Part(), {}, ("a",))
+
+
+@pytest.mark.parametrize("content,message", [
+    (b"a: \xdd\x01", "not a text YAML file (byte 0xdd at offset 3 is not UTF-8)"),
+    (b"a:" + b" [" * 2000 + b"]" * 2000, "nested too deeply to read"),
+])
+def test_a_yaml_file_that_is_not_text_or_too_deep_is_a_one_line_error_naming_it(tmp_path, content, message):
+    from hrc_tree.files import read_yaml
+    path = tmp_path / "f.yaml"
+    path.write_bytes(content)
+    with pytest.raises(TreeError) as err:
+        read_yaml(str(path))
+    assert str(err.value) == "%s: %s" % (path, message)

@@ -201,3 +201,18 @@ def test_a_bag_without_tree_statuses_is_an_error(tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.startswith("hrc_tree: error: ") and "no /hrc/<agent>/tree_status" in err
     assert not (tmp_path / "x.png").exists()
+
+
+@pytest.mark.parametrize("output,problem", [
+    ("x.xyz", "matplotlib writes no '.xyz' file (give one of ."),
+    ("BAG", "the bag itself: give the figure another name"),
+    ("DIR", "a folder: give the figure's file name"),
+])
+def test_an_output_the_figure_cannot_be_written_to_is_refused_before_the_bag_is_read(bag, tmp_path, capsys,
+                                                                                     output, problem):
+    output = {"BAG": bag, "DIR": str(tmp_path)}.get(output, str(tmp_path / output))
+    size = os.path.getsize(bag)
+    assert timeline.main([bag, "-o", output]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("hrc_tree: error: -o %s: %s" % (output, problem)) and err.count("\n") == 1, err
+    assert os.path.getsize(bag) == size and not (tmp_path.parent / (tmp_path.name + ".png")).exists()
