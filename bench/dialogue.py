@@ -34,6 +34,10 @@ from hrc_tree import dialogue, speech
 from hrc_tree.dialogue import NO, YES, DialogueConfig, Negotiator, Resolve
 from hrc_tree.engine import Issue
 from hrc_tree.recognizer_process import RecognizerProcess
+from hrc_tree.tree import TreeError
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from arguments import fail, positive_int  # noqa: E402
 
 HELD_OUT_VOICES = ("en-gb-scotland", "en-gb-x-gbclan", "en-gb-x-gbcwmd", "en-us-nyc")
 CONDITIONS = ("clean", "white 20 dB", "white 10 dB", "babble 10 dB", "room")
@@ -464,22 +468,27 @@ def main(argv: Optional[List[str]] = None) -> int:
     parser.add_argument("--config", default=dialogue.default_config_path(), help="dialogue config file")
     parser.add_argument("--seed", type=int, default=1, help="speeds, pitches, fillers and noise (1)")
     parser.add_argument("--split", choices=("all", "tune"), default="all", help="tune: only the tuning rows")
-    parser.add_argument("--conditions", type=int, default=2,
+    parser.add_argument("--conditions", type=positive_int, default=2,
                         help="conditions each answer is streamed in, in turn (2: a stratified sample; 5: all)")
     parser.add_argument("--child", action="store_true",
                         help="the recogniser in a child process, as the dialogue node runs it")
     parser.add_argument("--rows", default="", help="write every answer's row (words, margins) to this JSON file")
     args = parser.parse_args(argv)
-    config = dialogue.load_config(args.config) if args.config else DialogueConfig()
-    res = run(args, config)
-    if args.rows:
-        Path(args.rows).write_text(json.dumps(res.pop("rows")))
-    else:
-        res.pop("rows")
+    try:
+        config = dialogue.load_config(args.config) if args.config else DialogueConfig()
+        res = run(args, config)
+    except (TreeError, speech.SpeechError) as err:
+        fail(__file__, err)
+    rows = res.pop("rows")
     if args.json:
         print(json.dumps(res, indent=2))
     else:
         report(res)
+    if args.rows:
+        try:
+            Path(args.rows).write_text(json.dumps(rows))
+        except OSError as err:
+            fail(__file__, "%s: cannot write the rows (%s)" % (args.rows, err.strerror or err))
     return 0
 
 

@@ -41,13 +41,14 @@ except ImportError:  # run from a checkout: use src/ next to bench/
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import oracle  # noqa: E402
 import persons  # noqa: E402
+from arguments import fail, positive_float, positive_floats, positive_int  # noqa: E402
 from hrc_tree.files import read_yaml  # noqa: E402
 from hrc_tree.geometry import look_at  # noqa: E402
 from hrc_tree.hand import CameraModel, HandDetectorConfig, detect_hand, load_hand_config  # noqa: E402
 from hrc_tree.intention import (RULES, IntentionConfig, IntentionTracker, default_config_path,  # noqa: E402
                                 load_intention_config)
 from hrc_tree.person import PersonModel  # noqa: E402
-from hrc_tree.tree import objects_from_data  # noqa: E402
+from hrc_tree.tree import TreeError, objects_from_data  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 TENTHS = tuple(round(0.1 * k, 1) for k in range(1, 11))
@@ -517,23 +518,44 @@ def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name:
     return "\n".join(lines)
 
 
+def saved_report(path: str, args: Dict[str, Any]) -> str:
+    """The text of a report saved with --json (`args`: the arguments if it has none); a file that cannot
+    be read, or is not such a report, ends the bench with a one-line error."""
+    try:
+        with open(path, "r", encoding="utf-8") as stream:
+            saved = json.load(stream)
+    except OSError as err:
+        fail(__file__, "%s: cannot read the file (%s)" % (path, err.strerror or err))
+    except ValueError as err:        # JSONDecodeError, UnicodeDecodeError
+        fail(__file__, "%s: not JSON (%s): --report takes a report saved with --json" % (path, err))
+    if not (isinstance(saved, dict) and isinstance(saved.get("hand"), dict) and saved.get("intention")
+            and isinstance(saved["intention"], list) and "config" in saved):
+        fail(__file__, "%s: not a report saved with --json (no hand, intention and config)" % path)
+    try:
+        return format_report(saved["hand"], saved["intention"], str(saved["config"]), saved.get("args", args))
+    except (KeyError, TypeError, IndexError, AttributeError) as err:
+        fail(__file__, "%s: not a report saved with --json (%s: %s)" % (path, type(err).__name__, err))
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Run the bench and print its figures."""
     parser = argparse.ArgumentParser(description=(__doc__ or "").split("\n")[0])
     parser.add_argument("--quick", action="store_true", help="a short smoke run (one person per row)")
     parser.add_argument("--json", action="store_true", help="one JSON object instead of text")
-    parser.add_argument("--persons", type=int, default=None, help="persons per row (default 25; 1 quick)")
-    parser.add_argument("--sessions", type=int, default=None, help="sessions of 2 reaches per person (default 4)")
+    parser.add_argument("--persons", type=positive_int, default=None, help="persons per row (default 25; 1 quick)")
+    parser.add_argument("--sessions", type=positive_int, default=None,
+                        help="sessions of 2 reaches per person (default 4)")
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--models", default="a,b,c,d,e", help="of a (reach), b (lognormal), c (via), d "
                         "(hesitant), e (reaim)")
     parser.add_argument("--layouts", default="tea_table,row,cluster")
-    parser.add_argument("--rates", default="15,30")
+    parser.add_argument("--rates", type=positive_floats, default="15,30", help="frame rates, Hz (15,30)")
     parser.add_argument("--rules", default=",".join(("bayes", "reach", "paper")))
-    parser.add_argument("--jobs", type=int, default=1, help="rows computed in parallel processes")
-    parser.add_argument("--population", type=float, default=None,
+    parser.add_argument("--jobs", type=positive_int, default=1, help="rows computed in parallel processes")
+    parser.add_argument("--population", type=positive_float, default=None,
                         help="scale of the model oracle's points (a person each; default 1, 1/16 quick)")
-    parser.add_argument("--quadrature", type=float, default=1.0, help="scale of the person oracle's quadrature")
+    parser.add_argument("--quadrature", type=positive_float, default=1.0,
+                        help="scale of the person oracle's quadrature")
     parser.add_argument("--wide-oracle", action="store_true",
                         help="also the wide-prior oracle on models (a)-(d): the model's shape, only the issue's wide "
                         "ranges of the person")
@@ -541,13 +563,14 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     parser.add_argument("--report", default=None, metavar="JSON", help="print the report of a saved --json run")
     args = parser.parse_args(argv)
     if args.report:
-        with open(args.report, "r", encoding="utf-8") as stream:
-            saved = json.load(stream)
-        print(format_report(saved["hand"], saved["intention"], saved["config"], saved.get("args", vars(args))))
+        print(saved_report(args.report, vars(args)))
         return 0
     config_path = args.config or default_config_path()
-    hand_config = load_hand_config(config_path) if config_path else HandDetectorConfig()
-    config = load_intention_config(config_path) if config_path else IntentionConfig()
+    try:
+        hand_config = load_hand_config(config_path) if config_path else HandDetectorConfig()
+        config = load_intention_config(config_path) if config_path else IntentionConfig()
+    except TreeError as err:
+        fail(__file__, err)
     models = [MODEL_KEYS.get(m.strip(), m.strip()) for m in args.models.split(",") if m.strip()]
     layout_names = [x.strip() for x in args.layouts.split(",") if x.strip()]
     rules = [x.strip() for x in args.rules.split(",") if x.strip()]
@@ -555,7 +578,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                + [x for x in layout_names if x not in ("tea_table", "row", "cluster")])
     if unknown:
         parser.error("unknown model, layout or rule: %s" % ", ".join(unknown))
-    rates = [float(x) for x in args.rates.split(",") if x.strip()]
+    if not (models and layout_names and rules):
+        parser.error("--models, --layouts and --rules need one name each at least")
+    rates = args.rates
     hand = hand_bench(hand_config, frames=40 if args.quick else 600, repeats=1 if args.quick else 5)
     rows = intention_bench(config, models, layout_names, rates, rules,
                            args.persons or (1 if args.quick else 25), args.sessions or (1 if args.quick else 4),

@@ -28,6 +28,7 @@ try:
     import hrc_tree  # noqa: F401
 except ImportError:  # run from a checkout: use src/ next to bench/
     sys.path.insert(0, str(HERE.parent / "src"))
+from arguments import real_time_factor  # noqa: E402
 from latency import Graph  # noqa: E402
 
 LAUNCH = str(HERE / "pick_place.launch")
@@ -131,7 +132,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     """Print the bench's figures."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true")
-    parser.add_argument("--rtf", default="1.0", help="the simulator's real_time_factor (1.0)")
+    parser.add_argument("--rtf", type=real_time_factor, default="1.0", help="the simulator's real_time_factor (1.0)")
     args = parser.parse_args(argv)
     result = bench(args.rtf)
     if args.json:

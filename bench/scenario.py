@@ -23,6 +23,8 @@ from typing import Any, Dict, List, Optional
 import rosbag
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "bench"))
+from arguments import positive_int, real_time_factor  # noqa: E402
 
 
 def run(human: str, rtf: str, out: str) -> Dict[str, Any]:
@@ -71,8 +73,9 @@ def main(argv: Optional[List[str]] = None) -> int:
     """Print the scenario's figures."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true")
-    parser.add_argument("--runs", type=int, default=1, help="runs of each (1)")
-    parser.add_argument("--rtf", default="1.0", help="the simulator's real_time_factor (1.0; max)")
+    parser.add_argument("--runs", type=positive_int, default=1, help="runs of each (1)")
+    parser.add_argument("--rtf", type=real_time_factor, default="1.0",
+                        help="the simulator's real_time_factor (1.0; max)")
     args = parser.parse_args(argv)
     rows = []
     with tempfile.TemporaryDirectory() as tmp:

@@ -27,6 +27,9 @@ from hrc_tree.sim.direct_arm import DirectArm  # noqa: E402
 from hrc_tree.sim.scene import load_scene  # noqa: E402
 from hrc_tree.sim.world import World  # noqa: E402
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from arguments import positive_float  # noqa: E402
+
 ROOT = Path(__file__).resolve().parent.parent
 REFERENCE = ROOT.parent / "shared" / "reference" / "baxter_description" / "urdf" / "baxter.urdf"
 CAMERAS = [(320, 240, 15.0), (320, 240, 30.0), (640, 480, 15.0), (640, 480, 30.0)]
@@ -69,7 +72,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="5 s of sim time, two camera settings")
     parser.add_argument("--json", action="store_true")
-    parser.add_argument("--seconds", type=float, help="sim time per setting (20; 5 with --quick)")
+    parser.add_argument("--seconds", type=positive_float, help="sim time per setting (20; 5 with --quick)")
     parser.add_argument("--urdf", default="", help="the peer model (default: Rethink's, when present)")
     parser.add_argument("--no-peer", action="store_true", help="the package's model only")
     args = parser.parse_args(argv)
