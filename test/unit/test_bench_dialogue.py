@@ -53,3 +53,20 @@ def test_the_dialogue_bench_with_the_recogniser_in_a_child_process_hears_the_sam
     for key in ("right", "unclear", "wrong", "yes_for_no", "by_condition", "by_phrasing", "off_question", "barge_in"):
         assert child[key] == here[key], key
     assert child["caller_ms"]["max"] is not None and child["latency_ms"]["median"] is not None
+
+
+def test_the_dialogue_bench_refuses_a_missing_config_or_an_unknown_word_in_one_line(tmp_path):
+    pytest.importorskip("pocketsphinx")
+    env = dict(os.environ, PYTHONPATH=SRC)
+    with open(os.path.join(ROOT, "config", "dialogue.yaml"), encoding="utf-8") as stream:
+        text = stream.read()
+    assert '"yes", "yeah",' in text
+    unknown = tmp_path / "dialogue.yaml"
+    unknown.write_text(text.replace('"yes", "yeah",', '"yes", "yeah", "zzxqvword",', 1))
+    for args, says in ((["--config", str(tmp_path / "no.yaml")], ("no.yaml: cannot read the file",)),
+                       (["--config", str(unknown)], ("the pocketsphinx dictionary lacks", "zzxqvword")),
+                       (["--conditions", "0"], ("argument --conditions: expected a whole number >= 1",))):
+        result = subprocess.run([sys.executable, os.path.join(ROOT, "bench", "dialogue.py"), "--quick"] + args,
+                                env=env, capture_output=True, text=True, timeout=120)
+        assert result.returncode == 2 and all(x in result.stderr for x in says), result.stderr
+        assert "Traceback" not in result.stderr and result.stdout == "", result.stderr

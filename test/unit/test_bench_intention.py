@@ -127,3 +127,39 @@ def test_a_run_of_some_models_and_layouts_draws_the_same_persons_on_their_rows_a
     alone = rows(["lognormal"], ["row"])
     assert alone[("lognormal", "row")] == wide[("lognormal", "row")]
     assert wide[("lognormal", "row")] != wide[("reach", "row")]
+
+
+def _bench_error(args):
+    """Run bench/intention.py with `args`; its exit status and stderr."""
+    result = subprocess.run([sys.executable, os.path.join(ROOT, "bench", "intention.py")] + args,
+                            env=dict(os.environ, PYTHONPATH=SRC), capture_output=True, text=True, timeout=60)
+    return result.returncode, result.stderr
+
+
+@pytest.mark.parametrize("args, says", [
+    (["--rates", "abc"], "argument --rates: expected a finite number > 0, got 'abc'"),
+    (["--rates", "15,0"], "argument --rates: expected a finite number > 0, got '0'"),
+    (["--rates", ","], "argument --rates: expected comma-separated numbers > 0"),
+    (["--jobs", "-3"], "argument --jobs: expected a whole number >= 1, got '-3'"),
+    (["--persons", "-1"], "argument --persons: expected a whole number >= 1, got '-1'"),
+    (["--sessions", "0"], "argument --sessions: expected a whole number >= 1"),
+    (["--population", "-1"], "argument --population: expected a finite number > 0"),
+    (["--quadrature", "nan"], "argument --quadrature: expected a finite number > 0"),
+    (["--models", ","], "--models, --layouts and --rules need one name each at least"),
+])
+def test_the_intention_bench_refuses_a_bad_argument_in_one_line(args, says):
+    status, stderr = _bench_error(args)
+    assert status == 2 and says in stderr and "Traceback" not in stderr, stderr
+
+
+def test_the_intention_bench_refuses_a_missing_config_or_report_in_one_line(tmp_path):
+    empty, other = tmp_path / "empty.json", tmp_path / "other.json"
+    empty.write_text("")
+    other.write_text("{}")
+    for args, says in ((["--config", str(tmp_path / "no.yaml")], "no.yaml: cannot read the file"),
+                       (["--report", str(tmp_path / "no.json")], "no.json: cannot read the file"),
+                       (["--report", str(empty)], "empty.json: not JSON"),
+                       (["--report", str(other)], "other.json: not a report saved with --json")):
+        status, stderr = _bench_error(args)
+        assert status == 2 and "Traceback" not in stderr, stderr
+        assert stderr.startswith("bench/intention.py: error: ") and says in stderr and stderr.count("\n") == 1, stderr
