@@ -1,6 +1,6 @@
 # Defaults of `python -m hrc_tree dry-run` (every key optional). Table frame, metres, seconds.
 rate: 20            # Hz of every agent's control tick
-max_time: 600       # s of simulated time before the run is called unfinished
+max_time: 600       # s of simulated time before the run is called unfinished (rate × max_time <= 1e+6 ticks)
 robot_spacing: 0.5  # m between the homes of several robots, along y
 arm:                # a simulated robot arm
   home: [-0.45, 0.0, 0.25]   # end-effector rest position
