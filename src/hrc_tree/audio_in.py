@@ -128,6 +128,8 @@ class WavSource:
             raise MicrophoneError("cannot read %s: %s" % (path, err.strerror)) from None
         except Exception as err:        # SpeechError: not a mono 16-bit WAV
             raise MicrophoneError("%s: %s" % (path, err)) from None
+        if len(samples) == 0:
+            raise MicrophoneError("%s: no audio in it (0 frames)" % path)
         audio = resample(samples, rate, RATE) if rate != RATE else samples
         if loop:
             audio = np.concatenate([audio, np.zeros(int(pause * RATE), np.int16)])

@@ -23,7 +23,7 @@ from hrc_tree.engine_io import (Adopt, Command, Conflict, ExecResult, InboxMessa
                                 ObjectObservation, Paused, PeerHeard, Resolution, StateChange, TickResult,
                                 TreeStatus, WorldView)
 from hrc_tree.human_model import HumanModel, observation_problem
-from hrc_tree.peers import Peer, Peers, working_on
+from hrc_tree.peers import Peer, Peers, status_problem, working_on
 from hrc_tree.spreading import Claim, decay_levels, mark_done, roll_up, spread, strongest_claims
 from hrc_tree.tree import Node, Tree
 from hrc_tree.tree_arrays import TreeArrays
@@ -113,6 +113,11 @@ class Controller:
     def on_peer_status(self, status: TreeStatus, received: float) -> None:
         """Queue a peer's tree status; `received` is the local time it arrived."""
         self._inbox.append(PeerHeard(status, received))
+
+    def peer_status_problem(self, status: TreeStatus) -> Tuple[str, str]:
+        """('', '') when a peer's status fits this tree, else (cause, why it would be ignored): for a
+        node to drop it before it counts as a sign of the peer's life."""
+        return status_problem(status, self._arrays.names)
 
     def on_exec_result(self, result: ExecResult) -> None:
         """Queue the executor's outcome for a leaf."""

@@ -19,6 +19,7 @@ subclass it and replace those two methods with image_geometry.PinholeCameraModel
 once per pixel of the image when the model is first used, so it may be slow.
 """
 
+import math
 from dataclasses import dataclass
 from typing import Any, Dict, Optional, Sequence, Tuple, Union
 
@@ -88,9 +89,10 @@ class CameraModel:
 
     def __init__(self, fx: float, fy: float, cx: float, cy: float, width: int, height: int,
                  camera_to_table: Optional[np.ndarray] = None) -> None:
-        if fx <= 0 or fy <= 0 or width <= 0 or height <= 0:
-            raise ValueError("a camera needs fx, fy > 0 and a size > 0, got fx=%r fy=%r %r×%r"
-                             % (fx, fy, width, height))
+        if not (fx > 0 and fy > 0 and math.isfinite(fx) and math.isfinite(fy) and math.isfinite(cx)
+                and math.isfinite(cy) and width > 0 and height > 0):
+            raise ValueError("a camera needs finite fx, fy > 0, cx, cy and a size > 0, got fx=%r fy=%r cx=%r cy=%r "
+                             "%r×%r" % (fx, fy, cx, cy, width, height))
         transform = np.eye(4) if camera_to_table is None else np.asarray(camera_to_table, dtype=float)
         if transform.shape != (4, 4) or not np.allclose(transform[3], (0, 0, 0, 1)):
             raise ValueError("camera_to_table must be a 4×4 homogeneous transform")

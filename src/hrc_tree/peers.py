@@ -37,28 +37,16 @@ class Peers:
 
     def heard(self, status: TreeStatus, received: float) -> Optional[str]:
         """Take a peer's status that arrived at local time `received`; a warning when it is ignored
-        (another tree, fields of different lengths, an unknown state, a NaN potential)."""
+        (status_problem)."""
         if status.agent == self.agent:
             return None
-        names = self.names
-        if tuple(status.names) != names:
-            if set(status.names) != set(names):
-                missing = sorted(set(names) - set(status.names))[:3]
-                extra = sorted(set(status.names) - set(names))[:3]
-                return ("peer %r runs a different tree (missing %s, unknown %s): its status is ignored"
-                        % (status.agent, missing or "-", extra or "-"))
-            order = [list(status.names).index(name) for name in names]
-            states = [status.states[j] for j in order]
-            potentials = [float(status.potentials[j]) for j in order]
-        else:
-            states = list(status.states)
-            potentials = list(map(float, status.potentials))
-        if len(states) != len(names) or len(potentials) != len(names):
-            return "peer %r sent a status whose fields have different lengths: ignored" % status.agent
-        bad = [s for s in set(states) if s not in _STATES]
-        if bad or any(map(math.isnan, potentials)):
-            return ("peer %r sent invalid values (%s): ignored"
-                    % (status.agent, "state %r" % bad[0] if bad else "NaN potential"))
+        cause, problem = status_problem(status, self.names)
+        if cause:
+            return problem
+        order = [list(status.names).index(name) for name in self.names] if tuple(status.names) != self.names \
+            else range(len(self.names))
+        states = [status.states[j] for j in order]
+        potentials = [float(status.potentials[j]) for j in order]
         previous = self._latest.get(status.agent)
         if previous is not None and previous.states == states:
             working = previous.working       # the same states: DONE taken already, the same WORKING
@@ -73,6 +61,23 @@ class Peers:
     def live(self, now: float, timeout: float) -> List[Peer]:
         """The peers heard within `timeout` s: their claims hold (a silent one's DONE flags stay)."""
         return [p for p in self._latest.values() if now - p.received <= timeout] if self._latest else []
+
+
+def status_problem(status: TreeStatus, names: Tuple[str, ...]) -> Tuple[str, str]:
+    """('', '') for a peer's status this tree can take, else (cause, why it is ignored): another
+    tree (other node names), fields of different lengths, an unknown state, a potential not finite."""
+    if tuple(status.names) != names and set(status.names) != set(names):
+        missing = sorted(set(names) - set(status.names))[:3]
+        extra = sorted(set(status.names) - set(names))[:3]
+        return "tree", ("peer %r runs a different tree (missing %s, unknown %s): its status is ignored"
+                        % (status.agent, missing or "-", extra or "-"))
+    if len(status.names) != len(names) or len(status.states) != len(names) or len(status.potentials) != len(names):
+        return "lengths", "peer %r sent a status whose fields have different lengths: ignored" % status.agent
+    bad = [s for s in set(status.states) if s not in _STATES]
+    if bad or not all(map(math.isfinite, status.potentials)):
+        return "values", ("peer %r sent invalid values (%s): ignored"
+                          % (status.agent, "state %r" % bad[0] if bad else "a potential not finite"))
+    return "", ""
 
 
 def working_on(live: Sequence[Peer]) -> Dict[int, List[Peer]]:

@@ -2,7 +2,7 @@
 
 from hrc_tree.common import State
 from hrc_tree.engine_io import TreeStatus
-from hrc_tree.peers import Peers, working_on
+from hrc_tree.peers import Peers, status_problem, working_on
 
 NAMES = ("drinks", "cup", "teapot")
 
@@ -37,7 +37,9 @@ def test_bad_statuses_are_dropped_with_a_warning_and_ones_own_is_ignored():
     p = peers()
     assert "different tree" in p.heard(status(names=("drinks", "cup", "kettle")), 1.0)
     assert "invalid values" in p.heard(status(states=("ACTIVE", "BOGUS", "DONE")), 1.0)
-    assert "NaN" in p.heard(status(potentials=(0.0, float("nan"), 0.0)), 1.0)
+    assert "not finite" in p.heard(status(potentials=(0.0, float("nan"), 0.0)), 1.0)
+    assert "not finite" in p.heard(status(potentials=(0.0, float("inf"), 0.0)), 1.0)
+    assert "different lengths" in p.heard(status(potentials=(0.0, 0.5)), 1.0)
     assert p.heard(status(agent="robot"), 1.0) is None
     assert p.live(1.0, 1.0) == [] and p.done == set()
 
@@ -49,3 +51,12 @@ def test_a_peer_that_stops_working_is_no_longer_on_its_leaf():
     assert list(working_on(p.live(1.1, 1.0))) == [1]
     p.heard(status(states=(State.ACTIVE, State.ACTIVE, State.DONE)), 1.2)
     assert working_on(p.live(1.2, 1.0)) == {}
+
+
+def test_the_check_a_node_runs_before_it_counts_a_peer_alive_is_the_one_the_peer_table_runs():
+    assert status_problem(status(), NAMES) == ("", "")
+    assert status_problem(status(names=("teapot", "cup", "drinks")), NAMES) == ("", "")
+    for bad, cause in ((status(names=("drinks", "cup", "kettle")), "tree"), (status(potentials=(0.0,)), "lengths"),
+                       (status(states=("ACTIVE", "BOGUS", "DONE")), "values")):
+        assert status_problem(bad, NAMES)[0] == cause
+        assert peers().heard(bad, 1.0) == status_problem(bad, NAMES)[1]

@@ -42,3 +42,42 @@ def test_a_count_parameter_refuses_a_negative_count(params):
     params["~retries"] = -1
     with pytest.raises(ValueError, match=r"parameter /node/retries must be an integer >= 0, got -1"):
         plumbing.int_param("~retries", 1, minimum=0)
+
+
+@pytest.mark.parametrize("bad", [5, [1, 2], None, 1.5])
+def test_a_text_parameter_refuses_a_number_or_a_list(params, bad):
+    params["~tree"] = bad
+    with pytest.raises(ValueError, match=r"parameter /node/tree must be text \(a name or a path\), got "):
+        plumbing.str_param("~tree", "")
+    with pytest.raises(ValueError, match=r"parameter /node/tree must be text"):
+        plumbing.config_param("~tree", "tea_table.yaml")       # never open(5): the node's own socket
+    params["~tree"] = "/a/tree.yaml"
+    assert plumbing.str_param("~tree", "") == "/a/tree.yaml"
+
+
+@pytest.mark.parametrize("bad", ["nein", "maybe", 1, 0, None])
+def test_a_yes_no_parameter_takes_true_or_false_only(params, bad):
+    params["~enable"] = bad
+    with pytest.raises(ValueError, match=r"parameter /node/enable must be true or false, got "):
+        plumbing.bool_param("~enable", True)
+    params["~enable"] = False
+    assert plumbing.bool_param("~enable", True) is False
+
+
+def test_a_tick_that_fails_is_logged_once_and_the_next_tick_runs(monkeypatch):
+    logged = []
+    monkeypatch.setattr(rospy, "is_shutdown", lambda: False)
+    monkeypatch.setattr(rospy, "get_name", lambda: "/node")
+    monkeypatch.setattr(rospy, "logerr", lambda text, *args: logged.append(text % args))
+    ticks = []
+
+    def tick(_event):
+        ticks.append(len(ticks))
+        if len(ticks) % 2:
+            raise TypeError("buffer is too small for requested array")
+    run = plumbing.timer_callback(tick)
+    for _ in range(201):
+        run(None)                                 # never raises: rospy's timer thread would end
+    assert len(ticks) == 201
+    assert len(logged) == 2 and "buffer is too small" in logged[0] and "Traceback" in logged[0]
+    assert "the tick failed 100 times with TypeError" in logged[1]

@@ -45,7 +45,7 @@ class BaxterSim:
     """The world, its publishers and Baxter's API."""
 
     def __init__(self) -> None:
-        scene = load_scene(rospy.get_param("~scene", ""))
+        scene = load_scene(plumbing.str_param("~scene", ""))
         camera = replace(scene.camera, rate=plumbing.number_param("~camera_rate", scene.camera.rate),
                          width=int(rospy.get_param("~camera_width", scene.camera.width)),
                          height=int(rospy.get_param("~camera_height", scene.camera.height)))
@@ -60,9 +60,9 @@ class BaxterSim:
             self.rtf = float(rtf)
         else:
             raise ValueError("parameter ~real_time_factor must be a number > 0 or \"max\", got %r" % (rtf,))
-        self.world = World(scene, gui=bool(rospy.get_param("~gui", False)), urdf=rospy.get_param("~urdf", ""))
-        self.frame = rospy.get_param("~frame", "table")
-        self.camera_on = bool(rospy.get_param("~camera", True))
+        self.world = World(scene, gui=plumbing.bool_param("~gui", False), urdf=plumbing.str_param("~urdf", ""))
+        self.frame = plumbing.str_param("~frame", "table")
+        self.camera_on = plumbing.bool_param("~camera", True)
         self.bridge = CvBridge()
         self.log = plumbing.LogOnce()
         self.inbox = plumbing.Inbox()

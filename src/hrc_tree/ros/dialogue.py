@@ -41,12 +41,12 @@ class DialogueNode:
     """One Negotiator behind the issue, answer and audio topics."""
 
     def __init__(self) -> None:
-        tts, asr = rospy.get_param("~tts", "espeak"), rospy.get_param("~asr", "speech")
+        tts, asr = plumbing.str_param("~tts", "espeak"), plumbing.str_param("~asr", "speech")
         if tts not in TTS_KINDS:
             raise ValueError("parameter ~tts must be one of %s, got %r" % (", ".join(TTS_KINDS), tts))
         if asr not in ASR_KINDS:
             raise ValueError("parameter ~asr must be one of %s, got %r" % (", ".join(ASR_KINDS), asr))
-        path = rospy.get_param("~config", "") or config_file("dialogue.yaml")
+        path = plumbing.str_param("~config", "") or config_file("dialogue.yaml")
         self.config = dialogue.load_config(path) if path else dialogue.DialogueConfig()
         if rospy.has_param("~retries"):             # how often it asks again, over the config file's
             self.config = replace(self.config, retries=plumbing.int_param("~retries", self.config.retries, minimum=0))
@@ -74,7 +74,7 @@ class DialogueNode:
         late = plumbing.number_param("~late_issue", 5.0, zero_ok=True)
         self.oldest_issue = plumbing.start_time() - late
         self.inbox = plumbing.Inbox()
-        self.hold = HoldCaller(rospy.get_param("~action", names.PICK_PLACE).rstrip("/") + "/hold")
+        self.hold = HoldCaller(plumbing.str_param("~action", names.PICK_PLACE).rstrip("/") + "/hold")
         self.resolution_pub = rospy.Publisher(names.RESOLUTION, Resolution, queue_size=10)
         self.dialogue_pub = rospy.Publisher(names.DIALOGUE, DialogueEvent, queue_size=20)
         rospy.Subscriber(names.ISSUE, Issue, lambda msg: self.inbox.put(("issue", msg)), queue_size=10)

@@ -59,12 +59,12 @@ class IntentionNode:
 
     def __init__(self) -> None:
         tree = plumbing.tree_param()
-        config = rospy.get_param("~config", "") or config_file("intention.yaml")
+        config = plumbing.str_param("~config", "") or config_file("intention.yaml")
         self.hand_config = hand.load_hand_config(config) if config else hand.HandDetectorConfig()
         settings = intention.load_intention_config(config) if config else intention.IntentionConfig()
         if rospy.has_param("~frame_rate"):          # the camera's rate: margin_s counts its frames
             settings = replace(settings, frame_rate=plumbing.number_param("~frame_rate", settings.frame_rate))
-        self.person_file = rospy.get_param("~person_file", "")
+        self.person_file = plumbing.str_param("~person_file", "")
         person = PersonModel.load(self.person_file) if self.person_file else PersonModel()
         # (re)started mid-reach: the tracker takes the first hand it sees as where the hand rested
         # and scores the movement from there (no home zone to wait for)
@@ -79,8 +79,8 @@ class IntentionNode:
         self.book = checks.IssueBook(self.leaf_objects)   # the questions to this person: what they may answer
         self.pose_senders = checks.senders("object_poses")
         self.positions = {name: spec.start for name, spec in tree.objects.items()}
-        self.frame = rospy.get_param("~frame", "table")
-        self.agent = rospy.get_param("~agent", "human")
+        self.frame = plumbing.str_param("~frame", "table")
+        self.agent = plumbing.str_param("~agent", "human")
         self.bridge = CvBridge()
         self.log = plumbing.LogOnce()
         self.buffer = tf2_ros.Buffer()
@@ -95,10 +95,10 @@ class IntentionNode:
         self.status_pubs = {name: rospy.Publisher(names.object_status(name), ObjectStatus, queue_size=10)
                             for name in self.tracker.names}
         self.debug_pub = rospy.Publisher("~debug_image", Image, queue_size=2)
-        subscribers = [message_filters.Subscriber(rospy.get_param("~rgb", "/camera/rgb/image_color"), Image),
-                       message_filters.Subscriber(rospy.get_param("~depth", "/camera/depth_registered/image_raw"),
+        subscribers = [message_filters.Subscriber(plumbing.str_param("~rgb", "/camera/rgb/image_color"), Image),
+                       message_filters.Subscriber(plumbing.str_param("~depth", "/camera/depth_registered/image_raw"),
                                                   Image),
-                       message_filters.Subscriber(rospy.get_param("~camera_info", "/camera/rgb/camera_info"),
+                       message_filters.Subscriber(plumbing.str_param("~camera_info", "/camera/rgb/camera_info"),
                                                   CameraInfo)]
         self.sync = message_filters.ApproximateTimeSynchronizer(subscribers, 5, plumbing.number_param("~slop", 0.02))
         self.sync.registerCallback(self._frame)
@@ -160,6 +160,10 @@ class IntentionNode:
             return
         rgb, depth, info = frame
         try:
+            for image in (rgb, depth):
+                if len(image.data) < image.height * image.step:
+                    raise hand.FrameError("image data short: %d bytes for %d rows of %d" % (
+                        len(image.data), image.height, image.step))
             bgr = self.bridge.imgmsg_to_cv2(rgb, "bgr8")
             depth_image = self.bridge.imgmsg_to_cv2(depth)
             hand.check_depth_encoding(depth.encoding, depth_image)

@@ -21,7 +21,7 @@ from typing import Any, Dict, List, Optional, Tuple
 import rospy
 
 from hrc_tree import simulated
-from hrc_tree.ros import names
+from hrc_tree.ros import names, plumbing
 from hrc_tree.task_file import load_tree
 from hrc_tree.tree import TreeError
 
@@ -63,7 +63,7 @@ def check(name: str, value: str, rule: str, args: Dict[str, str]) -> str:
         except (TreeError, ValueError, KeyError) as err:
             return str(err)
         return ""
-    raise ValueError("launch_check: unknown rule %r for argument %s" % (rule, name))
+    raise ValueError("unknown rule %r for argument %s" % (rule, name))
 
 
 def problems(pairs: Dict[str, List[str]]) -> List[Tuple[str, str, str]]:
@@ -92,9 +92,10 @@ def main(argv: Optional[List[str]] = None) -> int:
     """rosrun hrc_tree launch_check (from a launch file: see the module docstring)."""
     rospy.init_node("launch_check", argv=argv)
     try:
+        period = plumbing.number_param("~poll", 0.5)
         bad = problems(_pairs())
     except ValueError as err:
-        rospy.logfatal(str(err))
+        rospy.logfatal("launch_check: %s", err)
         rospy.set_param(names.LAUNCH_CHECK, "failed")
         return 2
     if rospy.has_param(names.FATAL):
@@ -106,7 +107,6 @@ def main(argv: Optional[List[str]] = None) -> int:
         rospy.set_param(names.LAUNCH_CHECK, "failed")
         return 2
     rospy.set_param(names.LAUNCH_CHECK, "ok")
-    period = float(rospy.get_param("~poll", 0.5))
     while not rospy.is_shutdown():
         time.sleep(period)                       # a supervisor's pace, not control logic
         try:

@@ -27,13 +27,18 @@ from hrc_tree import audio_in, speech
 from hrc_tree.msg import Audio
 from hrc_tree.ros import names, plumbing
 
+CHUNK_RANGE = (0.01, 1.0)      # s of audio per message: the recogniser's frames to its end-of-speech pace
+
 
 class MicrophoneNode:
     """One audio source behind the audio topic, reopened while it is away."""
 
     def __init__(self) -> None:
-        self.device = str(rospy.get_param("~device", ""))
+        self.device = str(plumbing.str_param("~device", ""))
         self.chunk = plumbing.number_param("~chunk", 0.1)
+        if not CHUNK_RANGE[0] <= self.chunk <= CHUNK_RANGE[1]:
+            raise ValueError("parameter %s must be %g to %g s of audio per message, got %g"
+                             % (rospy.resolve_name("~chunk"), CHUNK_RANGE[0], CHUNK_RANGE[1], self.chunk))
         self.gain = plumbing.number_param("~gain", 1.0)
         self.retry = plumbing.number_param("~retry", 2.0)
         self.level_period = plumbing.number_param("~level", 5.0, zero_ok=True)

@@ -130,11 +130,11 @@ class PickPlaceNode:
     """The PickPlace action over Baxter's API."""
 
     def __init__(self) -> None:
-        self.config = pick_place.load_config(rospy.get_param("~config", ""))
+        self.config = pick_place.load_config(plumbing.str_param("~config", ""))
         self.tree = plumbing.tree_param()
-        self.frame = rospy.get_param("~frame", "table")
-        self.base_frame = rospy.get_param("~base_frame", "base")
-        self.enable = bool(rospy.get_param("~enable", True))
+        self.frame = plumbing.str_param("~frame", "table")
+        self.base_frame = plumbing.str_param("~base_frame", "base")
+        self.enable = plumbing.bool_param("~enable", True)
         self.busy_grace = plumbing.number_param("~busy_grace", 0.5)
         self.ik = ServiceIK(self.base_frame, plumbing.number_param("~ik_timeout", 2.0))
         self.planner = Planner(self.config, self.ik)
@@ -180,7 +180,7 @@ class PickPlaceNode:
                              lambda m, a=arm: put(("gripper", (a, m))), queue_size=1)
         rospy.Subscriber(rospy.get_param("~object_poses", names.OBJECT_POSES), ObjectPoses,
                          lambda m: put(("poses", m)), queue_size=1)
-        action = rospy.get_param("~action", names.PICK_PLACE)
+        action = plumbing.str_param("~action", names.PICK_PLACE)
         self.server = actionlib.ActionServer(action, PickPlaceAction, lambda gh: put(("goal", gh)),
                                              lambda gh: put(("cancel", gh)), auto_start=False)
         self.hold_service = action.rstrip("/") + "/hold"

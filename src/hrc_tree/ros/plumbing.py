@@ -5,9 +5,11 @@ a thread for blocking work. The nodes import this module, never each other."""
 
 import math
 import queue
+import sys
 import threading
 import time
-from typing import Any, Callable, List, Optional, Tuple
+import traceback
+from typing import Any, Callable, Dict, List, Optional, Tuple
 
 import rospy
 
@@ -40,13 +42,13 @@ class Inbox:
 
 def config_param(name: str, *default: str) -> str:
     """A file parameter: its value, or the package's config file `default` (e.g. "tea_table.yaml")."""
-    return rospy.get_param(name, "") or default_config(*default)
+    return str_param(name, "") or default_config(*default)
 
 
 def tree_param(agent: str = "") -> Tree:
     """The task of ~tree (default config/tea_table.yaml), in either format; of a UNR file, `agent`'s
     tree with the object poses of ~objects."""
-    return load_tree(config_param("~tree", "tea_table.yaml"), agent, rospy.get_param("~objects", ""))
+    return load_tree(config_param("~tree", "tea_table.yaml"), agent, str_param("~objects", ""))
 
 
 def list_param(name: str, default: List[str]) -> List[str]:
@@ -60,7 +62,11 @@ def list_param(name: str, default: List[str]) -> List[str]:
 
 
 def timer_callback(callback: Callable[[Any], None]) -> Callable[[Any], None]:
-    """Wrap a rospy.Timer callback: a publish racing the node's shutdown ends quietly."""
+    """Wrap a rospy.Timer callback: a publish racing the node's shutdown ends quietly, and any other
+    error is logged (with its traceback, once per kind and place) and the next tick comes as usual.
+    An uncaught error would end rospy's timer thread: a node alive but doing nothing."""
+    seen: Dict[Tuple[str, str], int] = {}
+
     def run(event: Any) -> None:
         if rospy.is_shutdown():
             return
@@ -68,8 +74,43 @@ def timer_callback(callback: Callable[[Any], None]) -> Callable[[Any], None]:
             callback(event)
         except rospy.ROSException:
             if not (rospy.is_shutdown() or rospy.core.is_shutdown_requested()):
-                raise
+                _tick_failed(seen)
+        except Exception:                # the tick goes on (the docstring says why)
+            _tick_failed(seen)
     return run
+
+
+def _tick_failed(seen: Dict[Tuple[str, str], int]) -> None:
+    """Log the error being handled: its traceback the first time it is seen at its place, then a
+    count every hundredth time."""
+    kind, error, trace = sys.exc_info()
+    place = traceback.extract_tb(trace)[-1] if trace is not None else None
+    cause = (getattr(kind, "__name__", "?"), "%s:%s" % (place.filename, place.lineno) if place else "")
+    count = seen.get(cause, 0) + 1
+    seen[cause] = count
+    if count == 1:
+        rospy.logerr("%s: a tick failed, the next one comes as usual (%s: %s); logged once:\n%s",
+                     rospy.get_name(), cause[0], error, traceback.format_exc())
+    elif count % 100 == 0:
+        rospy.logerr("%s: the tick failed %d times with %s at %s", rospy.get_name(), count, cause[0], cause[1])
+
+
+def str_param(name: str, default: str, empty_ok: bool = True) -> str:
+    """A text parameter (a file path, a topic or action name, a frame, a device); ValueError naming
+    the parameter for a number, a list or (unless `empty_ok`) ''."""
+    value = rospy.get_param(name, default)
+    if not isinstance(value, str) or not (empty_ok or value):
+        raise ValueError("parameter %s must be %stext (a name or a path), got %r"
+                         % (rospy.resolve_name(name), "" if empty_ok else "non-empty ", value))
+    return value
+
+
+def bool_param(name: str, default: bool) -> bool:
+    """A true/false parameter; ValueError naming the parameter for anything else ('nein', 1, 'maybe')."""
+    value = rospy.get_param(name, default)
+    if not isinstance(value, bool):
+        raise ValueError("parameter %s must be true or false, got %r" % (rospy.resolve_name(name), value))
+    return value
 
 
 def serve(items: "queue.SimpleQueue[Any]", handle: Callable[[Any], None], name: str) -> None:
@@ -115,6 +156,9 @@ def run_node(name: str, make: Callable[[], Any], argv: Optional[List[str]] = Non
     failed their check exits 2 quietly, and a shutdown while it starts is no error."""
     rospy.init_node(name, argv=argv)
     if not launch_verdict():
+        rospy.logerr("%s: not started: the launch's arguments failed their check (%s is 'failed'; launch_check "
+                     "said why; on a master kept from an earlier launch: rosparam delete %s)",
+                     name, names.LAUNCH_CHECK, names.LAUNCH_CHECK)
         return 2
     try:
         node = make()

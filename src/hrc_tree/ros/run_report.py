@@ -28,17 +28,24 @@ from hrc_tree.msg import DialogueEvent, Issue, ObjectPoses, Resolution, TreeStat
 from hrc_tree.ros import checks, names, plumbing
 
 
+STAMP_WINDOW = 10.0     # s: a status stamped farther from now is not of this run
+
+
 class RunReport:
     """Collects the run's events from the topics; a timer prints them and decides the end."""
 
     def __init__(self) -> None:
         self.tree = plumbing.tree_param()
-        self.human = rospy.get_param("~human", "paper")
+        self.human = plumbing.str_param("~human", "paper")
         self.agents = plumbing.list_param("~agents", ["robot"] if self.human == "none" else ["robot", "human"])
-        self.out = os.path.expanduser(rospy.get_param("~out", "~/.ros/hrc_tree_demo"))
+        self.out = os.path.expanduser(plumbing.str_param("~out", "~/.ros/hrc_tree_demo"))
         self.max_time = plumbing.number_param("~max_time", 300.0)
         self.progress_every = plumbing.number_param("~progress_every", 5.0)
-        os.makedirs(self.out, exist_ok=True)
+        try:
+            os.makedirs(self.out, exist_ok=True)
+        except OSError as err:
+            raise ValueError("parameter ~out: cannot make the folder %s (%s)"
+                             % (self.out, err.strerror or err)) from None
         self.inbox = plumbing.Inbox()
         self.states: Dict[str, Dict[str, str]] = {a: {} for a in self.agents}
         self.did: Dict[str, str] = {}                    # leaf -> agent that took it WORKING -> DONE
@@ -48,14 +55,15 @@ class RunReport:
         self.lines: List[str] = []
         self.start_sim: Optional[float] = None
         self.start_wall = time.monotonic()
+        self.watching_since = rospy.get_time()
         self.next_progress = 0.0
         self.finished = False
         self.exit_status = 1                             # 0 once the task is done
         self.inbound = checks.Inbound("run_report")
         self.senders = {kind: checks.senders(kind) for kind in ("issue", "resolution")}
         for agent in self.agents:
-            rospy.Subscriber(names.tree_status(agent), TreeStatus, lambda m: self.inbox.put(("status", m)),
-                             queue_size=50)
+            rospy.Subscriber(names.tree_status(agent), TreeStatus,
+                             lambda m, a=agent: self.inbox.put(("status", (m, a))), queue_size=50)
         rospy.Subscriber(names.ISSUE, Issue, lambda m: self.inbox.put(("issue", m)), queue_size=20)
         rospy.Subscriber(names.RESOLUTION, Resolution, lambda m: self.inbox.put(("resolution", m)), queue_size=20)
         rospy.Subscriber(names.DIALOGUE, DialogueEvent, lambda m: self.inbox.put(("line", m)), queue_size=50)
@@ -74,7 +82,12 @@ class RunReport:
         now = rospy.get_time()
         for what, msg in self.inbox.take():
             getattr(self, "_on_" + what)(msg)
-        if self.start_sim is None or self.finished:
+        if self.finished:
+            return
+        if self.start_sim is None:
+            if now - self.watching_since > self.max_time:
+                self.say("no tree status within max_time (%.0f s): is a task_tree running?" % self.max_time, now)
+                self._finish(now, False)
             return
         elapsed = now - self.start_sim
         if now >= self.next_progress:
@@ -86,8 +99,16 @@ class RunReport:
         if self._done() or elapsed > self.max_time:
             self._finish(now, self._done())
 
-    def _on_status(self, msg: TreeStatus) -> None:
+    def _on_status(self, item: Tuple[TreeStatus, str]) -> None:
+        msg, agent = item
+        topic = names.tree_status(agent)
         t = msg.header.stamp.to_sec()
+        if msg.agent != agent:
+            self.inbound.drop(topic, msg, "agent", "it says it is agent %r" % msg.agent)
+            return
+        if abs(t - rospy.get_time()) > STAMP_WINDOW:        # (the run's time starts at the first status)
+            self.inbound.drop(topic, msg, "stamp", "stamped %.1f s, %.1f s from now" % (t, t - rospy.get_time()))
+            return
         if self.start_sim is None:
             self.start_sim, self.next_progress = t, t + self.progress_every
         seen = self.states.setdefault(msg.agent, {})
@@ -146,6 +167,7 @@ class RunReport:
             if name in self.poses:
                 x, y, _ = self.poses[name]
                 at_goal[name] = round(((x - spec.goal[0]) ** 2 + (y - spec.goal[1]) ** 2) ** 0.5, 3)
+        summary: Dict[str, Any]
         summary = {"completed": done, "interrupted": interrupted, "human": self.human,
                    "makespan_sim_s": round(makespan, 2),
                    "wall_s": round(wall, 1), "real_time_factor": round(makespan / wall, 2) if wall > 0 else None,

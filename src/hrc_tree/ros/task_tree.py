@@ -51,14 +51,23 @@ ARM_TIMEOUT = 2.0        # s it waits for the arm's state and the server's goal 
 Point = Tuple[float, float, float]
 
 
+ENGINE_LIMITS = {"threshold": 1.0, "falloff": 1.0}      # an activation level, a share of it per tick
+
+
 def engine_params() -> EngineParams:
-    """EngineParams from the private parameters of the same names (numbers >= 0)."""
+    """EngineParams from the private parameters of the same names: finite numbers >= 0 (whole for
+    max_attempts; at most 1 for the level threshold and the falloff)."""
     defaults = EngineParams()
     values = {}
     for name in EngineParams.__dataclass_fields__:
         value = rospy.get_param("~" + name, getattr(defaults, name))
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not value >= 0:
-            raise ValueError("parameter %s must be a number >= 0, got %r" % (rospy.resolve_name("~" + name), value))
+        whole = isinstance(getattr(defaults, name), int)
+        limit = ENGINE_LIMITS.get(name, math.inf)
+        if (isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= value <= limit
+                or not math.isfinite(value) or (whole and value != int(value))):
+            raise ValueError("parameter %s must be a %s >= 0%s, got %r" % (
+                rospy.resolve_name("~" + name), "whole number" if whole else "finite number",
+                " and <= %g" % limit if math.isfinite(limit) else "", value))
         values[name] = type(getattr(defaults, name))(value)
     return EngineParams(**values)
 
@@ -107,8 +116,8 @@ class TaskTreeNode:
     """Wires one Controller to its topics, services and executor."""
 
     def __init__(self) -> None:
-        self.agent = rospy.get_param("~agent", "robot")
-        self.kind = rospy.get_param("~kind", AgentKind.HUMAN if self.agent == AgentKind.HUMAN else AgentKind.ROBOT)
+        self.agent = plumbing.str_param("~agent", "robot")
+        self.kind = plumbing.str_param("~kind", AgentKind.HUMAN if self.agent == AgentKind.HUMAN else AgentKind.ROBOT)
         if self.kind not in (AgentKind.ROBOT, AgentKind.HUMAN):
             raise ValueError("parameter ~kind must be robot or human, got %r" % (self.kind,))
         tree_path = plumbing.config_param("~tree", "tea_table.yaml")
@@ -116,6 +125,18 @@ class TaskTreeNode:
         self.leaf_objects = {leaf.name: leaf.leaf_object for leaf in self.tree.leaves}
         self.peers = plumbing.list_param("~peers", [AgentKind.HUMAN] if self.kind == AgentKind.ROBOT
                                          else [AgentKind.ROBOT])
+        if self.agent in self.peers:
+            raise ValueError("parameter %s names this agent itself (%s): its peers are the other agents"
+                             % (rospy.resolve_name("~peers"), self.agent))
+        # Every number before anything waits (the action server): a mistake is said at once.
+        server_timeout = plumbing.number_param("~server_timeout", 10.0)
+        perception_timeout = plumbing.number_param("~perception_timeout", 1.0)
+        self.issue_repeat = plumbing.number_param("~issue_repeat", 1.0)
+        self.perception_grace = plumbing.number_param("~perception_grace", 2.0, zero_ok=True)
+        self.taken_distance = plumbing.number_param("~taken_distance", 0.05)
+        self.start_wanted = plumbing.bool_param("~autostart", False)
+        rate = plumbing.number_param("~rate", 20.0)
+        index = plumbing.int_param("~index", 0, minimum=0)
         params = engine_params()
         self.log = plumbing.LogOnce()
         self.inbound = checks.Inbound(self.agent)
@@ -123,7 +144,7 @@ class TaskTreeNode:
         self.run_agents = checks.run_agents()
         self.book = checks.IssueBook(self.leaf_objects)
         self.inbox = plumbing.Inbox()
-        self.frame = rospy.get_param("~frame", "table")
+        self.frame = plumbing.str_param("~frame", "table")
         self.goals = GoalWatch({name: spec.goal for name, spec in self.tree.objects.items()},
                                GoalTolerance(distance=plumbing.number_param("~goal_tolerance", 0.03),
                                              settle=plumbing.number_param("~settle", 1.0, zero_ok=True)))
@@ -131,15 +152,15 @@ class TaskTreeNode:
         self.senses: Optional[RobotSenses] = None
         self.executor: Optional[ActionExecutor] = None
         if self.kind == AgentKind.ROBOT:
-            self.person = rospy.get_param("~person", AgentKind.HUMAN if AgentKind.HUMAN in self.peers else "")
-            self.senses = RobotSenses(self.tree, self.frame, rospy.get_param("~base_frame", "base"),
+            self.person = plumbing.str_param("~person", AgentKind.HUMAN if AgentKind.HUMAN in self.peers else "")
+            self.senses = RobotSenses(self.tree, self.frame, plumbing.str_param("~base_frame", "base"),
                                       plumbing.list_param("~ee_frames", ["left_gripper", "right_gripper"]),
                                       plumbing.number_param("~reach", 1.1), self.log)
-            self.executor = ActionExecutor(rospy.get_param("~action", names.PICK_PLACE),
+            self.executor = ActionExecutor(plumbing.str_param("~action", names.PICK_PLACE),
                                            lambda result: self.controller.on_exec_result(result), self.log)
         # issue ids "<agent>-<incarnation>-<n>": a restarted tree never reuses an id a dialogue has seen
         prefix = "%s-%04x" % (self.agent, int(time.time() * 10) % 0x10000)
-        self.controller = Controller(self.tree, self.agent, self.kind, plumbing.int_param("~index", 0),
+        self.controller = Controller(self.tree, self.agent, self.kind, index,
                                      self.senses.efficiency if self.senses else None, self.executor, params,
                                      issue_prefix=prefix)
         self.status_pub = rospy.Publisher(names.tree_status(self.agent), TreeStatus, queue_size=10)
@@ -148,7 +169,7 @@ class TaskTreeNode:
         for peer in self.peers:
             rospy.Subscriber(names.tree_status(peer), TreeStatus, self._enqueue("peer", peer), queue_size=20)
         rospy.Subscriber(names.RESOLUTION, Resolution, self._enqueue("resolution"), queue_size=20)
-        self.poses_topic = rospy.resolve_name(rospy.get_param("~object_poses", names.OBJECT_POSES))
+        self.poses_topic = rospy.resolve_name(plumbing.str_param("~object_poses", names.OBJECT_POSES))
         rospy.Subscriber(self.poses_topic, ObjectPoses, self._enqueue("poses"), queue_size=10)
         if self.kind == AgentKind.HUMAN or self.person:
             for obj in sorted(self.tree.objects):
@@ -160,27 +181,21 @@ class TaskTreeNode:
         rospy.Service("~reset", Trigger, self._service("reset"))
         self.arm_states = False                   # the arm publishes <action>/state (the restart contract)
         if self.executor is not None:
-            timeout = plumbing.number_param("~server_timeout", 10.0, zero_ok=True)
-            if not self.executor.wait_for_server(timeout):
+            if not self.executor.wait_for_server(server_timeout):
                 if rospy.is_shutdown():
                     return
                 rospy.logwarn("%s: no %s action server after %.0f s; goals will wait for it",
-                              self.agent, self.executor.action, timeout)
+                              self.agent, self.executor.action, server_timeout)
             self.arm_states = self._published(self.executor.action + "/state")
         self.silence = Silence(params.peer_timeout, self.peers, start=rospy.get_time())
-        self.perception = Silence(plumbing.number_param("~perception_timeout", 1.0),
+        self.perception = Silence(perception_timeout,
                                   ["perception"] if self.person else [], start=rospy.get_time())
-        self.issue_repeat = plumbing.number_param("~issue_repeat", 1.0)
-        self.perception_grace = plumbing.number_param("~perception_grace", 2.0, zero_ok=True)
         self.careful_until = 0.0
-        self.taken_distance = plumbing.number_param("~taken_distance", 0.05)
         self.picking: Optional[Tuple[str, Sequence[float]]] = None   # the goal's leaf, its object where it was
         self.issue_sent = 0.0
         self.paused: Optional[bool] = None
         self.started_at = rospy.get_time()
-        self.start_wanted = bool(rospy.get_param("~autostart", False))
         self.running = False
-        rate = plumbing.number_param("~rate", 20.0)
         rospy.loginfo("%s (%s): %d nodes from %s, peers %s, %.0f Hz", self.agent, self.kind,
                       len(self.tree), tree_path, plumbing.listing(self.peers), rate)
         # Start-up only: wait for the next multiple of the period, so that every agent's ticks fall
@@ -359,8 +374,13 @@ class TaskTreeNode:
                 if abs(msg.header.stamp.to_sec() - now) < self.period / 2:
                     self.deferred.append((what, item))      # sent in this very tick: next tick
                     continue
+                status = convert.tree_status_from_msg(msg)
+                cause, problem = c.peer_status_problem(status)
+                if cause:                   # (not a sign of the peer's life either)
+                    self.inbound.drop(names.tree_status(peer), msg, cause, problem)
+                    continue
                 self.silence.heard(peer, received)
-                c.on_peer_status(convert.tree_status_from_msg(msg), received)
+                c.on_peer_status(status, received)
             elif what == "object":
                 self._object_status(*item)
             elif what == "resolution":

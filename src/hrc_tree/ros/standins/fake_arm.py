@@ -24,6 +24,7 @@ default config/dry_run.yaml, its `arm:` section), ~rate (50 Hz), ~frame (table),
 ~client_check (0.5 s).
 """
 
+import math
 import queue
 import sys
 from typing import Any, List, Optional
@@ -37,6 +38,7 @@ from hrc_tree import dryrun, simulated
 from hrc_tree.common import Action
 from hrc_tree.engine import Command
 from hrc_tree.msg import ObjectPoses, PickPlaceAction, PickPlaceFeedback, PickPlaceResult
+from hrc_tree.pick_place import ARMS
 from hrc_tree.ros import convert, names, plumbing
 from hrc_tree.ros.goal_client import ArmStatePublisher, ClientWatch, goal_client
 
@@ -55,9 +57,9 @@ class FakeArm:
         self.agent = rospy.get_name()
         self._restore_world()
         self.arm = simulated.SimArm(self.agent, self.config, self.world, self.config.home)
-        self.frame = rospy.get_param("~frame", "table")
-        self.base_frame = rospy.get_param("~base_frame", "base")
-        self.ee_frame = rospy.get_param("~ee_frame", "right_gripper")
+        self.frame = plumbing.str_param("~frame", "table")
+        self.base_frame = plumbing.str_param("~base_frame", "base")
+        self.ee_frame = plumbing.str_param("~ee_frame", "right_gripper")
         self.inbox = plumbing.Inbox()
         self.goal_leaf: Optional[str] = None       # the active goal's leaf (its client is there)
         self.goal_id = ""
@@ -66,7 +68,7 @@ class FakeArm:
         self.poses_pub = rospy.Publisher(rospy.get_param("~object_poses", names.OBJECT_POSES), ObjectPoses,
                                          queue_size=10)
         self.tf = tf2_ros.TransformBroadcaster()
-        action = rospy.get_param("~action", names.PICK_PLACE)
+        action = plumbing.str_param("~action", names.PICK_PLACE)
         self.state = ArmStatePublisher(action)
         self.saved: Optional[Any] = None
         self.next_save = 0.0
@@ -93,9 +95,11 @@ class FakeArm:
         if not isinstance(saved, dict) or saved.get("run_id") != rospy.get_param("/run_id", ""):
             return                                           # another launch's world, or none
         try:
-            for name, position in saved["position"].items():
-                if name in self.world.position:
-                    self.world.position[name] = (float(position[0]), float(position[1]), 0.0)
+            restored = {name: (float(p[0]), float(p[1]), 0.0) for name, p in saved["position"].items()
+                        if name in self.world.position}
+            if not all(math.isfinite(v) for p in restored.values() for v in p):
+                raise ValueError("a position is not finite")
+            self.world.position.update(restored)
             for leaf, agent in saved["placed_by"].items():
                 if leaf in self.tree.by_name:
                     self.world.placed_by[leaf] = str(agent)
@@ -176,9 +180,17 @@ class FakeArm:
         self.goal_leaf = None
         leaf = next((n for n in self.tree.leaves if n.object == goal.object), None)
         working = self.arm.leaf.name if self.arm.leaf is not None else None
+        place = goal.place_pose.position
         if leaf is None:
             self.server.set_aborted(PickPlaceResult(False, "unknown object %r (known: %s)" % (
                 goal.object, ", ".join(sorted(self.tree.objects))), ARM))
+        elif goal.arm not in ("",) + ARMS:
+            self.server.set_aborted(PickPlaceResult(False, "unknown arm %r (%s)" % (goal.arm, " or ".join(ARMS)),
+                                                    ARM))
+        elif not goal.use_goal_pose:     # (the fake arm places at the task's goal: a pose of its own is refused)
+            self.server.set_aborted(PickPlaceResult(False, "a place pose (%.2f, %.2f, %.2f): this fake arm places "
+                                                    "only at the task's goals (use_goal_pose)"
+                                                    % (place.x, place.y, place.z), ARM))
         elif leaf.name == working and self.arm.phase != "put_down":
             self.goal_leaf = leaf.name                     # the same object: go on with it
             self.stop_when_released = False

@@ -48,12 +48,12 @@ class HumanScript:
     """A simulated.SimPerson (and with ~answers resolution a simulated.SimDialogue) driven by ROS topics."""
 
     def __init__(self) -> None:
-        self.agent = rospy.get_param("~agent", "human")
+        self.agent = plumbing.str_param("~agent", "human")
         self.tree = plumbing.tree_param()
         config = dryrun.load_config(plumbing.config_param("~config", "dry_run.yaml"))
         steps = None
         rng = None
-        if rospy.get_param("~random", False):
+        if plumbing.bool_param("~random", False):
             rng = random.Random(plumbing.int_param("~seed", 0))
         else:
             script = plumbing.config_param("~scenario", "scenarios", "paper.yaml")
@@ -62,7 +62,7 @@ class HumanScript:
                 config = dryrun.with_person(config, person, script)
         self.world = simulated.World(self.tree)
         self.robots = {name: RobotView() for name in plumbing.list_param("~robots", ["robot"])}
-        self.waiting = set(self.robots) if rospy.get_param("~wait_for_robots", True) else set()
+        self.waiting = set(self.robots) if plumbing.bool_param("~wait_for_robots", True) else set()
         self.inbound = checks.Inbound(rospy.get_name().lstrip("/"))
         self.senders = {kind: checks.senders(kind) for kind in ("issue", "resolution")}
         self.run_agents = checks.run_agents()
@@ -70,7 +70,7 @@ class HumanScript:
         self.action = ""
         self.person = simulated.SimPerson(self.agent, config.person, self.world, steps, rng, list(self.robots.values()),
                                           self._motion())
-        self.answers = rospy.get_param("~answers", "resolution")
+        self.answers = plumbing.str_param("~answers", "resolution")
         if self.answers not in ("resolution", "voice", "topic"):
             raise ValueError("parameter ~answers must be resolution, voice or topic, got %r" % (self.answers,))
         self.talk = simulated.SimDialogue(config.talk, config.dialogue, self.person)
@@ -78,7 +78,7 @@ class HumanScript:
         self.due: List[Tuple[float, str, str]] = []       # (when, words, issue id) to say
         self.audio: List[Any] = []                        # 50 ms chunks still to publish
         self.rng = np.random.default_rng(0)
-        self.voice = (rospy.get_param("~voice", "en-us"), plumbing.int_param("~speed", 150),
+        self.voice = (plumbing.str_param("~voice", "en-us"), plumbing.int_param("~speed", 150),
                       plumbing.int_param("~pitch", 50))
         self.inbox = plumbing.Inbox()
         self.voiced: Dict[str, np.ndarray] = {}              # words -> their audio, once synthesised

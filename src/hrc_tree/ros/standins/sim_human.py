@@ -42,7 +42,7 @@ class SimHuman(HumanScript):
         if not rospy.has_param("~rate"):
             rospy.set_param("~rate", 60.0)
         super().__init__()
-        x, y, z = (float(v) for v in load_scene(rospy.get_param("~scene", "")).human.home)
+        x, y, z = (float(v) for v in load_scene(plumbing.str_param("~scene", "")).human.home)
         home = (x, y, z)
         self.person.config = replace(self.person.config, home=home)
         self.person.position = home
