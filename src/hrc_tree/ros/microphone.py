@@ -5,7 +5,7 @@ Parameters:
   ~device (''): the input device: '' the system default, an index or (part of) a name as
       `python3 -m sounddevice` lists them (e.g. 'USB'), or file:PATH.wav to play a WAV file in a loop
       as if heard (a stand-in without hardware).
-  ~chunk (0.1 s): audio per message; ~gain (1.0): a linear factor applied before publishing;
+  ~chunk (0.1 s; 0.01-1 s): audio per message; ~gain (1.0): a linear factor applied before publishing;
   ~topic (/hrc/audio); ~retry (2 s): how often a missing, busy or lost device is tried again;
   ~level (5 s): how often the input level is logged (RMS and peak in dBFS; 0: never).
 Check the input: `rostopic hz /hrc/audio` (10 Hz at chunk 0.1) and the level lines: speech at arm's
