@@ -47,8 +47,8 @@ class BaxterSim:
     def __init__(self) -> None:
         scene = load_scene(plumbing.str_param("~scene", ""))
         camera = replace(scene.camera, rate=plumbing.number_param("~camera_rate", scene.camera.rate),
-                         width=int(rospy.get_param("~camera_width", scene.camera.width)),
-                         height=int(rospy.get_param("~camera_height", scene.camera.height)))
+                         width=plumbing.int_param("~camera_width", scene.camera.width),
+                         height=plumbing.int_param("~camera_height", scene.camera.height))
         if (camera.width, camera.height) not in ((640, 480), (320, 240)):
             raise ValueError("~camera_width/~camera_height must be 640×480 or 320×240, got %d×%d"
                              % (camera.width, camera.height))

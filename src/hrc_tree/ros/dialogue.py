@@ -35,6 +35,7 @@ from hrc_tree.ros.executor import HoldCaller
 
 TTS_KINDS = ("espeak", "none")
 ASR_KINDS = ("speech", "topic", "keyboard")
+MAX_TYPED_ANSWER = 200     # characters of a typed answer (/hrc/answer): a longer one is dropped, not logged
 
 
 class DialogueNode:
@@ -88,7 +89,7 @@ class DialogueNode:
             rospy.Subscriber(names.object_status(obj), ObjectStatus,
                              lambda msg, obj=obj: self.inbox.put(("object", (msg, obj))), queue_size=10)
         self.audio_topic = rospy.resolve_name(rospy.get_param("~audio", names.AUDIO))
-        self.answer_topic = rospy.resolve_name(rospy.get_param("~answer", names.ANSWER))
+        self.answer_topic = rospy.resolve_name(plumbing.str_param("~answer", names.ANSWER))
         if asr == "speech":
             rospy.Subscriber(self.audio_topic, Audio, self._audio, queue_size=100)
         elif asr == "topic":
@@ -141,7 +142,12 @@ class DialogueNode:
                 if self._trusted_status(*item):
                     n.on_object_status(item[0].object, item[0].started, item[0].done, now)
             elif what == "answer":
-                if self.inbound.allowed(self.answer_topic, item, self.senders["answer"]) and self.listening:
+                if not self.inbound.allowed(self.answer_topic, item, self.senders["answer"]):
+                    continue
+                if len(item.data) > MAX_TYPED_ANSWER:
+                    self.inbound.drop(self.answer_topic, item, "length", "%d characters: no answer is that long "
+                                      "(at most %d)" % (len(item.data), MAX_TYPED_ANSWER))
+                elif self.listening:
                     n.on_heard(item.data, now)
             elif what == "words":
                 if self.listening:

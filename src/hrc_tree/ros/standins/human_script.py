@@ -15,11 +15,13 @@ Parameters: ~agent (human), ~robots ([robot]), ~tree (default config/tea_table.y
 (default config/scenarios/paper.yaml; empty with ~random), ~random (false), ~seed (0), ~config
 (default config/dry_run.yaml: `person:` and `talk:`), ~rate (20 Hz), ~answers (resolution | voice |
 topic), ~voice (en-us), ~speed (150), ~pitch (50), ~wait_for_robots (true: the person starts once
-every robot's tree runs). It takes Issues and Resolutions only from their allowed senders
-(hrc_tree.ros.checks), as a person hears only the robot's voice. Ground truth for tests, never read
+every robot's tree runs), ~frame (table: of the object poses). It takes Issues, Resolutions and
+object poses only from their allowed senders (hrc_tree.ros.checks), as a person hears only the
+robot's voice, and only finite poses in ~frame. Ground truth for tests, never read
 by the robot's nodes: /sim/human/action (std_msgs/String, "<phase> <object>" on every change).
 """
 
+import math
 import queue
 import random
 import sys
@@ -64,7 +66,8 @@ class HumanScript:
         self.robots = {name: RobotView() for name in plumbing.list_param("~robots", ["robot"])}
         self.waiting = set(self.robots) if plumbing.bool_param("~wait_for_robots", True) else set()
         self.inbound = checks.Inbound(rospy.get_name().lstrip("/"))
-        self.senders = {kind: checks.senders(kind) for kind in ("issue", "resolution")}
+        self.frame = plumbing.str_param("~frame", "table")
+        self.senders = {kind: checks.senders(kind) for kind in ("issue", "resolution", "object_poses")}
         self.run_agents = checks.run_agents()
         self.book = checks.IssueBook({leaf.name: leaf.leaf_object for leaf in self.tree.leaves})
         self.action = ""
@@ -163,9 +166,13 @@ class HumanScript:
             if what == "robot":
                 self._see_robot(msg, now)
             elif what == "poses":
+                if not self.inbound.poses(names.OBJECT_POSES, msg, self.senders["object_poses"], self.frame):
+                    continue
                 for name, pose in zip(msg.names, msg.poses):
-                    if name in self.world.position and self.world.holder.get(name) != self.agent:
-                        self.world.position[name] = (pose.position.x, pose.position.y, pose.position.z)
+                    p = (pose.position.x, pose.position.y, pose.position.z)
+                    if (name in self.world.position and self.world.holder.get(name) != self.agent
+                            and all(math.isfinite(v) for v in p)):
+                        self.world.position[name] = p
             elif what == "issue" and self.agent in msg.agents:
                 if self.answers == "resolution":
                     self.talk.ask(convert.issue_from_msg(msg), now)      # the person hears it there
