@@ -98,6 +98,10 @@ class EspeakTTS:
                  warn: Optional[Callable[[str], None]] = None) -> None:
         self.command = [_binary(binary), "-v", voice, "-s", str(speed), "-p", str(pitch)]
         self.warn = warn or (lambda text: print(text, file=sys.stderr))
+        tried = subprocess.run(self.command + ["-q", ""], capture_output=True, text=True)   # (start-up only)
+        if tried.returncode != 0 and "voice does not exist" in tried.stderr:     # (other failures: at each line)
+            raise SpeechError("espeak-ng has no voice %r: pick one of `espeak-ng --voices` (tts: voice: in the "
+                              "dialogue settings)" % voice)
         self._lines: Deque[str] = deque()
         self._proc: Optional["subprocess.Popen[bytes]"] = None
         self._said = 0

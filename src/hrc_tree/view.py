@@ -66,6 +66,17 @@ def depths(tree: Tree) -> Dict[str, int]:
     return out
 
 
+def printable(text: str) -> str:
+    """`text` as published, with what a terminal would act on (escapes, control characters) shown as
+    '?': names and words come from any publisher."""
+    return "".join(c if c.isprintable() else "?" for c in str(text))
+
+
+def shown_number(value: float) -> str:
+    """A level or potential, 5 wide ('big' beyond what 5 characters show)."""
+    return "%5.2f" % value if not abs(value) >= 100 else "  big"
+
+
 def visible_len(text: str) -> int:
     """Length of `text` as shown in a terminal (ANSI escapes take no room)."""
     return len(_ANSI.sub("", text))
@@ -93,18 +104,18 @@ def agent_lines(view: AgentView, node_depths: Dict[str, int], colour: bool, sile
     """One agent's column: a header line, then one line per node in tree order."""
     if view.nodes is None:
         return ["%s: waiting for /hrc/%s/tree_status" % (view.agent, view.agent)]
-    header = "%s (%s) tick %d" % (view.agent, view.kind or "?", view.tick)
+    header = "%s (%s) tick %d" % (printable(view.agent), printable(view.kind) or "?", view.tick)
     if view.age > silent_after:
         header += "  SILENT %.0f s" % view.age
     known = all(n.name in node_depths for n in view.nodes)
     if not known and node_depths:
         header += "  (not the tree file's nodes: flat)"
-    width = max([len(n.name) + 2 * (node_depths.get(n.name, 0) if known else 0) for n in view.nodes] + [4])
+    width = max([len(printable(n.name)) + 2 * (node_depths.get(n.name, 0) if known else 0) for n in view.nodes] + [4])
     lines = [header, "%s %-8s %5s %5s" % (pad("node", width), "state", "level", "pot")]
     for n in view.nodes:
         indent = "  " * (node_depths.get(n.name, 0) if known else 0)
-        lines.append("%s %s %5.2f %5.2f" % (pad(indent + n.name, width), state_word(n.state, colour),
-                                            n.level, n.potential))
+        lines.append("%s %s %s %s" % (pad(indent + printable(n.name), width), state_word(printable(n.state), colour),
+                                      shown_number(n.level), shown_number(n.potential)))
     return lines
 
 
@@ -164,18 +175,18 @@ def clock(t: float) -> str:
 
 def issue_text(issue_id: str, node: str, agents: Sequence[str], t: float) -> str:
     """One line for an Issue stamped `t`."""
-    return "%s on %s (%s) at %s" % (issue_id, node, " vs ".join(agents), clock(t))
+    return printable("%s on %s (%s) at %s" % (issue_id, node, " vs ".join(agents), clock(t)))
 
 
 def resolution_text(issue_id: str, winner: str, heard: str, t: float) -> str:
     """One line for a Resolution stamped `t`."""
-    return "%s: %s keeps it (heard %s) at %s" % (issue_id, winner, '"%s"' % heard if heard else "nothing",
-                                                 clock(t))
+    return printable("%s: %s keeps it (heard %s) at %s" % (issue_id, winner, '"%s"' % heard if heard else "nothing",
+                                                           clock(t)))
 
 
 def dialogue_text(t: float, speaker: str, kind: str, text: str) -> str:
     """One dialogue line (a hrc_tree/DialogueEvent's fields) stamped `t`: '12.50 s robot asks: …'."""
-    return "%s %s" % (clock(t), dialogue.describe(speaker, kind, text))
+    return printable("%s %s" % (clock(t), dialogue.describe(speaker, kind, text)))
 
 
 def agent_order(agents: Sequence[str], kinds: Dict[str, str]) -> List[str]:

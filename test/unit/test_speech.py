@@ -373,3 +373,11 @@ def test_listen_names_the_settings_file_and_the_phrasing_of_a_word_the_dictionar
     assert cli.main(["listen", os.path.join(ROOT, "test", "data", "yes.wav"), "--config", str(path)]) == 2
     err = capsys.readouterr().err
     assert str(path) in err and "'yesss' (in 'yesss please')" in err and "config/dialogue.yaml" not in err, err
+
+
+def test_a_voice_espeak_ng_does_not_have_is_an_error_at_start_up():
+    if ESPEAK is None:
+        pytest.skip(NO_ESPEAK)
+    with pytest.raises(speech.SpeechError, match="espeak-ng has no voice 'nonexistentvoice'"):
+        speech.EspeakTTS(voice="nonexistentvoice")
+    assert not speech.EspeakTTS(voice="en-us+f3").busy

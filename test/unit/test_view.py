@@ -97,3 +97,11 @@ def test_the_view_module_needs_no_ros():
     assert "rospy" not in vars(view) and view.__name__ in sys.modules
     with open(view.__file__, encoding="utf-8") as stream:
         assert "rospy" not in stream.read()
+
+
+def test_what_a_publisher_sends_cannot_drive_the_terminal_or_widen_the_columns():
+    row = view.NodeRow("cup\x1b[31m", "LEAF", "bogus\x07", -1e308, float("nan"))
+    bad = view.AgentView("robot\x1b[2J", "robot", 1, 0.0, [row])
+    text = view.render([bad], {}, view.Footer(issue=view.issue_text("r-1\x1b]0;x\x07", "cup", ["a"], 1.0)))
+    assert "\x1b" not in text and "\x07" not in text
+    assert "robot?[2J" in text and "cup?[31m" in text and "  big" in text and "nan" in text

@@ -119,6 +119,8 @@ class DialogueNode:
         while not rospy.is_shutdown():
             line = sys.stdin.readline()
             if not line:
+                rospy.logerr("dialogue: ~asr keyboard, but this node's input is closed (under roslaunch: "
+                             "launch-prefix=\"xterm -e\", or ~asr speech | topic): no answer will be heard")
                 return
             self.inbox.put(("words", line.strip()))
 
