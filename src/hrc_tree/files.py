@@ -37,16 +37,24 @@ def default_config(*parts: str) -> str:
     return path
 
 
-def read_yaml(path: str) -> Any:
-    """Parse a YAML file; unreadable or malformed files raise TreeError naming the file."""
+def read_text(path: str, kind: str) -> str:
+    """The text of a UTF-8 file (a byte-order mark, as spreadsheets write, is skipped); a file that
+    cannot be read or is not text raises TreeError naming it (`kind`: what it should be, "YAML")."""
     try:
-        with open(path, "r", encoding="utf-8") as stream:
-            return yaml.safe_load(stream)
+        with open(path, "r", encoding="utf-8-sig") as stream:
+            return stream.read()
     except OSError as err:
         raise TreeError(path, "", "cannot read the file (%s)" % (err.strerror or err)) from None
     except UnicodeDecodeError as err:
-        raise TreeError(path, "", "not a text YAML file (byte 0x%02x at offset %d is not UTF-8)"
-                        % (err.object[err.start], err.start)) from None
+        raise TreeError(path, "", "not a text %s file (byte 0x%02x at offset %d is not UTF-8)"
+                        % (kind, err.object[err.start], err.start)) from None
+
+
+def read_yaml(path: str) -> Any:
+    """Parse a YAML file; unreadable or malformed files raise TreeError naming the file."""
+    text = read_text(path, "YAML")
+    try:
+        return yaml.safe_load(text)
     except RecursionError:
         raise TreeError(path, "", "nested too deeply to read") from None
     except yaml.YAMLError as err:

@@ -27,7 +27,7 @@ from typing import List, Optional, Sequence, Tuple
 
 from hrc_tree.intention import (RULES, IntentionConfig, IntentionTracker, ObjectStatusView,
                                 default_config_path, load_intention_config)
-from hrc_tree.files import read_yaml
+from hrc_tree.files import read_text, read_yaml
 from hrc_tree.person import PersonModel
 from hrc_tree.tree import TreeError, objects_from_data
 
@@ -53,14 +53,7 @@ def _columns(header: List[str], path: str) -> Tuple[int, float, Tuple[int, int, 
 def read_track(path: str) -> List[Frame]:
     """The frames of a track CSV (see the module's doc); TreeError naming the file and line on a
     bad line."""
-    try:
-        with open(path, "r", encoding="utf-8-sig") as stream:      # (-sig: a spreadsheet's byte-order mark)
-            lines = stream.read().splitlines()
-    except OSError as err:
-        raise TreeError(path, "", "cannot read the file (%s)" % (err.strerror or err)) from None
-    except UnicodeDecodeError as err:
-        raise TreeError(path, "", "not a text CSV file (byte 0x%02x at offset %d is not UTF-8)"
-                        % (err.object[err.start], err.start)) from None
+    lines = read_text(path, "CSV").splitlines()
     frames: List[Frame] = []
     layout: Optional[Tuple[int, float, Tuple[int, int, int]]] = None
     first = True

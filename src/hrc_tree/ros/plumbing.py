@@ -95,13 +95,12 @@ def _tick_failed(seen: Dict[Tuple[str, str], int]) -> None:
         rospy.logerr("%s: the tick failed %d times with %s at %s", rospy.get_name(), count, cause[0], cause[1])
 
 
-def str_param(name: str, default: str, empty_ok: bool = True) -> str:
+def str_param(name: str, default: str) -> str:
     """A text parameter (a file path, a topic or action name, a frame, a device); ValueError naming
-    the parameter for a number, a list or (unless `empty_ok`) ''."""
+    the parameter for a number or a list."""
     value = rospy.get_param(name, default)
-    if not isinstance(value, str) or not (empty_ok or value):
-        raise ValueError("parameter %s must be %stext (a name or a path), got %r"
-                         % (rospy.resolve_name(name), "" if empty_ok else "non-empty ", value))
+    if not isinstance(value, str):
+        raise ValueError("parameter %s must be text (a name or a path), got %r" % (rospy.resolve_name(name), value))
     return value
 
 
@@ -153,7 +152,7 @@ def run_node(name: str, make: Callable[[], Any], argv: Optional[List[str]] = Non
     loop of its own); the exit status is the node's `exit_status` (0 without one). A user's
     mistake (bad file, parameter) is one fatal log line and exit status 2, never a traceback;
     it also ends a launch that runs launch_check (/hrc/fatal). A node whose launch's arguments
-    failed their check exits 2 quietly, and a shutdown while it starts is no error."""
+    failed their check exits 2 with one line saying so, and a shutdown while it starts is no error."""
     rospy.init_node(name, argv=argv)
     if not launch_verdict():
         rospy.logerr("%s: not started: the launch's arguments failed their check (%s is 'failed'; launch_check "
