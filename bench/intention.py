@@ -248,10 +248,11 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
         if task["model"] == "via":              # the same crowd, not knowing the side each person takes
             oracles["wide_sides"] = _oracle_tally()
             sides_person = persons.either_side(wide_person, np.random.default_rng(list(task["seed"]) + [9]))
-    crowd_rng = np.random.default_rng(list(task["seed"]) + [7])
-    crowd = persons.stack([model.draw_person(crowd_rng) for _ in range(size)])
-    crowd_draws = model.draws(size, crowd_rng)
-    own_draws = model.draws(max(4, int(round(model.quadrature * task["quality"]))), None)
+    if task["oracles"]:            # (their own random streams: the persons are the same without them)
+        crowd_rng = np.random.default_rng(list(task["seed"]) + [7])
+        crowd = persons.stack([model.draw_person(crowd_rng) for _ in range(size)])
+        crowd_draws = model.draws(size, crowd_rng)
+        own_draws = model.draws(max(4, int(round(model.quadrature * task["quality"]))), None)
     rest_seconds = 0.0
     for _ in range(task["persons"]):
         person = model.draw_person(rng)
@@ -273,7 +274,7 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
             for c in session.carries:
                 carrying[(times >= c.begin) & (times <= c.begin + c.seconds + 0.5)] = c.target
             rest_seconds += float(outside.sum()) / rate
-            for i, (reach, onset, _) in enumerate(windows):
+            for i, (reach, onset, _) in enumerate(windows if task["oracles"] else []):
                 candidates = [j for j in range(len(names)) if placed_at.get(j, math.inf) > onset]
                 j = candidates.index(reach.target)
                 which = [("model", (crowd, crowd_draws)), ("person", (person, own_draws))]
@@ -330,10 +331,11 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
 def intention_bench(config: IntentionConfig, models: Sequence[str], layout_names: Sequence[str],
                     rates: Sequence[float], rules: Sequence[str], persons_per_row: int, sessions: int,
                     seed: int, jobs: int, population: int, quality: float = 1.0,
-                    wide: bool = False) -> List[Dict[str, Any]]:
+                    wide: bool = False, oracles: bool = True) -> List[Dict[str, Any]]:
     """Every model × layout × rate (the same persons and frames for every rule). A row's seed holds
     the model's and the layout's places in the full lists, so a run of some of them draws the same
-    persons on those rows as the full run."""
+    persons on those rows as the full run; so does a run without the oracles (`oracles` False: their
+    shares are then 0), which draw nothing from the persons' stream."""
     all_layouts = persons.layouts(tea_table())
     tasks = []
     for model in models:
@@ -344,7 +346,8 @@ def intention_bench(config: IntentionConfig, models: Sequence[str], layout_names
                 tasks.append({"model": model, "layout": layout, "objects": all_layouts[layout], "rate": rate,
                               "persons": persons_per_row, "sessions": sessions, "reaches": 2,
                               "seed": [seed, m, k, int(rate)], "config": config, "rules": list(rules),
-                              "quality": quality, "population": population, "wide": wide})
+                              "quality": quality, "population": population, "wide": wide and oracles,
+                              "oracles": oracles})
     if jobs > 1:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
             return list(pool.map(run_row, tasks))
@@ -559,6 +562,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     parser.add_argument("--wide-oracle", action="store_true",
                         help="also the wide-prior oracle on models (a)-(d): the model's shape, only the issue's wide "
                         "ranges of the person")
+    parser.add_argument("--no-oracle", action="store_true",
+                        help="the rules' figures only, on the same persons and reaches (minutes, not the "
+                        "oracles' half hour; their shares read 0 and the ratios '-')")
     parser.add_argument("--config", default=None, help="settings (default config/intention.yaml)")
     parser.add_argument("--report", default=None, metavar="JSON", help="print the report of a saved --json run")
     args = parser.parse_args(argv)
@@ -585,7 +591,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     rows = intention_bench(config, models, layout_names, rates, rules,
                            args.persons or (1 if args.quick else 25), args.sessions or (1 if args.quick else 4),
                            args.seed, args.jobs, args.population or (1 / 16 if args.quick else 1.0), args.quadrature,
-                           args.wide_oracle)
+                           args.wide_oracle, not args.no_oracle)
     if args.json:
         print(json.dumps({"hand": hand, "intention": rows, "config": config_path or "defaults", "args": vars(args)}))
     else:

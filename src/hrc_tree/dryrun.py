@@ -18,7 +18,7 @@ from hrc_tree.dialogue import DialogueConfig
 from hrc_tree.engine import Controller, EngineParams
 from hrc_tree.files import read_yaml
 from hrc_tree.simulated import ArmConfig, PersonConfig, SimArm, SimDialogue, SimPerson, Step, TalkConfig, World
-from hrc_tree.tree import Tree, TreeError, order_met
+from hrc_tree.tree import Tree, TreeError, name_problem, order_met
 
 
 # --------------------------------------------------------------------------- configuration
@@ -98,6 +98,8 @@ def parse_agents(text: str) -> List[AgentSpec]:
         kind = kind or AgentKind.ROBOT
         if not name or kind not in (AgentKind.ROBOT, AgentKind.HUMAN):
             raise ValueError("--agents: %r is not NAME[:KIND] with KIND robot or human" % part)
+        if name_problem(name):
+            raise ValueError("--agents: agent " + name_problem(name))
         agents.append(AgentSpec(name, kind))
     names = [a.name for a in agents]
     if len(set(names)) != len(names):

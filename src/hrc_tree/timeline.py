@@ -3,11 +3,14 @@
     rosrun hrc_tree timeline BAG [-o fig5.png] [--csv out.csv] [--leaves-only]
 
 Reads every /hrc/<agent>/tree_status, /hrc/issue and /hrc/resolution message of the bag (times:
-the messages' header stamps, the bag's receive time for an unstamped one; origin: the first of
-them), turns the state changes into intervals (:func:`intervals`, pure) and draws one panel per
-agent (robots first, then the human, then others), one row per node in tree order (inner nodes
-lighter), coloured bars per state, collisions and answers as vertical lines. Headless (Agg).
+the messages' header stamps, the bag's receive time for an unstamped one or one stamped more than
+STAMP_WINDOW away from it; origin: the first of them), turns the state changes into intervals
+(:func:`intervals`, pure) and draws one panel per agent (robots first, then the human, then
+others), one row per node in tree order (inner nodes lighter), coloured bars per state, collisions
+and answers as vertical lines. Headless (Agg).
 Exit 0, or 2 with one line `hrc_tree: error: …` on stderr for a missing, unreadable or empty bag.
+What it left out or re-timed (a topic of another type, stamps far from the receive time) is a line
+`hrc_tree: warning: …` each.
 """
 
 import argparse
@@ -26,6 +29,8 @@ COLOURS = {State.INACTIVE: "#8c564b", State.ACTIVE: "#ff8c00", State.WORKING: "#
 ISSUE_COLOUR = "#d62728"
 ANSWER_COLOUR = "#444444"
 STATUS_TOPIC = re.compile(r"^/hrc/([^/]+)/tree_status$")
+MARKER_TYPES = {"/hrc/issue": "hrc_tree/Issue", "/hrc/resolution": "hrc_tree/Resolution"}
+STAMP_WINDOW = 10.0     # s: a header stamp further than this from the bag's receive time is not believed
 
 Snapshot = Tuple[float, str, Sequence[Tuple[str, str]]]    # (t, agent, [(node, state), …] in tree order)
 
@@ -106,6 +111,7 @@ class Recording:
     agent_kinds: Dict[str, str] = field(default_factory=dict)          # agent -> robot | human
     markers: List[Marker] = field(default_factory=list)
     end: float = 0.0
+    warnings: List[str] = field(default_factory=list)                  # what was left out or re-timed
 
     def agents(self) -> List[str]:
         """Robots first (the one called robot before others), then humans (human first), then the rest."""
@@ -116,10 +122,16 @@ class Recording:
         return sorted({a for _t, a, _n in self.snapshots}, key=key)
 
 
-def _stamp(msg: object, received: float) -> float:
+def _stamp(msg: object, received: float) -> Tuple[float, bool]:
+    """The message's time: its header stamp, or the receive time (and True) when it has none or
+    one further than STAMP_WINDOW from the receive time (a clock mix-up or a forged stamp)."""
     header = getattr(msg, "header", None)
     t = header.stamp.to_sec() if header is not None else 0.0
-    return t if t > 0 else received
+    if t <= 0:
+        return received, False
+    if abs(t - received) > STAMP_WINDOW:
+        return received, True
+    return t, False
 
 
 def read_bag(path: str) -> Recording:
@@ -136,12 +148,20 @@ def read_bag(path: str) -> Recording:
     try:
         with rosbag.Bag(path, "r") as bag:
             info = bag.get_type_and_topic_info().topics
-            statuses = [t for t, i in info.items() if STATUS_TOPIC.match(t) and i.msg_type == "hrc_tree/TreeStatus"]
-            if not statuses:
+            expected = {t: "hrc_tree/TreeStatus" for t in info if STATUS_TOPIC.match(t)}
+            expected.update({t: kind for t, kind in MARKER_TYPES.items() if t in info})
+            wanted = [t for t, kind in expected.items() if info[t].msg_type == kind]
+            warnings = ["%s: left out: it carries %s, not %s" % (t, info[t].msg_type, kind)
+                        for t, kind in sorted(expected.items()) if t not in wanted]
+            if not any(STATUS_TOPIC.match(t) for t in wanted):
                 raise TimelineError("%s: no /hrc/<agent>/tree_status messages in this bag (topics: %s)"
                                     % (path, ", ".join(sorted(info)) or "none"))
-            wanted = statuses + [t for t in ("/hrc/issue", "/hrc/resolution") if t in info]
-            raw = [(topic, msg, _stamp(msg, t.to_sec())) for topic, msg, t in bag.read_messages(topics=wanted)]
+            raw: List[Tuple[str, Any, float]] = []
+            retimed: Dict[str, int] = {}
+            for topic, msg, t in bag.read_messages(topics=wanted):
+                stamp, off = _stamp(msg, t.to_sec())
+                raw.append((topic, msg, stamp))
+                retimed[topic] = retimed.get(topic, 0) + off
     except TimelineError:
         raise
     except rosbag.ROSBagUnindexedException:
@@ -149,7 +169,11 @@ def read_bag(path: str) -> Recording:
     except (rosbag.ROSBagException, genpy.DeserializationError, struct.error, OSError, ValueError, KeyError,
             EOFError) as err:
         raise TimelineError("%s: not a readable bag (%s)" % (path, str(err) or type(err).__name__))
-    return _recording(raw)
+    rec = _recording(raw)
+    rec.warnings = warnings + ["%s: %d messages stamped more than %.0f s from when the bag received them: "
+                               "drawn at the receive time" % (t, n, STAMP_WINDOW)
+                               for t, n in sorted(retimed.items()) if n]
+    return rec
 
 
 def _recording(raw: List[Tuple[str, Any, float]]) -> Recording:
@@ -296,6 +320,8 @@ def main(argv: Optional[List[str]] = None) -> int:
         print("hrc_tree: error: cannot write %s (%s)" % (err.filename or output, err.strerror or err),
               file=sys.stderr)
         return 2
+    for warning in rec.warnings:
+        print("hrc_tree: warning: %s" % warning, file=sys.stderr)
     markers = rec.markers
     print("%s: %d agents, %d intervals, %d collisions, %d answers, %.1f s -> %s%s" % (
         args.bag, len(rec.agents()), len(rows), sum(m.kind == "issue" for m in markers),

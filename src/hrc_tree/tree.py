@@ -21,6 +21,7 @@ The original UNR format is read by :mod:`hrc_tree.unr`; both give a :class:`Tree
 """
 
 import math
+import re
 from dataclasses import dataclass, field
 from typing import Any, Dict, Iterator, List, Optional, Sequence, Set, Tuple
 
@@ -28,6 +29,18 @@ from typing import Any, Dict, Iterator, List, Optional, Sequence, Set, Tuple
 from hrc_tree.common import Kind
 
 Point = Tuple[float, float, float]
+
+_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")   # a ROS base name: objects and agents are parts of topic names
+
+
+def name_problem(name: Any) -> str:
+    """What is wrong with an object's or an agent's name, '' when nothing: it becomes part of ROS
+    topic names (/hrc/objects/<object>/status, /hrc/<agent>/tree_status) and of issue ids
+    ("<agent>-<incarnation>-<n>"), so it must be a ROS base name."""
+    if isinstance(name, str) and _NAME.match(name):
+        return ""
+    return ("%r is not a name: it must start with a letter and have only letters, digits and "
+            "underscores (it becomes part of ROS topic names)" % (name,))
 
 
 class TreeError(ValueError):
@@ -169,8 +182,8 @@ def objects_from_data(data: Any, source: str, path: str = "objects") -> Dict[str
     objects = {}
     for name, spec in data.items():
         where = "%s/%s" % (path, name)
-        if not isinstance(name, str) or not name:
-            raise TreeError(source, where, "object names must be non-empty strings")
+        if name_problem(name):
+            raise TreeError(source, where, "object " + name_problem(name))
         if not isinstance(spec, dict):
             raise TreeError(source, where, "expected a mapping with 'start' and 'goal', got %s"
                             % _type_name(spec))

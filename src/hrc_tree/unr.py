@@ -39,7 +39,7 @@ from typing import Any, Dict, Iterator, List, Mapping, Optional, Tuple
 
 from hrc_tree.common import Kind
 from hrc_tree.files import read_yaml
-from hrc_tree.tree import Node, ObjectSpec, Tree, TreeError, objects_from_data
+from hrc_tree.tree import Node, ObjectSpec, Tree, TreeError, name_problem, objects_from_data
 
 LOG = logging.getLogger(__name__)
 
@@ -135,6 +135,8 @@ def _agent_names(agent_names: Optional[Mapping[int, str]], source: str) -> Dict[
                 or not isinstance(name, str) or not name:
             raise TreeError(source, "agent_names", "expected robot digit (an int >= 0) -> agent name "
                             "(a non-empty string), got %r: %r" % (index, name))
+        if name_problem(name):
+            raise TreeError(source, "agent_names/%d" % index, "agent " + name_problem(name))
     if len(set(names.values())) != len(names):
         raise TreeError(source, "agent_names", "two robot digits have the same agent name: %r"
                         % (dict(names),))
@@ -214,8 +216,8 @@ def _parse_entry(name: str, data: Any, source: str, agent_names: Dict[int, str])
                         % (parent,))
     children = _name_list(data, "children", source, where)
     obj = data.get("object")
-    if obj is not None and (not isinstance(obj, str) or not obj):
-        raise TreeError(source, where, "'object' must be a non-empty string, got %r" % (obj,))
+    if obj is not None and name_problem(obj):
+        raise TreeError(source, where, "'object' " + name_problem(obj))
     if kind == Kind.LEAF:
         if children:
             raise TreeError(source, where, "a behaviour leaf cannot have children (use children: ['NONE'])")

@@ -89,8 +89,8 @@ class Recorder:
 
     def _status(self, msg: TreeStatus) -> None:
         t = msg.header.stamp.to_sec()
-        if t == 0.0:
-            return                      # the bad_input case's own junk: the trees always stamp
+        if msg._connection_header.get("callerid") == rospy.get_name():
+            return                      # the bad_input case's own junk
         seen = self.states[msg.agent]
         if msg.nodes:
             self.root[msg.agent] = msg.nodes[0].name
@@ -245,6 +245,8 @@ class ScenarioCheck(unittest.TestCase):
         cup = rospy.Publisher("/hrc/objects/cup/status", ObjectStatus, queue_size=10)
         answer = rospy.Publisher("/hrc/resolution", Resolution, queue_size=10)
         nan = float("nan")
+        tea = ("tea_table", "drinks", "cup", "teapot", "food", "apple", "burger")
+        good = [NodeStatus(name=n, state="ACTIVE") for n in tea]
         junk = [
             (peer, TreeStatus(agent="human", kind="human", nodes=[NodeStatus(name="kettle", state="WORKING")])),
             (peer, TreeStatus(agent="human", kind="human", nodes=[NodeStatus(name=n, state="BOGUS") for n in
@@ -253,12 +255,16 @@ class ScenarioCheck(unittest.TestCase):
             (robot_peer, TreeStatus(agent="robot", kind="robot", nodes=[
                 NodeStatus(name=n, state="ACTIVE", activation_potential=nan) for n in
                 ("tea_table", "drinks", "cup", "teapot", "food", "apple", "burger")])),
+            (peer, TreeStatus(agent="robot", kind="robot", nodes=good)),
+            (peer, TreeStatus(agent="human", kind="human", nodes=good)),      # stamped an hour ahead below
             (cup, ObjectStatus(object="cup", chance=nan, sim_score=nan)),
             (answer, Resolution(issue_id="nobody-7", node="kettle", winner="robot")),
         ]
         end = rospy.get_time() + 2.0
         while rospy.get_time() < end:
-            for pub, msg in junk:
+            for k, (pub, msg) in enumerate(junk):
+                if isinstance(msg, TreeStatus):          # stamped as the trees stamp, so the content is checked
+                    msg.header.stamp = rospy.Time.now() + rospy.Duration(3600.0 if k == 4 else 0.0)
                 pub.publish(msg)
             rospy.sleep(0.05)
         self.check_paper()
@@ -267,6 +273,7 @@ class ScenarioCheck(unittest.TestCase):
         """Junk, then the paper's run under forgeries at 50 Hz: the run is the paper's, and each
         node logs each cause of a drop once (with the topic, the sender and the reason)."""
         logs: List[Tuple[str, str]] = []
+        me = rospy.get_name()
         wait_connected(rospy.Subscriber("/rosout", Log, lambda m: logs.append((m.name, m.msg)), queue_size=1000))
         rospy.set_param("/fault/forge", True)
         self.check_bad_input()
@@ -284,12 +291,18 @@ class ScenarioCheck(unittest.TestCase):
                            ("/dialogue", "/hrc/audio from /forger:"),
                            ("/dialogue", "agent 'bob' is not in this run"),
                            ("/robot_tree", "/hrc/object_poses from /forger:"),
-                           ("/robot_tree", "/hrc/object_poses from /forger_allowed: poses in frame")):
+                           ("/robot_tree", "/hrc/object_poses from /forger_allowed: poses in frame"),
+                           ("/robot_tree", "/hrc/human/tree_status from %s: it says it is agent 'robot'" % me),
+                           ("/robot_tree", "/hrc/human/tree_status from %s: stamped" % me),
+                           ("/run_report", "/hrc/human/tree_status from %s: it says it is agent 'robot'" % me),
+                           ("/run_report", "/hrc/human/tree_status from %s: stamped" % me),
+                           ("/run_report", "/hrc/human/tree_status from %s: state 'BOGUS'" % me),
+                           ("/run_report", "/hrc/resolution from /forger:")):
             self.assertTrue(any(name == node and what in text for name, text in drops),
                             "%s logged no drop of %r: %r (of %d lines from %s)" % (
                                 node, what, [t for n, t in drops if n == node], len(logs),
                                 sorted({n for n, _ in logs})))
-        self.assertLess(len(drops), 80, drops)          # the forgers' ~65 distinct causes, each once
+        self.assertLess(len(drops), 100, drops)         # the forgers' ~75 distinct causes, each once
 
     def check_peer_lost(self) -> None:
         """The person and the human model vanish while the robot's question is open: the robot

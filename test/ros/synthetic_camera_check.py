@@ -4,7 +4,8 @@
 Renders, at 30 Hz: the table top (depth from the camera's rays), a skin-coloured hand and a red blob
 on the robot's side of the table (outside the workspace, like Baxter's arm). (a) The hand rests for
 1 s at a place of its own (no home zone), then reaches for the cup with a minimum-jerk profile
-(1.3 s, lifted, ending beside it). Checks from /hrc/hand and /hrc/objects/*/status: the hand is found
+(1.3 s, lifted, ending beside it); among the frames, one shorter than its rows and one whose camera
+matrix is not finite, skipped with a reason. Checks from /hrc/hand and /hrc/objects/*/status: the hand is found
 where it is, never at the red blob, and Started names the cup, and nothing else, before the hand
 reaches it. (b) The hand rests beside the cup, then leaves it (the cup stays where it is) for the
 teapot: the cup's Started is withdrawn (not Done), the teapot is Started, and the human model's tree
@@ -189,9 +190,35 @@ class SyntheticCameraCheck(unittest.TestCase):
                 out.append(states.get(leaf, "?"))
         return out
 
+    def broken_frames(self, t: float) -> None:
+        """In the first second of (a), a frame whose colour image is shorter than its rows say, then
+        one with a camera matrix that is not finite, each alone for 0.15 s (the node takes the
+        newest frame at its tick): dropped with a reason."""
+        size = CameraInfo(width=W, height=H, K=[F, 0, W / 2.0, 0, F, H / 2.0, 0, 0, 1])
+        rgb = self.bridge.cv2_to_imgmsg(np.zeros((H, W, 3), np.uint8), "bgr8")
+        if t > 0.5 and self.broken == 0:
+            rgb.data = rgb.data[:W * 3 * 10]                      # 10 rows of 480
+        elif t > 0.8 and self.broken == 1:
+            size.K = [float("nan")] + list(size.K[1:])
+        else:
+            return
+        type(self).broken += 1
+        depth = self.bridge.cv2_to_imgmsg(self.table_depth, "32FC1")
+        for msg in (rgb, depth, size):
+            msg.header.stamp, msg.header.frame_id = rospy.Time.now(), "camera_rgb_optical_frame"
+        self.rgb_pub.publish(rgb)
+        self.depth_pub.publish(depth)
+        self.info_pub.publish(size)
+        rospy.sleep(0.15)
+
+    broken = 0
+
     def test_a_started_names_the_cup_before_the_hand_reaches_it(self) -> None:
         cup = np.array(self.tree.objects["cup"].start)
-        start = self.play(lambda t: hand_at(t, cup), REST_S + REACH_S + 1.0)
+        start = self.play(lambda t: hand_at(t, cup), REST_S + REACH_S + 1.0, each=self.broken_frames)
+        skipped = [w for w in self.warnings if "frame skipped" in w]
+        self.assertTrue(any("image data short" in w for w in skipped), "the short frame: %r" % skipped)
+        self.assertTrue(any("finite" in w for w in skipped), "the camera matrix: %r" % skipped)
         seen = self.seen
         self.assertGreater(len(seen), 30, "the hand was hardly seen")
         for stamp, position in seen:

@@ -129,6 +129,17 @@ def test_a_run_of_some_models_and_layouts_draws_the_same_persons_on_their_rows_a
     assert wide[("lognormal", "row")] != wide[("reach", "row")]
 
 
+def test_a_run_without_the_oracles_gives_the_rules_the_same_figures_and_the_oracles_none():
+    def row(oracles):
+        found = intention.intention_bench(IntentionConfig(), ["hesitant"], ["cluster"], [15.0], ["bayes"], 1, 1, 3, 1,
+                                          1 / 64, oracles=oracles)
+        return found[0]
+
+    full, alone = row(True), row(False)
+    assert alone["rules"] == full["rules"] and alone["reaches"] == full["reaches"]
+    assert any(full["oracle"]["map"]) and not any(alone["oracle"]["map"])
+
+
 def _bench_error(args):
     """Run bench/intention.py with `args`; its exit status and stderr."""
     result = subprocess.run([sys.executable, os.path.join(ROOT, "bench", "intention.py")] + args,

@@ -118,6 +118,20 @@ def test_the_senders_and_agents_come_from_parameters(monkeypatch):
     assert checks.senders("resolution") == ["/dialogue", "/human_script"]
     assert checks.senders("issue") == ["/robot_tree"]
     assert checks.run_agents() == ["r1", "human"]
+    params["/hrc/agents"] = ["r1", "the-human"]
+    with pytest.raises(ValueError, match="/hrc/agents: agent 'the-human' is not a name"):
+        checks.run_agents()
     params["/hrc/senders/issue"] = [3]
     with pytest.raises(ValueError, match="/hrc/senders/issue must be a list of names"):
         checks.senders("issue")
+
+
+def test_a_tree_status_must_be_its_topics_agent_and_of_now_not_a_recording_played_back():
+    status = msg.TreeStatus(agent="human", kind="human")
+    status.header.stamp = rospy.Time.from_sec(1000.0)
+    assert checks.tree_status_problem(status, "human", 1003.0) == ("", "")
+    assert checks.tree_status_problem(status, "robot", 1000.0)[0] == "agent"
+    cause, reason = checks.tree_status_problem(status, "human", 1000.0 + 3600.0)
+    assert cause == "stamp" and "3600.0 s from now" in reason
+    status.header.stamp = rospy.Time.from_sec(1000.0 + checks.STAMP_WINDOW + 1.0)
+    assert checks.tree_status_problem(status, "human", 1000.0)[0] == "stamp"

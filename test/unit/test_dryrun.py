@@ -97,6 +97,7 @@ def test_the_robot_alone_does_everything(capsys):
 @pytest.mark.parametrize("argv,message", [
     (["dry-run", "missing.yaml"], "missing.yaml: cannot read the file"),
     (["dry-run", "TREE", "--agents", "a:cyborg"], "--agents: 'a:cyborg' is not NAME[:KIND]"),
+    (["dry-run", "TREE", "--agents", "robot-1,human:human"], "--agents: agent 'robot-1' is not a name"),
     (["dry-run", "TREE", "--agents", "a,a"], "agent names must be unique"),
     (["dry-run", "TREE", "--agents", "h:human,g:human"], "at most one human"),
     (["dry-run", "TREE", "--agents", "a", "--human", "random"], "needs a human agent"),

@@ -81,3 +81,22 @@ def test_a_tick_that_fails_is_logged_once_and_the_next_tick_runs(monkeypatch):
     assert len(ticks) == 201
     assert len(logged) == 2 and "buffer is too small" in logged[0] and "Traceback" in logged[0]
     assert "the tick failed 100 times with TypeError" in logged[1]
+
+
+@pytest.mark.parametrize("bad", ["bad-name", "robot 2", "2robot", "/robot", ""])
+def test_an_agent_name_must_be_able_to_be_part_of_topic_names(params, bad):
+    params["~agent"] = bad
+    with pytest.raises(ValueError, match=r"parameter /node/agent: agent .* must start with a letter"):
+        plumbing.agent_param("~agent", "robot")
+    params["~peers"] = "human, %s" % bad if bad else ["human", bad]
+    with pytest.raises(ValueError, match=r"parameter /node/peers: agent "):
+        plumbing.agents_param("~peers", ["human"])
+
+
+def test_good_agent_names_are_taken_and_no_agent_only_where_allowed(params):
+    params["~agent"] = "robot_2"
+    assert plumbing.agent_param("~agent", "robot") == "robot_2"
+    params["~peers"] = "human, robot_2"
+    assert plumbing.agents_param("~peers", []) == ["human", "robot_2"]
+    params["~person"] = ""
+    assert plumbing.agent_param("~person", "human", none_ok=True) == ""

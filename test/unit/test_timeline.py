@@ -216,3 +216,26 @@ def test_an_output_the_figure_cannot_be_written_to_is_refused_before_the_bag_is_
     err = capsys.readouterr().err
     assert err.startswith("hrc_tree: error: -o %s: %s" % (output, problem)) and err.count("\n") == 1, err
     assert os.path.getsize(bag) == size and not (tmp_path.parent / (tmp_path.name + ".png")).exists()
+
+
+def test_a_topic_of_another_type_is_left_out_and_absurd_stamps_are_redrawn_at_receive_time(tmp_path, capsys):
+    msg = messages()
+    import rosbag
+    import rospy
+    from std_msgs.msg import String
+    path = str(tmp_path / "odd.bag")
+    with rosbag.Bag(path, "w") as bag:
+        for k in range(10):                      # 0.5 s of the robot; the last stamp is a year off
+            stamp = 100.0 + 0.05 * k + (365 * 86400.0 if k == 9 else 0.0)
+            bag.write("/hrc/robot/tree_status", status(msg, "robot", "robot", stamp, ["ACTIVE"] * len(TEA)),
+                      rospy.Time.from_sec(100.0 + 0.05 * k))
+        bag.write("/hrc/human/tree_status", String(data="not a tree"), rospy.Time.from_sec(100.1))
+        bag.write("/hrc/issue", String(data="not an issue"), rospy.Time.from_sec(100.2))
+    assert timeline.main([path, "-o", str(tmp_path / "odd.png")]) == 0
+    captured = capsys.readouterr()
+    assert "hrc_tree: warning: /hrc/human/tree_status: left out: it carries std_msgs/String, not hrc_tree/TreeStatus" \
+        in captured.err
+    assert "hrc_tree: warning: /hrc/issue: left out: it carries std_msgs/String, not hrc_tree/Issue" in captured.err
+    assert "/hrc/robot/tree_status: 1 messages stamped more than 10 s from when the bag received them" in captured.err
+    assert "1 agents" in captured.out and "0 collisions" in captured.out
+    assert timeline.read_bag(path).end < 1.0                  # not a year long

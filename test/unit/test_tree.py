@@ -68,6 +68,9 @@ def test_leaf_names_default_to_their_object_and_indices_follow_tree_order():
      "objects/cup/start: expected a position [x, y, z]"),
     (lambda d: d["task"].update(children="cup"),
      "task (tea_table): 'children' must be a list, got a str"),
+    (lambda d: d["objects"].update({"tea-pot": d["objects"].pop("teapot")}),
+     "objects/tea-pot: object 'tea-pot' is not a name: it must start with a letter and have only letters, "
+     "digits and underscores (it becomes part of ROS topic names)"),
     (lambda d: d["task"].update(name=3),
      "task: every node needs a non-empty string 'name', got 3"),
     (lambda d: d["task"].update(colour="red"),

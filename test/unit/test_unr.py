@@ -393,8 +393,10 @@ BAD_FILES = [
     pytest.param(lambda d: node(d, CUP).update(children=[TEAPOT]), CUP, "cannot have children",
                  id="leaf-children"),
     pytest.param(lambda d: node(d, CUP).pop("object"), CUP, "needs an 'object'", id="leaf-no-object"),
-    pytest.param(lambda d: node(d, CUP).update(object=3), CUP, "'object' must be a non-empty string",
+    pytest.param(lambda d: node(d, CUP).update(object=3), CUP, "'object' 3 is not a name: it must start with a letter",
                  id="object-type"),
+    pytest.param(lambda d: node(d, CUP).update(object="tea cup"), CUP, "'object' 'tea cup' is not a name",
+                 id="object-not-a-topic-name"),
     pytest.param(lambda d: node(d, DRINKS).update(object="cup"), DRINKS, "only behaviour leaves",
                  id="composite-object"),
     pytest.param(lambda d: node(d, DRINKS).update(children=["NONE"]), DRINKS, "an empty AND node",
@@ -470,3 +472,9 @@ def test_one_loader_reads_either_format_and_a_unr_files_agents():
         task_file.load_tree(UNR_FILE, agent="bob", objects=NESTED_FILE)
     with pytest.raises(TreeError, match="only for trees in the UNR format"):
         task_file.load_tree(NESTED_FILE, objects=NESTED_FILE)
+
+
+def test_an_agent_name_that_cannot_be_in_a_topic_name_is_refused(good: Dict[str, Any]) -> None:
+    with pytest.raises(TreeError, match=r"agent 'the-robot' is not a name: it must start with a letter") as info:
+        load(good, agent_names={0: "human", 1: "the-robot"})
+    assert info.value.path == "agent_names/1"

@@ -1,4 +1,6 @@
-"""The text of `tree_view` (hrc_tree.view): no ROS needed."""
+"""The text of `tree_view` (hrc_tree.view): no ROS needed; and the command's start-up checks."""
+
+import pytest
 
 from conftest import config_path
 
@@ -105,3 +107,12 @@ def test_what_a_publisher_sends_cannot_drive_the_terminal_or_widen_the_columns()
     text = view.render([bad], {}, view.Footer(issue=view.issue_text("r-1\x1b]0;x\x07", "cup", ["a"], 1.0)))
     assert "\x1b" not in text and "\x07" not in text
     assert "robot?[2J" in text and "cup?[31m" in text and "  big" in text and "nan" in text
+
+
+def test_tree_view_says_a_bad_tree_file_before_it_looks_for_a_master(tmp_path, monkeypatch, capsys):
+    tree_view = pytest.importorskip("hrc_tree.ros.tree_view")
+    monkeypatch.setenv("ROS_MASTER_URI", "http://127.0.0.1:9")        # nothing listens there
+    assert tree_view.main(["tree_view", "--tree", str(tmp_path / "missing.yaml")]) == 2
+    assert "missing.yaml: cannot read the file" in capsys.readouterr().err
+    assert tree_view.main(["tree_view", "--tree", config_path("tea_table.yaml")]) == 1
+    assert "no ROS master at http://127.0.0.1:9" in capsys.readouterr().err

@@ -14,7 +14,9 @@ Each check returns why a message is dropped ('' when it is fine). What a message
 - what the person says (hrc_tree/Audio) comes from the microphone or a simulated person
   (/hrc/senders/audio, default [/microphone, /sim_human, /human_script]), and a typed answer
   (std_msgs/String) from a simulated person (/hrc/senders/answer, default [/sim_human, /human_script]):
-  an answer from anyone else could give the robot an object the person holds.
+  an answer from anyone else could give the robot an object the person holds;
+- a TreeStatus is the agent's of its topic and stamped within STAMP_WINDOW of now (not a recording
+  of another run played back).
 `Inbound` logs a dropped message once per topic, sender and cause, with the reason, and counts
 the rest. The sender is the publisher's caller id from the connection header: unique in a ROS
 graph (the master shuts down a node whose name is taken), but not proof against a forger that
@@ -27,13 +29,14 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 import rospy
 
 from hrc_tree.ros import names
-from hrc_tree.tree import Tree
+from hrc_tree.tree import Tree, name_problem
 
 DEFAULT_SENDERS = {"resolution": ["/dialogue"], "issue": ["/robot_tree"], "object_status": ["/intention"],
                    "object_poses": ["/baxter_sim", "/fake_arm"],
                    "audio": ["/microphone", "/sim_human", "/human_script"],
                    "answer": ["/sim_human", "/human_script"]}
 DEFAULT_AGENTS = ["robot", "human"]
+STAMP_WINDOW = 10.0     # s: a tree status stamped farther from now is not of this run
 
 
 def caller_of(msg: Any) -> str:
@@ -47,7 +50,12 @@ def _names(param: str, default: List[str], absolute: bool) -> List[str]:
         value = [v.strip() for v in value.split(",") if v.strip()]
     if not isinstance(value, list) or not all(isinstance(v, str) and v for v in value):
         raise ValueError("parameter %s must be a list of names, got %r" % (param, value))
-    return ["/" + v.lstrip("/") for v in value] if absolute else value
+    if absolute:
+        return ["/" + v.lstrip("/") for v in value]
+    for agent in value:
+        if name_problem(agent):
+            raise ValueError("parameter %s: agent %s" % (param, name_problem(agent)))
+    return value
 
 
 def senders(kind: str) -> List[str]:
@@ -122,6 +130,17 @@ def issue_problem(msg: Any, tree: Tree, agents: Sequence[str]) -> Tuple[str, str
         return "agents", "agent %r is not in this run (agents: %s)" % (unknown[0], ", ".join(agents))
     if msg.kind not in ("", "collision"):
         return "kind", "unknown kind %r" % msg.kind
+    return "", ""
+
+
+def tree_status_problem(msg: Any, topic_agent: str, now: float) -> Tuple[str, str]:
+    """(cause, reason) for a TreeStatus that is not `topic_agent`'s of now; ('', '') when fine."""
+    if msg.agent != topic_agent:
+        return "agent", "it says it is agent %r" % msg.agent
+    t = msg.header.stamp.to_sec()
+    if abs(t - now) > STAMP_WINDOW:
+        return "stamp", "stamped %.1f s, %.1f s from now (more than %.0f s: not of this run)" % (t, t - now,
+                                                                                                 STAMP_WINDOW)
     return "", ""
 
 

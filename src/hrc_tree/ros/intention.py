@@ -80,7 +80,7 @@ class IntentionNode:
         self.pose_senders = checks.senders("object_poses")
         self.positions = {name: spec.start for name, spec in tree.objects.items()}
         self.frame = plumbing.str_param("~frame", "table")
-        self.agent = plumbing.str_param("~agent", "human")
+        self.agent = plumbing.agent_param("~agent", "human")
         self.bridge = CvBridge()
         self.log = plumbing.LogOnce()
         self.buffer = tf2_ros.Buffer()

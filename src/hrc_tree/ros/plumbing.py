@@ -16,7 +16,7 @@ import rospy
 from hrc_tree.files import default_config
 from hrc_tree.ros import names
 from hrc_tree.task_file import load_tree
-from hrc_tree.tree import Tree, TreeError
+from hrc_tree.tree import Tree, TreeError, name_problem
 
 
 class Inbox:
@@ -58,6 +58,24 @@ def list_param(name: str, default: List[str]) -> List[str]:
         value = [v.strip() for v in value.split(",") if v.strip()]
     if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
         raise ValueError("parameter %s must be a list of names, got %r" % (rospy.resolve_name(name), value))
+    return value
+
+
+def agent_param(name: str, default: str, none_ok: bool = False) -> str:
+    """An agent's name: text that can be part of topic names and issue ids (hrc_tree.tree.name_problem);
+    with `none_ok`, '' (no agent) too."""
+    value = str_param(name, default)
+    if name_problem(value) and not (none_ok and value == ""):
+        raise ValueError("parameter %s: agent %s" % (rospy.resolve_name(name), name_problem(value)))
+    return value
+
+
+def agents_param(name: str, default: List[str]) -> List[str]:
+    """A list of agents' names (a YAML list or comma-separated), each as for agent_param."""
+    value = list_param(name, default)
+    for agent in value:
+        if name_problem(agent):
+            raise ValueError("parameter %s: agent %s" % (rospy.resolve_name(name), name_problem(agent)))
     return value
 
 

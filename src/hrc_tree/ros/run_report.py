@@ -7,7 +7,8 @@ prints the summary — who did which object, the collisions and answers, the mak
 wall time — writes it to <~out>/summary.json and the log to <~out>/events.log, and exits (0 when
 the task is done, 1 when not), which ends a launch that marks it required. A run ended before
 that (Ctrl-C, another required node) still writes both, marked "interrupted". Issues and answers
-count only from their allowed senders (hrc_tree.ros.checks).
+count only from their allowed senders (hrc_tree.ros.checks); a tree status counts only when it is
+the agent's of its topic, stamped within checks.STAMP_WINDOW of now, with states the trees have.
 
 Parameters: ~tree (config/tea_table.yaml), ~agents ([robot, human]; [robot] with ~human none),
 ~human (paper | random | none: for the summary), ~out (~/.ros/hrc_tree_demo), ~max_time (300 s),
@@ -28,16 +29,13 @@ from hrc_tree.msg import DialogueEvent, Issue, ObjectPoses, Resolution, TreeStat
 from hrc_tree.ros import checks, names, plumbing
 
 
-STAMP_WINDOW = 10.0     # s: a status stamped farther from now is not of this run
-
-
 class RunReport:
     """Collects the run's events from the topics; a timer prints them and decides the end."""
 
     def __init__(self) -> None:
         self.tree = plumbing.tree_param()
         self.human = plumbing.str_param("~human", "paper")
-        self.agents = plumbing.list_param("~agents", ["robot"] if self.human == "none" else ["robot", "human"])
+        self.agents = plumbing.agents_param("~agents", ["robot"] if self.human == "none" else ["robot", "human"])
         self.out = os.path.expanduser(plumbing.str_param("~out", "~/.ros/hrc_tree_demo"))
         self.max_time = plumbing.number_param("~max_time", 300.0)
         self.progress_every = plumbing.number_param("~progress_every", 5.0)
@@ -103,11 +101,13 @@ class RunReport:
         msg, agent = item
         topic = names.tree_status(agent)
         t = msg.header.stamp.to_sec()
-        if msg.agent != agent:
-            self.inbound.drop(topic, msg, "agent", "it says it is agent %r" % msg.agent)
+        cause, reason = checks.tree_status_problem(msg, agent, rospy.get_time())
+        if cause:                                    # (the run's time starts at the first status)
+            self.inbound.drop(topic, msg, cause, reason)
             return
-        if abs(t - rospy.get_time()) > STAMP_WINDOW:        # (the run's time starts at the first status)
-            self.inbound.drop(topic, msg, "stamp", "stamped %.1f s, %.1f s from now" % (t, t - rospy.get_time()))
+        unknown = sorted({node.state for node in msg.nodes} - set(State))
+        if unknown:
+            self.inbound.drop(topic, msg, "state", "state %r is none of %s" % (unknown[0], ", ".join(State)))
             return
         if self.start_sim is None:
             self.start_sim, self.next_progress = t, t + self.progress_every

@@ -116,15 +116,15 @@ class TaskTreeNode:
     """Wires one Controller to its topics, services and executor."""
 
     def __init__(self) -> None:
-        self.agent = plumbing.str_param("~agent", "robot")
+        self.agent = plumbing.agent_param("~agent", "robot")
         self.kind = plumbing.str_param("~kind", AgentKind.HUMAN if self.agent == AgentKind.HUMAN else AgentKind.ROBOT)
         if self.kind not in (AgentKind.ROBOT, AgentKind.HUMAN):
             raise ValueError("parameter ~kind must be robot or human, got %r" % (self.kind,))
         tree_path = plumbing.config_param("~tree", "tea_table.yaml")
         self.tree = plumbing.tree_param(self.agent)
         self.leaf_objects = {leaf.name: leaf.leaf_object for leaf in self.tree.leaves}
-        self.peers = plumbing.list_param("~peers", [AgentKind.HUMAN] if self.kind == AgentKind.ROBOT
-                                         else [AgentKind.ROBOT])
+        self.peers = plumbing.agents_param("~peers", [AgentKind.HUMAN] if self.kind == AgentKind.ROBOT
+                                           else [AgentKind.ROBOT])
         if self.agent in self.peers:
             raise ValueError("parameter %s names this agent itself (%s): its peers are the other agents"
                              % (rospy.resolve_name("~peers"), self.agent))
@@ -152,7 +152,8 @@ class TaskTreeNode:
         self.senses: Optional[RobotSenses] = None
         self.executor: Optional[ActionExecutor] = None
         if self.kind == AgentKind.ROBOT:
-            self.person = plumbing.str_param("~person", AgentKind.HUMAN if AgentKind.HUMAN in self.peers else "")
+            self.person = plumbing.agent_param("~person", AgentKind.HUMAN if AgentKind.HUMAN in self.peers else "",
+                                               none_ok=True)
             self.senses = RobotSenses(self.tree, self.frame, plumbing.str_param("~base_frame", "base"),
                                       plumbing.list_param("~ee_frames", ["left_gripper", "right_gripper"]),
                                       plumbing.number_param("~reach", 1.1), self.log)
@@ -367,9 +368,9 @@ class TaskTreeNode:
         for what, item in items:
             if what == "peer":
                 msg, received, peer = item
-                if msg.agent != peer:
-                    self.inbound.drop(names.tree_status(peer), msg, "agent",
-                                      "it says it is agent %r" % msg.agent)
+                cause, problem = checks.tree_status_problem(msg, peer, now)
+                if cause:
+                    self.inbound.drop(names.tree_status(peer), msg, cause, problem)
                     continue
                 if abs(msg.header.stamp.to_sec() - now) < self.period / 2:
                     self.deferred.append((what, item))      # sent in this very tick: next tick

@@ -213,14 +213,15 @@ def main(argv: Optional[List[str]] = None) -> int:
     """rosrun hrc_tree tree_view [--agents …] [--once] [--tree FILE]"""
     argv = list(sys.argv if argv is None else argv)
     args = parse_args(rospy.myargv(argv)[1:])
-    if not rosgraph.Master("/tree_view").is_online():
-        print("hrc_tree: error: no ROS master at %s (start roscore, or set ROS_MASTER_URI)"
-              % rosgraph.get_master_uri(), file=sys.stderr)
-        return 1
-    rospy.init_node("tree_view", anonymous=True, argv=argv)
-    tree_path = args.tree or rospy.get_param("~tree", "")
-    try:
-        node_depths = load_depths(tree_path)
+    try:                                   # a --tree file's mistake is said with or without a master
+        node_depths = load_depths(args.tree) if args.tree else None
+        if not rosgraph.Master("/tree_view").is_online():
+            print("hrc_tree: error: no ROS master at %s (start roscore, or set ROS_MASTER_URI)"
+                  % rosgraph.get_master_uri(), file=sys.stderr)
+            return 1
+        rospy.init_node("tree_view", anonymous=True, argv=argv)
+        if node_depths is None:
+            node_depths = load_depths(rospy.get_param("~tree", ""))
     except TreeError as err:
         print("hrc_tree: error: %s" % err, file=sys.stderr)
         return 2

@@ -41,9 +41,9 @@ class SimHuman(HumanScript):
         self.start_after = plumbing.number_param("~start_after", 0.0, zero_ok=True)
         if not rospy.has_param("~rate"):
             rospy.set_param("~rate", 60.0)
-        super().__init__()
         x, y, z = (float(v) for v in load_scene(plumbing.str_param("~scene", "")).human.home)
-        home = (x, y, z)
+        home = (x, y, z)                       # (a bad scene is said before the script starts up)
+        super().__init__()
         self.person.config = replace(self.person.config, home=home)
         self.person.position = home
 
