@@ -174,16 +174,15 @@ def reach_outcome(reach: persons.Reach, onset: float, window_end: float, times: 
             "first_started": reach.first >= 0 and reach.first in events}
 
 
-def oracle_posteriors(model: persons.Model, person: persons.Person, draws: persons.Draws, noise: float,
-                      reach: persons.Reach, onset: float, positions: np.ndarray, candidates: List[int],
-                      times: np.ndarray, seen: np.ndarray, missing: np.ndarray) -> np.ndarray:
-    """An oracle's posterior of each candidate at each tenth of one reach."""
+def oracle_posteriors(parts: Sequence[oracle.Part], noise: float, reach: persons.Reach, onset: float,
+                      positions: np.ndarray, candidates: List[int], times: np.ndarray, seen: np.ndarray,
+                      missing: np.ndarray) -> np.ndarray:
+    """An oracle's posterior of each candidate at each tenth of one reach (parts: oracle.posterior)."""
     T = reach.duration
     mask = (times >= onset) & (times <= onset + T + 1e-9) & ~missing
     rel = times[mask] - onset
     counts = [int(np.sum(rel <= f * T + 1e-9)) for f in TENTHS]
-    return oracle.posterior(model, person, draws, reach.start, positions, candidates, rel, seen[mask, :2], counts,
-                            noise)
+    return oracle.posterior(parts, reach.start, positions, candidates, rel, seen[mask, :2], counts, noise)
 
 
 def _oracle_tally() -> Dict[str, Any]:
@@ -248,6 +247,12 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
         if task["model"] == "via":              # the same crowd, not knowing the side each person takes
             oracles["wide_sides"] = _oracle_tally()
             sides_person = persons.either_side(wide_person, np.random.default_rng(list(task["seed"]) + [9]))
+        if task["model"] == "hesitant":         # the same crowd, not knowing whether a person pauses or
+            oracles["wide_pauses"] = _oracle_tally()      # reaches in one movement (model (b)'s, as many)
+            smooth = persons.MODELS["lognormal"]
+            smooth_rng = np.random.default_rng(list(task["seed"]) + [10])
+            smooth_person = persons.stack([smooth.draw_person(smooth_rng, persons.wide_traits) for _ in range(size)])
+            smooth_draws = smooth.draws(size, smooth_rng)
     if task["oracles"]:            # (their own random streams: the persons are the same without them)
         crowd_rng = np.random.default_rng(list(task["seed"]) + [7])
         crowd = persons.stack([model.draw_person(crowd_rng) for _ in range(size)])
@@ -277,14 +282,17 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
             for i, (reach, onset, _) in enumerate(windows if task["oracles"] else []):
                 candidates = [j for j in range(len(names)) if placed_at.get(j, math.inf) > onset]
                 j = candidates.index(reach.target)
-                which = [("model", (crowd, crowd_draws)), ("person", (person, own_draws))]
+                which = [("model", [(model, crowd, crowd_draws, 0.0)]), ("person", [(model, person, own_draws, 0.0)])]
                 if wide:
-                    which.append(("wide", (wide_person, wide_draws)))
+                    which.append(("wide", [(model, wide_person, wide_draws, 0.0)]))
                 if "wide_sides" in oracles:
-                    which.append(("wide_sides", (sides_person, wide_draws)))
-                for key, (who, draws) in which:
-                    post = oracle_posteriors(model, who, draws, person["noise"], reach, onset, positions, candidates,
-                                             times, seen, missing)
+                    which.append(("wide_sides", [(model, sides_person, wide_draws, 0.0)]))
+                if "wide_pauses" in oracles:
+                    which.append(("wide_pauses", [(model, wide_person, wide_draws, math.log(0.5)),
+                                                  (smooth, smooth_person, smooth_draws, math.log(0.5))]))
+                for key, parts in which:
+                    post = oracle_posteriors(parts, person["noise"], reach, onset, positions, candidates, times, seen,
+                                             missing)
                     _add_oracle(oracles[key], post, j, number + i)
             for rule in rules:
                 trackers[rule].reset()
@@ -316,8 +324,9 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
         "rules": {}}
     if wide:
         row["oracle_wide"] = _oracle_row(oracles["wide"], n)
-    if "wide_sides" in oracles:
-        row["oracle_wide_sides"] = _oracle_row(oracles["wide_sides"], n)
+    for key in ("wide_sides", "wide_pauses"):
+        if key in oracles:
+            row["oracle_" + key] = _oracle_row(oracles[key], n)
     for rule, t in tally.items():
         row["rules"][rule] = {
             "lead": list(t["lead"] / n), "started": list(t["by"] / n), "wrong": t["wrong"] / n,
@@ -505,14 +514,17 @@ def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name:
             "rule: Started, 1st, leading")
         lines += [head, "-" * len(head)]
         for model in wide_models:
-            for key, label in (("oracle_wide", labels[model]), ("oracle_wide_sides", "(c) either side")):
+            for key, label in (("oracle_wide", labels[model]), ("oracle_wide_sides", "(c) either side"),
+                               ("oracle_wide_pauses", "(d) either pause")):
                 for layout in layout_names:
                     chosen = [r for r in wide_rows if r["model"] == model and r["layout"] == layout and key in r]
                     if chosen:
                         lines.append(_wide_line(rows, chosen, model, layout, key, label, rules[0]))
         lines.append("(met / NOT: whether the bound leaves room for the target; NOT: the target is beyond any rule "
                      "with those priors on that row, for a person never measured; -: the model oracle decides in "
-                     "none of them; (c) either side: the same crowd, each person's side of the way at random)")
+                     "none of them; (c) either side: the same crowd, each person's side of the way at random; "
+                     "(d) either pause: the same crowd at half the prior, and at the other half as many persons of "
+                     "the lognormal model (b) with the same wide ranges, who reach in one movement)")
     minutes = sum(r["rest_minutes"] for r in rows)
     for rule in rules:
         spurious = sum(r["rules"][rule]["spurious"] for r in rows)

@@ -100,15 +100,23 @@ def log_evidence(terms: Terms, y: np.ndarray, sigma: float, counts: Sequence[int
     return out
 
 
-def posterior(model: Model, person: Person, draws: Draws, start: np.ndarray, objects: np.ndarray,
-              candidates: Sequence[int], times: np.ndarray, y: np.ndarray, counts: Sequence[int],
-              noise: float) -> np.ndarray:
+Part = Tuple[Model, Person, Draws, float]    # a model, its quadrature (person, draws), log of its prior share
+
+
+def posterior(parts: Sequence[Part], start: np.ndarray, objects: np.ndarray, candidates: Sequence[int],
+              times: np.ndarray, y: np.ndarray, counts: Sequence[int], noise: float) -> np.ndarray:
     """P(target = candidates[j] | the first counts[k] frames), as a (len(counts) × len(candidates))
     array; the candidates are equally likely beforehand. `times`: the frames' times since the onset.
-    `person` and `draws`: the quadrature, one person (the person oracle) or one person per point (the
-    model oracle, persons drawn from the model); `noise`: the frames' noise (m per axis)."""
-    logs = np.array([log_evidence(model.terms(person, draws, start, objects, candidates, target, times),
-                                  y, noise, counts) for target in candidates]).T
+    Each part is a model with its quadrature, one person (the person oracle) or one person per point
+    (the model oracle, persons drawn from the model), and the log of its share: several parts are an
+    observer who knows that a person follows one of those models, not which (each part's evidence is
+    a mean over its points, so the shares weigh models, not points). `noise`: the frames' noise (m
+    per axis)."""
+    per_part = np.array([[share + log_evidence(model.terms(person, draws, start, objects, candidates, target, times),
+                                               y, noise, counts) for target in candidates]
+                         for model, person, draws, share in parts])            # part × candidate × count
+    top = per_part.max(axis=0, keepdims=True)
+    logs = (top[0] + np.log(np.exp(per_part - top).sum(axis=0))).T
     logs -= logs.max(axis=1, keepdims=True)
     p = np.exp(logs)
     return p / p.sum(axis=1, keepdims=True)

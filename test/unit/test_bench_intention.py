@@ -37,7 +37,9 @@ def test_the_intention_bench_runs_and_reports_speed_and_the_rules_beside_the_ora
         assert row["reaches"] == 2 and set(row["rules"]) == {"bayes", "reach", "paper"}
         assert ("oracle_wide" in row) == (row["model"] != "reaim")      # the wide-prior bound of (a)-(d)
         assert ("oracle_wide_sides" in row) == (row["model"] == "via")   # and of (c), not knowing the side
-        oracles = [row[k] for k in ("oracle", "oracle_person", "oracle_wide", "oracle_wide_sides") if k in row]
+        assert ("oracle_wide_pauses" in row) == (row["model"] == "hesitant")   # (d), not knowing the pause
+        oracles = [row[k] for k in ("oracle", "oracle_person", "oracle_wide", "oracle_wide_sides",
+                                    "oracle_wide_pauses") if k in row]
         for who in oracles + list(row["rules"].values()):
             shares = who.get("map") or who["lead"]
             assert len(shares) == 10 and all(0 <= v <= 1 for v in shares)
@@ -138,6 +140,35 @@ def test_a_run_without_the_oracles_gives_the_rules_the_same_figures_and_the_orac
     full, alone = row(True), row(False)
     assert alone["rules"] == full["rules"] and alone["reaches"] == full["reaches"]
     assert any(full["oracle"]["map"]) and not any(alone["oracle"]["map"])
+
+
+def test_an_oracle_of_several_models_weighs_each_models_evidence_by_its_share():
+    """Two copies of one model at half a share each are that model; a mixture of two models lies
+    between them; a share of nearly all is nearly that model."""
+    start = np.array([0.5, 0.1, 0.0])
+    objects = np.array([[0.0, -0.15, 0.0], [0.05, 0.15, 0.0], [0.1, 0.0, 0.0]])
+    times = np.arange(0.0, 0.8, 1 / 15)
+    rng = np.random.default_rng(4)
+    parts = {}
+    for name in ("hesitant", "lognormal"):
+        model = persons.MODELS[name]
+        crowd = persons.stack([model.draw_person(rng, persons.wide_traits) for _ in range(64)])
+        parts[name] = (model, crowd, model.draws(64, rng))
+    truth = persons.MODELS["hesitant"].path(persons.stack([persons.MODELS["hesitant"].draw_person(rng)]),
+                                            {"T": np.zeros(1), "at": np.zeros(1), "pause": np.zeros(1),
+                                             "first": np.zeros(1)}, start, objects, 0, -1, times)[0]
+    y = truth.reshape(times.size, 2) + rng.normal(0.0, 0.01, (times.size, 2))
+    counts = [5, 8, 12]
+
+    def post(*weighted):
+        return oracle.posterior([parts[name] + (math.log(w),) for name, w in weighted], start, objects, [0, 1, 2],
+                                times, y, counts, 0.01)
+
+    one, other = post(("hesitant", 1.0)), post(("lognormal", 1.0))
+    assert np.allclose(post(("hesitant", 0.5), ("hesitant", 0.5)), one)
+    both = post(("hesitant", 0.5), ("lognormal", 0.5))
+    assert np.all((both >= np.minimum(one, other) - 1e-9) & (both <= np.maximum(one, other) + 1e-9))
+    assert np.allclose(post(("hesitant", 1 - 1e-12), ("lognormal", 1e-12)), one, atol=1e-6)
 
 
 def _bench_error(args):
