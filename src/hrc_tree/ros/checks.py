@@ -28,8 +28,8 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import rospy
 
-from hrc_tree.ros import names
-from hrc_tree.tree import Tree, name_problem
+from hrc_tree.ros import names, plumbing
+from hrc_tree.tree import Tree
 
 DEFAULT_SENDERS = {"resolution": ["/dialogue"], "issue": ["/robot_tree"], "object_status": ["/intention"],
                    "object_poses": ["/baxter_sim", "/fake_arm"],
@@ -44,29 +44,24 @@ def caller_of(msg: Any) -> str:
     return (getattr(msg, "_connection_header", None) or {}).get("callerid", "")
 
 
-def _names(param: str, default: List[str], absolute: bool) -> List[str]:
+def _names(param: str, default: List[str]) -> List[str]:
     value = rospy.get_param(param, default)
     if isinstance(value, str):
         value = [v.strip() for v in value.split(",") if v.strip()]
     if not isinstance(value, list) or not all(isinstance(v, str) and v for v in value):
         raise ValueError("parameter %s must be a list of names, got %r" % (param, value))
-    if absolute:
-        return ["/" + v.lstrip("/") for v in value]
-    for agent in value:
-        if name_problem(agent):
-            raise ValueError("parameter %s: agent %s" % (param, name_problem(agent)))
-    return value
+    return ["/" + v.lstrip("/") for v in value]
 
 
 def senders(kind: str) -> List[str]:
     """Caller ids allowed to publish `kind` (resolution, issue, object_status, object_poses, audio,
     answer): /hrc/senders/<kind>."""
-    return _names(names.SENDERS + kind, DEFAULT_SENDERS[kind], absolute=True)
+    return _names(names.SENDERS + kind, DEFAULT_SENDERS[kind])
 
 
 def run_agents() -> List[str]:
     """The agents of the run (/hrc/agents, default robot and human)."""
-    return _names(names.AGENTS, DEFAULT_AGENTS, absolute=False)
+    return plumbing.agents_param(names.AGENTS, DEFAULT_AGENTS)
 
 
 class Inbound:

@@ -65,18 +65,22 @@ def agent_param(name: str, default: str, none_ok: bool = False) -> str:
     """An agent's name: text that can be part of topic names and issue ids (hrc_tree.tree.name_problem);
     with `none_ok`, '' (no agent) too."""
     value = str_param(name, default)
-    if name_problem(value) and not (none_ok and value == ""):
-        raise ValueError("parameter %s: agent %s" % (rospy.resolve_name(name), name_problem(value)))
+    if not (none_ok and value == ""):
+        _check_agents(name, [value])
     return value
 
 
 def agents_param(name: str, default: List[str]) -> List[str]:
     """A list of agents' names (a YAML list or comma-separated), each as for agent_param."""
     value = list_param(name, default)
-    for agent in value:
+    _check_agents(name, value)
+    return value
+
+
+def _check_agents(name: str, agents: List[str]) -> None:
+    for agent in agents:
         if name_problem(agent):
             raise ValueError("parameter %s: agent %s" % (rospy.resolve_name(name), name_problem(agent)))
-    return value
 
 
 def timer_callback(callback: Callable[[Any], None]) -> Callable[[Any], None]:
