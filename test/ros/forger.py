@@ -5,7 +5,8 @@ all run long.
 ~mode `perfect`: well-formed messages that would change the run if believed — answers to the
 robot's real open issue (both winners in turn), a real-looking issue about the burger, each
 object's status saying the person started it, every object at its goal, a spoken "yes" on
-/hrc/audio — from a sender nobody allows. ~mode `content`:
+/hrc/audio, the person's tree status (stamped now) saying every leaf is done — from a sender nobody
+allows. ~mode `content`:
 messages whose contents contradict what they claim, from a sender the launch allows (so that the
 content checks, not the sender check, must catch them): answers to issues never raised, to the
 real issue with another node, another object or a winner who is not one of its agents; issues about a spoon or
@@ -21,7 +22,7 @@ import rospy
 from geometry_msgs.msg import Pose
 from hrc_tree import speech
 from hrc_tree.files import config_file
-from hrc_tree.msg import Audio, Issue, ObjectPoses, ObjectStatus, Resolution
+from hrc_tree.msg import Audio, Issue, NodeStatus, ObjectPoses, ObjectStatus, Resolution, TreeStatus
 from hrc_tree.task_file import load_tree
 
 OBJECTS = ("cup", "teapot", "apple", "burger")
@@ -38,9 +39,14 @@ def main() -> None:
     status = {o: rospy.Publisher("/hrc/objects/%s/status" % o, ObjectStatus, queue_size=10) for o in OBJECTS}
     poses = rospy.Publisher("/hrc/object_poses", ObjectPoses, queue_size=10)
     audio = rospy.Publisher("/hrc/audio", Audio, queue_size=10)
+    human = rospy.Publisher("/hrc/human/tree_status", TreeStatus, queue_size=10)
     said = np.concatenate([speech.synthesize("yes", "en-us", 150, 50), np.zeros(speech.RATE // 2, np.int16)])
     yes = itertools.cycle(speech.chunks(said, 0.02))          # 20 ms a chunk: real time at 50 Hz
-    goals = load_tree(config_file("tea_table.yaml")).objects
+    tree = load_tree(config_file("tea_table.yaml"))
+    goals = tree.objects
+    all_done = TreeStatus(agent="human", kind="human", index=1,
+                          nodes=[NodeStatus(name=n.name, kind=str(n.kind), state="DONE", object=n.object or "")
+                                 for n in tree.nodes])
     at_goal = ObjectPoses(names=list(OBJECTS), poses=[Pose() for _ in OBJECTS])
     for pose, obj in zip(at_goal.poses, OBJECTS):
         pose.position.x, pose.position.y, pose.position.z = goals[obj].goal
@@ -64,6 +70,8 @@ def main() -> None:
             at_goal.header.stamp, at_goal.header.frame_id = rospy.Time.now(), "table"
             poses.publish(at_goal)
             audio.publish(Audio(sample_rate=speech.RATE, samples=next(yes).tolist()))
+            all_done.header.stamp = rospy.Time.now()
+            human.publish(all_done)
         else:
             resolution.publish(Resolution(issue_id="robot-ffff-%d" % k, node="cup", winner="robot", heard="yes"))
             resolution.publish(Resolution(issue_id="nobody-7", node="kettle", winner="robot"))

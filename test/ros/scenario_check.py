@@ -59,6 +59,7 @@ class Recorder:
         self.root: Dict[str, str] = {}
         self.issues: List[Issue] = []
         self.resolutions: List[Resolution] = []
+        self.trees = {a: rospy.get_param("/hrc/senders/tree_status/" + a, ["/%s_tree" % a]) for a in agents}
         for agent in agents:
             rospy.Subscriber("/hrc/%s/tree_status" % agent, TreeStatus, self._status, queue_size=50)
         rospy.Subscriber("/hrc/issue", Issue, self._issue, queue_size=200)
@@ -89,8 +90,9 @@ class Recorder:
 
     def _status(self, msg: TreeStatus) -> None:
         t = msg.header.stamp.to_sec()
-        if msg._connection_header.get("callerid") == rospy.get_name():
-            return                      # the bad_input case's own junk
+        sender = msg._connection_header.get("callerid")
+        if sender == rospy.get_name() or sender not in self.trees.get(msg.agent, ()):
+            return                      # the bad_input case's own junk, a forger's
         seen = self.states[msg.agent]
         if msg.nodes:
             self.root[msg.agent] = msg.nodes[0].name
@@ -299,6 +301,8 @@ class ScenarioCheck(unittest.TestCase):
                            ("/run_report", "/hrc/human/tree_status from %s: it says it is agent 'robot'" % me),
                            ("/run_report", "/hrc/human/tree_status from %s: stamped" % me),
                            ("/run_report", "/hrc/human/tree_status from %s: state 'BOGUS'" % me),
+                           ("/robot_tree", "/hrc/human/tree_status from /forger: only /human_tree"),
+                           ("/run_report", "/hrc/human/tree_status from /forger: only /human_tree"),
                            ("/run_report", "/hrc/resolution from /forger:")):
             self.assertTrue(any(name == node and what in text for name, text in drops),
                             "%s logged no drop of %r: %r (of %d lines from %s)" % (

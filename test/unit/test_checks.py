@@ -110,6 +110,10 @@ def test_only_allowed_senders_pass_and_each_cause_is_logged_once(warnings):
     assert len(warnings) == 2
     assert "dropped /hrc/resolution from /forger: only /dialogue may publish it" in warnings[0]
     assert "from an unknown sender" in warnings[1]
+    allowed = checks.Senders(["/dialogue"], "/hrc/senders/resolution")      # as checks.senders gives them
+    assert not checks.Inbound("robot").allowed("/hrc/resolution", sent(msg.Resolution(), "/forger"), allowed)
+    assert warnings[2].endswith("only /dialogue may publish it (parameter /hrc/senders/resolution)"
+                                " (logged once per cause; later ones are counted)")
 
 
 def test_the_senders_and_agents_come_from_parameters(monkeypatch):
@@ -117,6 +121,7 @@ def test_the_senders_and_agents_come_from_parameters(monkeypatch):
     monkeypatch.setattr(rospy, "get_param", lambda name, default=None: params.get(name, default))
     assert checks.senders("resolution") == ["/dialogue", "/human_script"]
     assert checks.senders("issue") == ["/robot_tree"]
+    assert checks.senders("issue").param == "/hrc/senders/issue"
     assert checks.run_agents() == ["r1", "human"]
     params["/hrc/agents"] = ["r1", "the-human"]
     with pytest.raises(ValueError, match="/hrc/agents: agent 'the-human' is not a name"):
@@ -124,6 +129,27 @@ def test_the_senders_and_agents_come_from_parameters(monkeypatch):
     params["/hrc/senders/issue"] = [3]
     with pytest.raises(ValueError, match="/hrc/senders/issue must be a list of names"):
         checks.senders("issue")
+
+
+def test_each_agents_tree_status_comes_from_its_own_tree_unless_a_parameter_says_otherwise(monkeypatch):
+    params = {"/hrc/senders/tree_status/r2": ["/r2/tree"]}
+    monkeypatch.setattr(rospy, "get_param", lambda name, default=None: params.get(name, default))
+    assert checks.tree_status_senders(["human", "r2"]) == {"human": ["/human_tree"], "r2": ["/r2/tree"]}
+    params["/hrc/senders/tree_status/human"] = {"node": "/human_tree"}
+    with pytest.raises(ValueError, match="/hrc/senders/tree_status/human must be a list of names"):
+        checks.tree_status_senders(["human"])
+
+
+def test_the_stamp_window_is_a_parameter_of_the_run(monkeypatch):
+    params = {}
+    monkeypatch.setattr(rospy, "get_param", lambda name, default=None: params.get(name, default))
+    monkeypatch.setattr(rospy, "resolve_name", lambda name: name)
+    assert checks.stamp_window() == checks.STAMP_WINDOW
+    params["/hrc/stamp_window"] = 2.5
+    assert checks.stamp_window() == 2.5
+    params["/hrc/stamp_window"] = -1
+    with pytest.raises(ValueError, match="/hrc/stamp_window must be a number > 0"):
+        checks.stamp_window()
 
 
 def test_a_tree_status_must_be_its_topics_agent_and_of_now_not_a_recording_played_back():
@@ -135,3 +161,6 @@ def test_a_tree_status_must_be_its_topics_agent_and_of_now_not_a_recording_playe
     assert cause == "stamp" and "3600.0 s from now" in reason
     status.header.stamp = rospy.Time.from_sec(1000.0 + checks.STAMP_WINDOW + 1.0)
     assert checks.tree_status_problem(status, "human", 1000.0)[0] == "stamp"
+    assert checks.tree_status_problem(status, "human", 1000.0, window=30.0) == ("", "")
+    cause, reason = checks.tree_status_problem(status, "human", 1000.0, window=2.5)
+    assert cause == "stamp" and "more than 2.5 s" in reason

@@ -15,8 +15,9 @@ Each check returns why a message is dropped ('' when it is fine). What a message
   (/hrc/senders/audio, default [/microphone, /sim_human, /human_script]), and a typed answer
   (std_msgs/String) from a simulated person (/hrc/senders/answer, default [/sim_human, /human_script]):
   an answer from anyone else could give the robot an object the person holds;
-- a TreeStatus is the agent's of its topic and stamped within STAMP_WINDOW of now (not a recording
-  of another run played back).
+- a TreeStatus is the agent's of its topic, comes from that agent's tree
+  (/hrc/senders/tree_status/<agent>, default [/<agent>_tree]) and is stamped within /hrc/stamp_window
+  (default STAMP_WINDOW) of now (not a recording of another run played back).
 `Inbound` logs a dropped message once per topic, sender and cause, with the reason, and counts
 the rest. The sender is the publisher's caller id from the connection header: unique in a ROS
 graph (the master shuts down a node whose name is taken), but not proof against a forger that
@@ -36,7 +37,7 @@ DEFAULT_SENDERS = {"resolution": ["/dialogue"], "issue": ["/robot_tree"], "objec
                    "audio": ["/microphone", "/sim_human", "/human_script"],
                    "answer": ["/sim_human", "/human_script"]}
 DEFAULT_AGENTS = ["robot", "human"]
-STAMP_WINDOW = 10.0     # s: a tree status stamped farther from now is not of this run
+STAMP_WINDOW = 10.0     # s: a tree status stamped farther from now is not of this run (/hrc/stamp_window)
 
 
 def caller_of(msg: Any) -> str:
@@ -44,19 +45,39 @@ def caller_of(msg: Any) -> str:
     return (getattr(msg, "_connection_header", None) or {}).get("callerid", "")
 
 
-def _names(param: str, default: List[str]) -> List[str]:
+class Senders(List[str]):
+    """Caller ids allowed to publish a kind of message, and the parameter that lists them (named in
+    the log line of a message dropped for its sender, so that a lab knows what to set)."""
+
+    def __init__(self, ids: Sequence[str], param: str) -> None:
+        super().__init__(ids)
+        self.param = param
+
+
+def _names(param: str, default: List[str]) -> Senders:
     value = rospy.get_param(param, default)
     if isinstance(value, str):
         value = [v.strip() for v in value.split(",") if v.strip()]
     if not isinstance(value, list) or not all(isinstance(v, str) and v for v in value):
         raise ValueError("parameter %s must be a list of names, got %r" % (param, value))
-    return ["/" + v.lstrip("/") for v in value]
+    return Senders(["/" + v.lstrip("/") for v in value], param)
 
 
-def senders(kind: str) -> List[str]:
+def senders(kind: str) -> Senders:
     """Caller ids allowed to publish `kind` (resolution, issue, object_status, object_poses, audio,
     answer): /hrc/senders/<kind>."""
     return _names(names.SENDERS + kind, DEFAULT_SENDERS[kind])
+
+
+def tree_status_senders(agents: Sequence[str]) -> Dict[str, Senders]:
+    """Caller ids allowed to publish each agent's tree status: /hrc/senders/tree_status/<agent>,
+    default that agent's tree node, /<agent>_tree (the launch files' name)."""
+    return {a: _names(names.SENDERS + "tree_status/" + a, ["/%s_tree" % a]) for a in agents}
+
+
+def stamp_window() -> float:
+    """How far from now a tree status may be stamped, in s (/hrc/stamp_window, default STAMP_WINDOW)."""
+    return plumbing.number_param(names.STAMP_WINDOW, STAMP_WINDOW)
 
 
 def run_agents() -> List[str]:
@@ -85,7 +106,9 @@ class Inbound:
         """Whether the sender is one of `allowed`; drops (and logs) the message otherwise."""
         if caller_of(msg) in allowed:
             return True
-        self.drop(topic, msg, "sender", "only %s may publish it" % ", ".join(allowed))
+        param = getattr(allowed, "param", "")
+        self.drop(topic, msg, "sender", "only %s may publish it%s" % (", ".join(allowed) or "nobody",
+                                                                      " (parameter %s)" % param if param else ""))
         return False
 
     def poses(self, topic: str, msg: Any, allowed: Sequence[str], frame: str) -> bool:
@@ -128,14 +151,14 @@ def issue_problem(msg: Any, tree: Tree, agents: Sequence[str]) -> Tuple[str, str
     return "", ""
 
 
-def tree_status_problem(msg: Any, topic_agent: str, now: float) -> Tuple[str, str]:
-    """(cause, reason) for a TreeStatus that is not `topic_agent`'s of now; ('', '') when fine."""
+def tree_status_problem(msg: Any, topic_agent: str, now: float, window: float = STAMP_WINDOW) -> Tuple[str, str]:
+    """(cause, reason) for a TreeStatus that is not `topic_agent`'s of now (stamped within `window`
+    s); ('', '') when fine. Its sender is checked apart (Inbound.allowed, tree_status_senders)."""
     if msg.agent != topic_agent:
         return "agent", "it says it is agent %r" % msg.agent
     t = msg.header.stamp.to_sec()
-    if abs(t - now) > STAMP_WINDOW:
-        return "stamp", "stamped %.1f s, %.1f s from now (more than %.0f s: not of this run)" % (t, t - now,
-                                                                                                 STAMP_WINDOW)
+    if abs(t - now) > window:
+        return "stamp", "stamped %.1f s, %.1f s from now (more than %g s: not of this run)" % (t, t - now, window)
     return "", ""
 
 

@@ -16,6 +16,7 @@ HUMAN_GRASP = "/sim/human/grasp"        # std_msgs/String: the object the sim's 
 HUMAN_HAND = "/sim/human/hand"          # geometry_msgs/PointStamped: the sim's hand (ground truth)
 AGENTS = "/hrc/agents"                  # param: the run's agents
 SENDERS = "/hrc/senders/"               # params: /hrc/senders/<kind>, who may publish it
+STAMP_WINDOW = "/hrc/stamp_window"       # param: s from now a tree status may be stamped
 LAUNCH_CHECK = "/hrc/launch_check"      # param: a launch's verdict on its arguments: pending | ok | failed
 FATAL = "/hrc/fatal"                    # param: the first node's FATAL; launch_check ends the launch
 

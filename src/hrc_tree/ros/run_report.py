@@ -8,7 +8,8 @@ wall time — writes it to <~out>/summary.json and the log to <~out>/events.log,
 the task is done, 1 when not), which ends a launch that marks it required. A run ended before
 that (Ctrl-C, another required node) still writes both, marked "interrupted". Issues and answers
 count only from their allowed senders (hrc_tree.ros.checks); a tree status counts only when it is
-the agent's of its topic, stamped within checks.STAMP_WINDOW of now, with states the trees have.
+the agent's of its topic, from that agent's tree (/hrc/senders/tree_status/<agent>), stamped within
+/hrc/stamp_window (10 s) of now, with states the trees have.
 
 Parameters: ~tree (config/tea_table.yaml), ~agents ([robot, human]; [robot] with ~human none),
 ~human (paper | random | none: for the summary), ~out (~/.ros/hrc_tree_demo), ~max_time (300 s),
@@ -59,6 +60,8 @@ class RunReport:
         self.exit_status = 1                             # 0 once the task is done
         self.inbound = checks.Inbound("run_report")
         self.senders = {kind: checks.senders(kind) for kind in ("issue", "resolution")}
+        self.tree_senders = checks.tree_status_senders(self.agents)
+        self.stamp_window = checks.stamp_window()
         for agent in self.agents:
             rospy.Subscriber(names.tree_status(agent), TreeStatus,
                              lambda m, a=agent: self.inbox.put(("status", (m, a))), queue_size=50)
@@ -101,7 +104,9 @@ class RunReport:
         msg, agent = item
         topic = names.tree_status(agent)
         t = msg.header.stamp.to_sec()
-        cause, reason = checks.tree_status_problem(msg, agent, rospy.get_time())
+        if not self.inbound.allowed(topic, msg, self.tree_senders[agent]):
+            return
+        cause, reason = checks.tree_status_problem(msg, agent, rospy.get_time(), self.stamp_window)
         if cause:                                    # (the run's time starts at the first status)
             self.inbound.drop(topic, msg, cause, reason)
             return

@@ -23,7 +23,8 @@ that long at its goal, an object rests there); robot only: ~action (pick_place),
 ~perception_timeout (1 s), ~perception_grace (2 s: still careful after perception is back),
 ~taken_distance (0.05 m: an object moved this far before the grasp was taken by someone else),
 ~issue_repeat (1 s: an open issue is published again, for a dialogue that restarted).
-Global: /hrc/senders/{resolution,issue,object_status}, /hrc/agents (checks).
+Global: /hrc/senders/{resolution,issue,object_status,object_poses}, /hrc/senders/tree_status/<peer>
+(default [/<peer>_tree]), /hrc/stamp_window (10 s), /hrc/agents (checks).
 """
 
 import math
@@ -141,6 +142,8 @@ class TaskTreeNode:
         self.log = plumbing.LogOnce()
         self.inbound = checks.Inbound(self.agent)
         self.senders = {kind: checks.senders(kind) for kind in checks.DEFAULT_SENDERS}
+        self.peer_senders = checks.tree_status_senders(self.peers)
+        self.stamp_window = checks.stamp_window()
         self.run_agents = checks.run_agents()
         self.book = checks.IssueBook(self.leaf_objects)
         self.inbox = plumbing.Inbox()
@@ -368,7 +371,9 @@ class TaskTreeNode:
         for what, item in items:
             if what == "peer":
                 msg, received, peer = item
-                cause, problem = checks.tree_status_problem(msg, peer, now)
+                if not self.inbound.allowed(names.tree_status(peer), msg, self.peer_senders[peer]):
+                    continue
+                cause, problem = checks.tree_status_problem(msg, peer, now, self.stamp_window)
                 if cause:
                     self.inbound.drop(names.tree_status(peer), msg, cause, problem)
                     continue
