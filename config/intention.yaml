@@ -74,3 +74,7 @@ intention:                     # SimScore / Chance / Started / Done (hrc_tree.in
                                # intermediate point, then one to the stop: a via point, a hesitation); 0: none.
                                # 0.15: fewer wrong Started, but later ones (bench/README, "Two submovements")
   bayes_via_spread: 0.08       # m: spread of that intermediate point across the way (along it: 0.5 ± 0.3 of it)
+  bayes_pause: 0.0             # prior share of reaches that pause or slow down on their own path (a quarter,
+                               # half or three quarters of the way, then the rest); 0: none. 0.3: hesitant
+                               # reaches led by their target 7-10 points more often at half, Started no
+                               # earlier by half, later ones earlier; 1.8 times the computing (bench/README)

@@ -128,6 +128,7 @@ class IntentionConfig:
     bayes_odds: float = 20.0           # rule bayes: hypotheses within this factor of the most likely tie
     bayes_two: float = 0.0             # rule bayes: prior share of reaches made of two submovements
     bayes_via_spread: float = 0.08     # m: rule bayes, spread of their intermediate point across the way
+    bayes_pause: float = 0.0           # rule bayes: prior share of reaches whose progress pauses on the way
 
     def __post_init__(self) -> None:
         if self.rule not in RULES:
@@ -140,6 +141,9 @@ class IntentionConfig:
                 raise ValueError("%s must be [shortest, longest] with 0 < shortest <= longest" % name)
         if not self.bayes_profiles or not all(0.05 <= p <= 0.95 for p in self.bayes_profiles):
             raise ValueError("bayes_profiles must be one or more velocity peaks in [0.05, 0.95]")
+        if self.bayes_two + self.bayes_pause >= 0.99:
+            raise ValueError("bayes_two and bayes_pause together must be below 0.99 (the rest is the share of "
+                             "single reaches), got %g + %g" % (self.bayes_two, self.bayes_pause))
 
     def margin_frames(self) -> float:
         """The Started margin in Chance units: margin_s × frame_rate if margin_s is set, else margin."""
@@ -346,7 +350,8 @@ class _Family:
     weighted sums of their products that the Gaussian integrals need."""
 
     def __init__(self, onsets: np.ndarray, per_onset: int, t0: np.ndarray, log_prior: np.ndarray,
-                 bases: Callable[[float], Tuple[np.ndarray, np.ndarray, np.ndarray]]) -> None:
+                 bases: Callable[[float], Tuple[np.ndarray, np.ndarray, np.ndarray]], along_path: bool) -> None:
+        self.along_path = along_path    # X is the reach's skew and curve (else an intermediate point)
         self.onsets = onsets
         self.per_onset = per_onset
         self.t0 = t0                    # each hypothesis's onset (rows: onset-major)
@@ -425,13 +430,21 @@ class BayesRule:
     pause). P is Gaussian around the middle of the way (_VIA_ALONG × L_i along it, ``bayes_via_spread``
     across), so a path that first heads elsewhere still tells its target once it turns towards it.
 
+    Opt-in (``bayes_pause`` > 0, measured in bench/README): a share ``bayes_pause`` of the reaches
+    pauses or slows down on the way: the single reach's own path (its stop, skew and curve), with
+    s = α·minimum-jerk((t − t0)/T₁) + (1 − α)·minimum-jerk((t − t0 − r·T₁)/T₂): α ∈ _PAUSE_SHARES of
+    the way, then the rest, T₁ and T₂ over _PAUSE_DURATIONS, r ∈ _PAUSE_STARTS. A hand that stops a
+    share of the way to a far object then reads as a pause on the way to it, not only as a stop
+    short of an object nearer.
+
     *No object* (a return, a fidget): the movement ends anywhere (``bayes_null_spread`` around the
     rest) and bows either way (or passes any intermediate point, in the same share of two
-    submovements); once the person's rest places are learned (where their movements for
-    no object came to rest, :meth:`hrc_tree.person.PersonModel.rest_places`), mostly there; its
-    prior is ``bayes_null``. When even the best hypothesis fits the
-    path worse than the noise (χ² per degree of freedom κ > 1), the likelihood is tempered by 1/κ: a
-    path none of the models follows is weaker evidence than its frames' count.
+    submovements; or pauses on the way, in the same share of pauses); once the person's rest
+    places are learned (where their movements for no object came to rest,
+    :meth:`hrc_tree.person.PersonModel.rest_places`), mostly there; its prior is ``bayes_null``.
+    When even the best hypothesis fits the path worse than the noise (χ² per degree of freedom
+    κ > 1), the likelihood is tempered by 1/κ: a path none of the models follows is weaker evidence
+    than its frames' count.
     SimScore_i = P(i | path); rank = log P(i | path), the rank of *no object* log P(none | path);
     hypotheses within a factor ``bayes_odds`` of the most likely one tie. The person's reach is
     learned from the single-submovement hypotheses (:meth:`estimate`).
@@ -446,6 +459,9 @@ class BayesRule:
     _SUB_DURATIONS = (0.3, 0.48, 0.75, 1.2)   # s: each submovement's duration
     _SUB_STARTS = (0.4, 0.6, 0.8, 1.0, 1.3, 1.7)   # the second's start, × the first's duration
     _VIA_ALONG = (0.5, 0.3)                   # the intermediate point along the way: mean, sd (× L_i)
+    _PAUSE_SHARES = (0.25, 0.5, 0.75)         # the share of the way before a pause
+    _PAUSE_DURATIONS = (0.3, 0.48, 0.75)      # s: each submovement's duration
+    _PAUSE_STARTS = (0.8, 1.1, 1.5, 2.0)      # the second's start, × the first's duration
     cumulative = False  # the posterior already sums the evidence: Started goes by it alone
 
     def __init__(self, config: IntentionConfig, episode: Episode) -> None:
@@ -479,11 +495,13 @@ class BayesRule:
         self._objects: Optional[np.ndarray] = None
         self._object_prior = episode.objects
         self.kappa = 1.0                # the last score's misfit (see misfit)
-        two = config.bayes_two
-        self.single = self._single_family(config, episode, math.log(1.0 - two))
+        two, pause = config.bayes_two, config.bayes_pause
+        self.single = self._single_family(config, episode, math.log(1.0 - two - pause))
         self.families = [self.single]
         if two > 0:
             self.families.append(self._two_family(episode, math.log(two)))
+        if pause > 0:
+            self.families.append(self._pause_family(episode, math.log(pause)))
         for t, position in episode.track:
             self.update(np.asarray(position, dtype=float), t)
 
@@ -515,27 +533,45 @@ class BayesRule:
             s = _table_lookup(tables, k, (t - t0) * inv_t)
             return 1.0 - s, s, np.sin(math.pi * s)
 
-        return _Family(onsets, per_onset, t0, log_prior, bases)
+        return _Family(onsets, per_onset, t0, log_prior, bases, along_path=True)
+
+    def _two_step_grid(self, episode: Episode, log_share: float, durations: Sequence[float],
+                       starts: Sequence[float], shares: Sequence[float] = (1.0,)) -> Tuple[Any, ...]:
+        """Timings of two submovements, onset × share × the first's duration × the second's start ×
+        its duration (rows onset-major): (onsets, t0, share, 1/T₁, the second's start, 1/T₂, the
+        log prior of each, rows per onset)."""
+        onsets = np.arange(episode.detected - self._T0_LEAD, episode.detected + self._T0_AFTER + 1e-9,
+                           self._SUB_T0_STEP)
+        grid_t0, grid_a, grid_t1, grid_r, grid_t2 = np.meshgrid(onsets, shares, durations, starts, durations,
+                                                                indexing="ij")
+        t0, t1 = grid_t0.ravel(), grid_t1.ravel()
+        return (onsets, t0, grid_a.ravel(), 1.0 / t1, t0 + grid_r.ravel() * t1, 1.0 / grid_t2.ravel(),
+                np.full(t0.size, log_share - math.log(t0.size)), t0.size // onsets.size)
 
     def _two_family(self, episode: Episode, log_share: float) -> _Family:
         """Two-submovement reaches: onset × the first's duration × the second's start × its duration."""
-        onsets = np.arange(episode.detected - self._T0_LEAD, episode.detected + self._T0_AFTER + 1e-9,
-                           self._SUB_T0_STEP)
-        grid_t0, grid_t1, grid_r, grid_t2 = np.meshgrid(onsets, self._SUB_DURATIONS, self._SUB_STARTS,
-                                                        self._SUB_DURATIONS, indexing="ij")
-        t0 = grid_t0.ravel()
-        inv_t1 = 1.0 / grid_t1.ravel()
-        start2 = t0 + grid_r.ravel() * grid_t1.ravel()
-        inv_t2 = 1.0 / grid_t2.ravel()
-        per_onset = t0.size // onsets.size
-        log_prior = np.full(t0.size, log_share - math.log(t0.size))
+        onsets, t0, _, inv_t1, start2, inv_t2, log_prior, per_onset = self._two_step_grid(
+            episode, log_share, self._SUB_DURATIONS, self._SUB_STARTS)
 
         def bases(t: float) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
             s1 = min_jerk((t - t0) * inv_t1)
             s2 = min_jerk((t - start2) * inv_t2)
             return 1.0 - s1, s2, s1 - s2
 
-        return _Family(onsets, per_onset, t0, log_prior, bases)
+        return _Family(onsets, per_onset, t0, log_prior, bases, along_path=False)
+
+    def _pause_family(self, episode: Episode, log_share: float) -> _Family:
+        """Reaches whose progress pauses: along the single reach's own path (its stop, skew and curve),
+        a first submovement covers a share α of the way, a second one the rest; onset × α × the
+        first's duration × the second's start × its duration."""
+        onsets, t0, share, inv_t1, start2, inv_t2, log_prior, per_onset = self._two_step_grid(
+            episode, log_share, self._PAUSE_DURATIONS, self._PAUSE_STARTS, self._PAUSE_SHARES)
+
+        def bases(t: float) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+            s = share * min_jerk((t - t0) * inv_t1) + (1.0 - share) * min_jerk((t - start2) * inv_t2)
+            return 1.0 - s, s, np.sin(math.pi * s)
+
+        return _Family(onsets, per_onset, t0, log_prior, bases, along_path=True)
 
     def update(self, hand: np.ndarray, t: float) -> None:
         """One more sample of the hand on the table plane, weighted by the share of a noise
@@ -551,7 +587,7 @@ class BayesRule:
 
     def _third_prior(self, family: _Family, length: np.ndarray) -> Tuple[np.ndarray, np.ndarray, float, float]:
         """The prior of a family's third term per object: (mean, precision) along the way, across it."""
-        if family is self.single:       # the skew (× L_i) and the curve
+        if family.along_path:           # the skew (× L_i) and the curve
             (mean_k, sd_k), (mean_c, sd_c) = self.priors.skew, self.priors.curve
             return mean_k * length, (sd_k * length) ** -2, mean_c, sd_c ** -2
         along, spread = self._VIA_ALONG  # the intermediate point
@@ -599,7 +635,7 @@ class BayesRule:
         + b·C (C: the curve, or an intermediate point anywhere around the rest)."""
         w = self._inv_noise2
         pr = self._prior_rest
-        pc = self.priors.curve[1] ** -2 if family is self.single else self._prior_null_end
+        pc = self.priors.curve[1] ** -2 if family.along_path else self._prior_null_end
         mm, mg, mb, gg, gb, bb = family.products(rows)
         chi2 = np.zeros(rows.size)
         log_norm = np.zeros(rows.size)
@@ -1173,6 +1209,7 @@ INTENTION_FIELDS: Dict[str, FieldParser] = {
     "bayes_odds": in_range(1.0),
     "bayes_two": in_range(0.0, 0.99),
     "bayes_via_spread": in_range(0.0, low_open=True),
+    "bayes_pause": in_range(0.0, 0.99),
 }
 
 
