@@ -28,15 +28,18 @@ asr:                       # the yes/no recogniser (hrc_tree.speech.YesNoRecogni
                            #     from a synthesiser or a muted microphone upsets the recogniser)
   beam: 1.0e-60            # pocketsphinx's beams for the answer grammars (pruning of HMM states, of word
   word_beam: 1.0e-40       #     exits); wider than its defaults (1e-48, 7e-29): +2 points right on the bench
+  all_senones: true        # score every senone in every frame (pocketsphinx's compallsen): the grammars'
+                           #     scores then share one per-frame normaliser and compare; +6-8 points right
+                           #     on the bench, a third of the no answers heard as a yes (bench/README.md)
                            # The answer's polarity: the grammar of the yes phrasings and the one of the
                            # no phrasings decode the whole utterance, a free phone loop decodes it as
                            # it is spoken; scores are pocketsphinx's per 10 ms frame. Tuned on a run of
                            # the bench's tune split (bench/README.md); a yes must be clear, a no less so
                            # (a no yields the object to the person, as an unanswered question does).
-  yes_margin: 12.0         # a yes beats the best no path by at least this ...
+  yes_margin: 4.5          # a yes beats the best no path (there must be one) by at least this ...
   yes_free: 12.0           # ... the phone loop beats it by at most this ...
-  yes_score: 9.0           # ... and the first less the second is at least this (off-question speech
-                           #     passed the first two as a yes: "what was that" heard as "go for it")
+  yes_score: 16.0          # ... and the first less the second is at least this (off-question speech
+                           #     passed the first two as a yes: "look at that" heard as "go ahead thanks")
   no_margin: 0.1           # a no beats the best yes path by at least this ...
   no_free: 100.0           # ... and the phone loop beats it by at most this (in effect off)
 

@@ -259,10 +259,12 @@ class ASRConfig:
     noise_floor: float = 10.0     # std dev (LSB) of the noise mixed in before decoding
     beam: float = 1e-60           # pocketsphinx's beams for the answer grammars (pruning of HMM states and
     word_beam: float = 1e-40      # ... of word exits); wider than its defaults (1e-48, 7e-29)
+    all_senones: bool = True      # score every senone of every frame (pocketsphinx's compallsen): the
+    #                               decoders' scores of one utterance then share one per-frame normaliser
     # Scores: pocketsphinx's path scores per 10 ms frame (about 0.1 nat), on the same audio.
-    yes_margin: float = 12.0      # a yes: its best path beats the best no path by at least this ...
+    yes_margin: float = 4.5       # a yes: its best path beats the best no path by at least this ...
     yes_free: float = 12.0        # ... the free phone loop beats it by at most this ...
-    yes_score: float = 9.0        # ... and the first less the second is at least this (it takes the object)
+    yes_score: float = 16.0       # ... and the first less the second is at least this (it takes the object)
     no_margin: float = 0.1        # a no: its best path beats the best yes path by at least this ...
     no_free: float = 100.0        # ... and the free phone loop beats it by at most this
 

@@ -407,8 +407,10 @@ class YesNoRecognizer:
     phrasings, and with a free phone loop. The polarity whose grammar explains the audio best is the
     answer if it beats the other polarity by `yes_margin` / `no_margin` and the phone loop does not
     beat it by more than `yes_free` / `no_free` (per frame), and a yes's margin less the phone loop's
-    lead is at least `yes_score`; otherwise the answer is unclear. Its words must also read as that
-    polarity as a whole (hrc_tree.dialogue.classify).
+    lead is at least `yes_score`; otherwise the answer is unclear. A yes also needs a path of the no
+    grammar to beat (a no, which yields, needs none). Its words must also read as that polarity as a
+    whole (hrc_tree.dialogue.classify). With `all_senones` (the default) every senone is scored in
+    every frame, so the decoders' per-frame normalisers are the same and their scores compare.
 
     The grammars take the whole utterance at once (its own cepstral mean: +9 points right on the
     bench against decoding it as it comes, with the last voice's mean); in a stream they decode it as
@@ -428,7 +430,8 @@ class YesNoRecognizer:
         # bestpath off: its lattice search returned paths that end inside the grammar ("no need thank")
         # and took ten times as long (bench/README.md).
         def decoder(**beams: float) -> "pocketsphinx.Decoder":
-            return pocketsphinx.Decoder(lm=None, samprate=RATE, loglevel="FATAL", bestpath=False, **beams)
+            return pocketsphinx.Decoder(lm=None, samprate=RATE, loglevel="FATAL", bestpath=False,
+                                        compallsen=self.config.all_senones, **beams)
         self._polarity = {YES: decoder(beam=self.config.beam, pbeam=self.config.beam, wbeam=self.config.word_beam),
                           NO: decoder(beam=self.config.beam, pbeam=self.config.beam, wbeam=self.config.word_beam)}
         self._free = decoder()
@@ -547,8 +550,8 @@ class YesNoRecognizer:
         above it, fails (its ASRConfig key); '' if it passes them all."""
         c = self.config
         checks: Tuple[Tuple[str, bool], ...]
-        if polarity == YES:
-            checks = (("yes_margin", margin >= c.yes_margin), ("yes_free", free <= c.yes_free),
+        if polarity == YES:      # (an infinite margin: the no grammar found no path to weigh the yes against)
+            checks = (("yes_margin", c.yes_margin <= margin < math.inf), ("yes_free", free <= c.yes_free),
                       ("yes_score", margin - free >= c.yes_score))
         else:
             checks = (("no_margin", margin >= c.no_margin), ("no_free", free <= c.no_free))

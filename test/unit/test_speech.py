@@ -262,6 +262,16 @@ def test_each_confidence_check_can_make_an_answer_unclear_and_names_itself(answe
             assert (heard.words, heard.answer, heard.rejected) == (speech.UNCLEAR, None, key)
 
 
+def test_a_yes_needs_a_no_path_to_beat_and_a_no_needs_none():
+    """When the no grammar finds no path, the yes margin is infinite; that is no evidence for a yes
+    (on the bench a "no it's mine" in babble came out so as "please go ahead"), so the yes is
+    unclear. A no, which yields the object, stands without a yes path."""
+    recognizer = speech.YesNoRecognizer()
+    assert recognizer._failed_check(YES, float("inf"), 0.0) == "yes_margin"
+    assert recognizer._failed_check(YES, recognizer.config.yes_score + 1.0, 0.0) == ""
+    assert recognizer._failed_check(NO, float("inf"), 0.0) == ""
+
+
 @needs_espeak
 def test_a_streamed_answer_reaches_a_waiting_negotiator(recognizer, answers):
     clip = next(a for a in answers if a[0] == "i'll do it" and a[1] == "en-gb")[-1]
