@@ -25,6 +25,7 @@ from std_srvs.srv import Trigger
 import rosgraph
 from hrc_tree import dialogue
 from hrc_tree.msg import Issue, NodeStatus, ObjectPoses, ObjectStatus, Resolution, TreeStatus
+from hrc_tree.ros import checks
 from rosgraph_msgs.msg import Log
 from hrc_tree.files import config_file
 from hrc_tree.task_file import load_tree
@@ -59,7 +60,7 @@ class Recorder:
         self.root: Dict[str, str] = {}
         self.issues: List[Issue] = []
         self.resolutions: List[Resolution] = []
-        self.trees = {a: rospy.get_param("/hrc/senders/tree_status/" + a, ["/%s_tree" % a]) for a in agents}
+        self.trees = checks.tree_status_senders(agents)      # the trees' own statuses, not junk or forgeries
         for agent in agents:
             rospy.Subscriber("/hrc/%s/tree_status" % agent, TreeStatus, self._status, queue_size=50)
         rospy.Subscriber("/hrc/issue", Issue, self._issue, queue_size=200)
