@@ -1,8 +1,13 @@
 """The package's shared enumerations: a node's state, a node's kind, an agent's kind, what an
-engine asks of its executor, and what a line of the dialogue is. Each is a `str` enum, so that its members
+engine asks of its executor, and what a line of the dialogue is; and how far a message's stamp may lie
+from when it arrives. Each is a `str` enum, so that its members
 are the very strings that travel in messages and files ("DONE", "LEAF", "robot", "start") and compare equal to them."""
 
 import enum
+
+# s: a tree status stamped farther than this from when it arrives is not believed: live, not of this run
+# (hrc_tree.ros.checks, parameter /hrc/stamp_window); in a bag, drawn at its receive time (hrc_tree.timeline)
+STAMP_WINDOW = 10.0
 
 
 class _Named(str, enum.Enum):

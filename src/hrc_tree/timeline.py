@@ -1,10 +1,10 @@
 """The paper's Fig. 5 from a recorded bag: every node's state over time, per agent.
 
-    rosrun hrc_tree timeline BAG [-o fig5.png] [--csv out.csv] [--leaves-only]
+    rosrun hrc_tree timeline BAG [-o fig5.png] [--csv out.csv] [--leaves-only] [--stamp-window S]
 
 Reads every /hrc/<agent>/tree_status, /hrc/issue and /hrc/resolution message of the bag (times:
 the messages' header stamps, the bag's receive time for an unstamped one or one stamped more than
-STAMP_WINDOW away from it; origin: the first of them), turns the state changes into intervals
+--stamp-window away from it; origin: the first of them), turns the state changes into intervals
 (:func:`intervals`, pure) and draws one panel per agent (robots first, then the human, then
 others), one row per node in tree order (inner nodes lighter), coloured bars per state, collisions
 and answers as vertical lines. Headless (Agg).
@@ -22,7 +22,7 @@ import sys
 from dataclasses import dataclass, field
 from typing import Any, Dict, Iterable, List, NamedTuple, Optional, Sequence, Tuple
 
-from hrc_tree.common import Kind, State
+from hrc_tree.common import STAMP_WINDOW, Kind, State
 
 # Fig. 5: brown inactive, orange active, green working, blue done.
 COLOURS = {State.INACTIVE: "#8c564b", State.ACTIVE: "#ff8c00", State.WORKING: "#2ca02c", State.DONE: "#1f77b4"}
@@ -30,7 +30,6 @@ ISSUE_COLOUR = "#d62728"
 ANSWER_COLOUR = "#444444"
 STATUS_TOPIC = re.compile(r"^/hrc/([^/]+)/tree_status$")
 MARKER_TYPES = {"/hrc/issue": "hrc_tree/Issue", "/hrc/resolution": "hrc_tree/Resolution"}
-STAMP_WINDOW = 10.0     # s: a header stamp further than this from the bag's receive time is not believed
 
 Snapshot = Tuple[float, str, Sequence[Tuple[str, str]]]    # (t, agent, [(node, state), …] in tree order)
 
@@ -122,20 +121,21 @@ class Recording:
         return sorted({a for _t, a, _n in self.snapshots}, key=key)
 
 
-def _stamp(msg: object, received: float) -> Tuple[float, bool]:
+def _stamp(msg: object, received: float, window: float) -> Tuple[float, bool]:
     """The message's time: its header stamp, or the receive time (and True) when it has none or
-    one further than STAMP_WINDOW from the receive time (a clock mix-up or a forged stamp)."""
+    one further than `window` s from the receive time (a clock mix-up or a forged stamp)."""
     header = getattr(msg, "header", None)
     t = header.stamp.to_sec() if header is not None else 0.0
     if t <= 0:
         return received, False
-    if abs(t - received) > STAMP_WINDOW:
+    if abs(t - received) > window:
         return received, True
     return t, False
 
 
-def read_bag(path: str) -> Recording:
-    """The tree statuses, issues and resolutions of a bag (TimelineError when it has none or is bad)."""
+def read_bag(path: str, window: float = STAMP_WINDOW) -> Recording:
+    """The tree statuses, issues and resolutions of a bag (TimelineError when it has none or is bad);
+    a stamp farther than `window` s from the receive time is replaced by it."""
     if not os.path.exists(path):
         raise TimelineError("%s: no such file" % path)
     if os.path.isdir(path):
@@ -159,7 +159,7 @@ def read_bag(path: str) -> Recording:
             raw: List[Tuple[str, Any, float]] = []
             retimed: Dict[str, int] = {}
             for topic, msg, t in bag.read_messages(topics=wanted):
-                stamp, off = _stamp(msg, t.to_sec())
+                stamp, off = _stamp(msg, t.to_sec(), window)
                 raw.append((topic, msg, stamp))
                 retimed[topic] = retimed.get(topic, 0) + off
     except TimelineError:
@@ -170,8 +170,8 @@ def read_bag(path: str) -> Recording:
             EOFError) as err:
         raise TimelineError("%s: not a readable bag (%s)" % (path, str(err) or type(err).__name__))
     rec = _recording(raw)
-    rec.warnings = warnings + ["%s: %d messages stamped more than %.0f s from when the bag received them: "
-                               "drawn at the receive time" % (t, n, STAMP_WINDOW)
+    rec.warnings = warnings + ["%s: %d messages stamped more than %g s from when the bag received them: "
+                               "drawn at the receive time" % (t, n, window)
                                for t, n in sorted(retimed.items()) if n]
     return rec
 
@@ -300,14 +300,19 @@ def main(argv: Optional[List[str]] = None) -> int:
     parser.add_argument("--csv", help="also write the intervals: t_start,t_end,agent,node,state")
     parser.add_argument("--leaves-only", action="store_true", help="rows for the leaves only")
     parser.add_argument("--title", help="the figure's title (default: the bag's file name)")
+    parser.add_argument("--stamp-window", type=float, default=STAMP_WINDOW, metavar="S",
+                        help="a stamp farther than S s from the bag's receive time is drawn at the receive "
+                             "time (default %g, the run's /hrc/stamp_window default)" % STAMP_WINDOW)
     args = parser.parse_args(sys.argv[1:] if argv is None else argv)
+    if not args.stamp_window > 0:
+        parser.error("--stamp-window must be > 0 s, got %g" % args.stamp_window)
     output = args.output or os.path.splitext(args.bag)[0] + ".png"
     problem = _output_problem(output, args.bag)
     if problem:
         print("hrc_tree: error: -o %s: %s" % (output, problem), file=sys.stderr)
         return 2
     try:
-        rec = read_bag(args.bag)
+        rec = read_bag(args.bag, args.stamp_window)
         rows = intervals(rec.snapshots, rec.end)
         if args.csv:
             write_csv(args.csv, rows)

@@ -239,3 +239,24 @@ def test_a_topic_of_another_type_is_left_out_and_absurd_stamps_are_redrawn_at_re
     assert "/hrc/robot/tree_status: 1 messages stamped more than 10 s from when the bag received them" in captured.err
     assert "1 agents" in captured.out and "0 collisions" in captured.out
     assert timeline.read_bag(path).end < 1.0                  # not a year long
+
+
+def test_the_stamp_window_is_an_option(tmp_path, capsys):
+    msg = messages()
+    import rosbag
+    import rospy
+    path = str(tmp_path / "late.bag")
+    with rosbag.Bag(path, "w") as bag:               # every status stamped 0.5 s before it was received
+        for k in range(10):
+            bag.write("/hrc/robot/tree_status", status(msg, "robot", "robot", 100.0 + 0.05 * k, ["ACTIVE"] * len(TEA)),
+                      rospy.Time.from_sec(100.5 + 0.05 * k))
+    assert timeline.read_bag(path).warnings == []
+    assert timeline.read_bag(path, 0.3).warnings == [
+        "/hrc/robot/tree_status: 10 messages stamped more than 0.3 s from when the bag received them: "
+        "drawn at the receive time"]
+    assert timeline.main([path, "-o", str(tmp_path / "late.png"), "--stamp-window", "0.3"]) == 0
+    assert "10 messages stamped more than 0.3 s" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exit_:
+        timeline.main([path, "--stamp-window", "0"])
+    assert exit_.value.code == 2
+    assert "--stamp-window must be > 0 s, got 0" in capsys.readouterr().err

@@ -15,6 +15,8 @@ Each check returns why a message is dropped ('' when it is fine). What a message
   (/hrc/senders/audio, default [/microphone, /sim_human, /human_script]), and a typed answer
   (std_msgs/String) from a simulated person (/hrc/senders/answer, default [/sim_human, /human_script]):
   an answer from anyone else could give the robot an object the person holds;
+- a dialogue line (hrc_tree/DialogueEvent, shown and logged, never acted on) comes from the dialogue
+  or a simulated person (/hrc/senders/dialogue, default [/dialogue, /sim_human, /human_script]);
 - a TreeStatus is the agent's of its topic, comes from that agent's tree
   (/hrc/senders/tree_status/<agent>, default [/<agent>_tree]) and is stamped within /hrc/stamp_window
   (default STAMP_WINDOW) of now (not a recording of another run played back).
@@ -29,15 +31,15 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import rospy
 
+from hrc_tree.common import STAMP_WINDOW
 from hrc_tree.ros import names, plumbing
 from hrc_tree.tree import Tree
 
 DEFAULT_SENDERS = {"resolution": ["/dialogue"], "issue": ["/robot_tree"], "object_status": ["/intention"],
                    "object_poses": ["/baxter_sim", "/fake_arm"],
                    "audio": ["/microphone", "/sim_human", "/human_script"],
-                   "answer": ["/sim_human", "/human_script"]}
+                   "answer": ["/sim_human", "/human_script"], "dialogue": ["/dialogue", "/sim_human", "/human_script"]}
 DEFAULT_AGENTS = ["robot", "human"]
-STAMP_WINDOW = 10.0     # s: a tree status stamped farther from now is not of this run (/hrc/stamp_window)
 
 
 def caller_of(msg: Any) -> str:
@@ -65,7 +67,7 @@ def _names(param: str, default: List[str]) -> Senders:
 
 def senders(kind: str) -> Senders:
     """Caller ids allowed to publish `kind` (resolution, issue, object_status, object_poses, audio,
-    answer): /hrc/senders/<kind>."""
+    answer, dialogue): /hrc/senders/<kind>."""
     return _names(names.SENDERS + kind, DEFAULT_SENDERS[kind])
 
 

@@ -59,7 +59,7 @@ class RunReport:
         self.finished = False
         self.exit_status = 1                             # 0 once the task is done
         self.inbound = checks.Inbound("run_report")
-        self.senders = {kind: checks.senders(kind) for kind in ("issue", "resolution")}
+        self.senders = {kind: checks.senders(kind) for kind in ("issue", "resolution", "dialogue", "object_poses")}
         self.tree_senders = checks.tree_status_senders(self.agents)
         self.stamp_window = checks.stamp_window()
         for agent in self.agents:
@@ -150,10 +150,14 @@ class RunReport:
 
     def _on_line(self, msg: DialogueEvent) -> None:
         """A dialogue line, at the time it carries."""
+        if not self.inbound.allowed(names.DIALOGUE, msg, self.senders["dialogue"]):
+            return
         self.say("dialogue: %s" % dialogue.describe(msg.speaker, msg.kind, msg.text),
                  msg.header.stamp.to_sec() or rospy.get_time())
 
     def _on_poses(self, msg: ObjectPoses) -> None:
+        if not self.inbound.allowed(names.OBJECT_POSES, msg, self.senders["object_poses"]):
+            return
         for name, pose in zip(msg.names, msg.poses):
             self.poses[name] = (pose.position.x, pose.position.y, pose.position.z)
 

@@ -7,6 +7,10 @@ parameter ~tree; default the package's config/tea_table.yaml), with its state in
 paper's Fig. 5, its activation level and potential; under the trees the last Issue, its answer and
 the last /hrc/dialogue lines. Agents: `--agents`, or every /hrc/<agent>/tree_status topic published
 (looked up again every second). Callbacks only store the latest message; a 5 Hz timer redraws.
+What it shows is checked as the other nodes check it (hrc_tree.ros.checks): a tree status from its
+agent's tree, stamped within /hrc/stamp_window of now; an Issue from a robot's tree, a Resolution
+from the dialogue, a dialogue line from the dialogue or a person's stand-in. What is dropped is
+logged once per cause; `--any-sender` shows every message, e.g. of a bag played back.
 `--once` waits for one status from each agent, prints one snapshot (plain when stdout is not a
 terminal) and exits 0, or 1 when a status does not come within `--timeout` seconds.
 """
@@ -25,7 +29,7 @@ import rospy
 from hrc_tree import view
 from hrc_tree.files import default_config
 from hrc_tree.msg import DialogueEvent, Issue, Resolution, TreeStatus
-from hrc_tree.ros import names
+from hrc_tree.ros import checks, names
 from hrc_tree.task_file import load_tree
 from hrc_tree.tree import TreeError
 
@@ -44,6 +48,8 @@ def parse_args(argv: List[str]) -> argparse.Namespace:
     parser.add_argument("--rate", type=float, default=5.0, help="redraws per second (5)")
     parser.add_argument("--dialogue", type=int, default=5, metavar="N", help="dialogue lines shown (5)")
     parser.add_argument("--no-color", action="store_true", help="no colours even on a terminal")
+    parser.add_argument("--any-sender", action="store_true",
+                        help="show messages from any sender and at any stamp (a bag played back)")
     args = parser.parse_args(argv)
     if args.agents is not None:
         args.agents = [a.strip() for a in args.agents.split(",") if a.strip()]
@@ -60,8 +66,13 @@ def parse_args(argv: List[str]) -> argparse.Namespace:
 class TreeView:
     """Subscriptions (store the latest message only) and the snapshot they make."""
 
-    def __init__(self, agents: Optional[List[str]], node_depths: Dict[str, int], dialogue_lines: int) -> None:
+    def __init__(self, agents: Optional[List[str]], node_depths: Dict[str, int], dialogue_lines: int,
+                 any_sender: bool = False) -> None:
         self.fixed = agents is not None
+        self.any_sender = any_sender
+        self.inbound = checks.Inbound("tree_view")
+        self.senders = {kind: checks.senders(kind) for kind in ("issue", "resolution", "dialogue")}
+        self.stamp_window = checks.stamp_window()
         self.node_depths = node_depths
         self.lock = threading.Lock()
         self.latest: Dict[str, Tuple[TreeStatus, float]] = {}
@@ -74,13 +85,21 @@ class TreeView:
         self.changed = threading.Event()
         for agent in agents or []:
             self.watch(agent)
-        rospy.Subscriber(names.ISSUE, Issue, self._store("issue"), queue_size=10)
-        rospy.Subscriber(names.RESOLUTION, Resolution, self._store("resolution"), queue_size=10)
-        rospy.Subscriber(names.DIALOGUE, DialogueEvent, lambda msg: self.dialogue.append(
-            view.dialogue_text(msg.header.stamp.to_sec(), msg.speaker, msg.kind, msg.text)), queue_size=20)
+        rospy.Subscriber(names.ISSUE, Issue, self._store("issue", names.ISSUE), queue_size=10)
+        rospy.Subscriber(names.RESOLUTION, Resolution, self._store("resolution", names.RESOLUTION), queue_size=10)
+        rospy.Subscriber(names.DIALOGUE, DialogueEvent, self._dialogue_line, queue_size=20)
 
-    def _store(self, what: str) -> Any:
+    def _trusted(self, topic: str, msg: Any, allowed: List[str]) -> bool:
+        return self.any_sender or self.inbound.allowed(topic, msg, allowed)
+
+    def _dialogue_line(self, msg: DialogueEvent) -> None:
+        if self._trusted(names.DIALOGUE, msg, self.senders["dialogue"]):
+            self.dialogue.append(view.dialogue_text(msg.header.stamp.to_sec(), msg.speaker, msg.kind, msg.text))
+
+    def _store(self, what: str, topic: str) -> Any:
         def callback(msg: Any) -> None:
+            if not self._trusted(topic, msg, self.senders[what]):
+                return
             old = getattr(self, what)
             if what == "issue" and old is not None and old.id == msg.id:
                 return                    # an open issue published again: keep when it was raised
@@ -92,13 +111,21 @@ class TreeView:
         if agent in self.watched:
             return
         self.watched.append(agent)
+        topic = names.tree_status(agent)
+        allowed = checks.tree_status_senders([agent])[agent]
 
         def callback(msg: TreeStatus) -> None:
+            if not self.any_sender:
+                if not self.inbound.allowed(topic, msg, allowed):
+                    return
+                cause, reason = checks.tree_status_problem(msg, agent, rospy.get_time(), self.stamp_window)
+                if cause:
+                    self.inbound.drop(topic, msg, cause, reason)
+                    return
             with self.lock:
                 self.latest[agent] = (msg, rospy.get_time())
             self.changed.set()
-        self.subscribers.append(rospy.Subscriber(names.tree_status(agent), TreeStatus, callback,
-                                                 queue_size=1))
+        self.subscribers.append(rospy.Subscriber(topic, TreeStatus, callback, queue_size=1))
 
     def discover(self) -> None:
         """Watch every agent whose /hrc/<agent>/tree_status is published now (unless --agents)."""
@@ -225,7 +252,11 @@ def main(argv: Optional[List[str]] = None) -> int:
     except TreeError as err:
         print("hrc_tree: error: %s" % err, file=sys.stderr)
         return 2
-    tree_view = TreeView(args.agents, node_depths, args.dialogue)
+    try:
+        tree_view = TreeView(args.agents, node_depths, args.dialogue, args.any_sender)
+    except ValueError as err:                # a sender or stamp-window parameter of the wrong kind
+        print("hrc_tree: error: %s" % err, file=sys.stderr)
+        return 2
     tty = sys.stdout.isatty()
     colour = tty and not args.no_color
     if args.once:
