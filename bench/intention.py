@@ -310,10 +310,11 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
                     t["withdrawn"] += out["first_started"] and out["end_state"] != reach.first
                     t["last_right"] += bool(out["events"]) and out["events"][-1] == reach.target
                     t["taken_right"] += out["taken_right"]
-                    slot = t["by_reach"].setdefault(number + i, [0, 0, 0])
+                    slot = t["by_reach"].setdefault(number + i, [0, 0, 0, 0])
                     slot[0] += 1
                     slot[1] += out["lead"][HALF]
                     slot[2] += out["by"][HALF]
+                    slot[3] += out["wrong"]
             number += len(windows)
             count += len(windows)
     n = max(count, 1)
@@ -332,7 +333,7 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
             "lead": list(t["lead"] / n), "started": list(t["by"] / n), "wrong": t["wrong"] / n,
             "first_started": t["first_started"] / n, "withdrawn": t["withdrawn"] / max(t["first_started"], 1),
             "last_right": t["last_right"] / n, "taken_right": t["taken_right"] / n, "spurious": t["spurious"],
-            "by_reach": {str(k): {"lead": v[1] / v[0], "started": v[2] / v[0]}
+            "by_reach": {str(k): {"lead": v[1] / v[0], "started": v[2] / v[0], "wrong": v[3] / v[0]}
                          for k, v in sorted(t["by_reach"].items())}}
     return row
 
