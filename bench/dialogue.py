@@ -359,6 +359,7 @@ def summarize(rows: List[Dict[str, Any]], oov: List[Dict[str, Any]], barge: Dict
                 "speeds_wpm": [120, 220], "pitches": [10, 90], "conditions": sorted({r["condition"] for r in rows}),
                 "chunk_s": CHUNK_S},
         **_tally(rows),
+        "by_polarity": by("truth"),
         "by_condition": by("condition"),
         "by_split": {k: _tally(v) for k, v in splits.items()},
         "by_voice": by("voice"),
@@ -401,6 +402,9 @@ def report(res: Dict[str, Any]) -> None:
     print("  sample: every answer in %d of the %d conditions in turn (--conditions), seed %d"
           % (min(res["conditions_per_answer"], len(s["conditions"])), len(s["conditions"]), res["seed"]))
     print(_row("all", res))
+    print("by the answer's polarity (a wrong one is heard as the other polarity):")
+    for k, t in res["by_polarity"].items():
+        print(_row("%s answers" % k, t))
     print("by condition:")
     for k, t in res["by_condition"].items():
         print(_row(k, t))
