@@ -78,3 +78,16 @@ def test_a_bad_sender_parameter_is_an_error_not_a_traceback(ros, capsys, monkeyp
     monkeypatch.setattr(rospy, "init_node", lambda *a, **k: None)
     assert tree_view.main(["tree_view", "--agents", "human", "--once"]) == 2
     assert "hrc_tree: error: parameter /hrc/senders/dialogue must be a list of names" in capsys.readouterr().err
+
+
+def test_an_agent_found_later_with_a_bad_sender_parameter_is_logged_and_not_shown(ros, monkeypatch):
+    errors = []
+    monkeypatch.setattr(rospy, "logerr_throttle", lambda period, text: errors.append(text))
+    monkeypatch.setattr(rospy, "get_published_topics", lambda namespace: [
+        ("/hrc/human/tree_status", "hrc_tree/TreeStatus"), ("/hrc/r2/tree_status", "hrc_tree/TreeStatus")])
+    ros["params"]["/hrc/senders/tree_status/r2"] = {"node": "/r2/tree"}
+    view = tree_view.TreeView(None, {}, 5)
+    view.discover()
+    assert view.watched == ["human"] and "/hrc/r2/tree_status" not in ros["callbacks"]
+    assert errors == ["tree_view: parameter /hrc/senders/tree_status/r2 must be a list of names, "
+                      "got {'node': '/r2/tree'}"]

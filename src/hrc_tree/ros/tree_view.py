@@ -110,9 +110,9 @@ class TreeView:
         """Subscribe to one agent's tree status."""
         if agent in self.watched:
             return
-        self.watched.append(agent)
         topic = names.tree_status(agent)
-        allowed = checks.tree_status_senders([agent])[agent]
+        allowed = checks.tree_status_senders([agent])[agent]     # (a ValueError for a bad parameter)
+        self.watched.append(agent)
 
         def callback(msg: TreeStatus) -> None:
             if not self.any_sender:
@@ -138,8 +138,11 @@ class TreeView:
             return
         for name, _type in topics:
             match = STATUS_TOPIC.match(name)
-            if match:
-                self.watch(match.group(1))
+            if match and match.group(1) not in self.watched:
+                try:
+                    self.watch(match.group(1))
+                except ValueError as err:     # its sender parameter is of the wrong kind: not shown
+                    rospy.logerr_throttle(10.0, "tree_view: %s" % err)
 
     def missing(self) -> List[str]:
         """Watched agents with no status yet."""
