@@ -47,8 +47,10 @@ def test_a_forged_or_stale_tree_status_is_not_shown_and_each_cause_is_logged_onc
         in ros["warnings"][0]
     assert "not of this run" in ros["warnings"][1] and "agent 'robot'" in ros["warnings"][2]
     callback(sent(status(), "/human_tree"))
+    callback(sent(status(), "/forger"))                           # after the good one: it stays shown
     assert view.missing() == []
-    assert "human" in view.snapshot(False, None)
+    assert "human" in view.snapshot(False, None) and view.latest["human"][0].tick == 7
+    assert len(ros["warnings"]) == 3                              # the forger again: counted, not logged
 
 
 def test_issues_resolutions_and_dialogue_lines_only_from_their_senders(ros):
@@ -57,11 +59,15 @@ def test_issues_resolutions_and_dialogue_lines_only_from_their_senders(ros):
     ros["callbacks"]["/hrc/issue"](forged)
     ros["callbacks"]["/hrc/resolution"](sent(msg.Resolution(issue_id="robot-1", winner="robot"), "/forger"))
     ros["callbacks"]["/hrc/dialogue"](sent(msg.DialogueEvent(speaker="robot", kind="ask", text="forged"), "/forger"))
+    assert view.issue is None                                     # callbacks only put: nothing kept yet
+    view.take()
     assert view.issue is None and view.resolution is None and not view.dialogue
+    assert len(ros["warnings"]) == 3
     ros["callbacks"]["/hrc/issue"](sent(msg.Issue(id="robot-1", node="cup", agents=["robot", "human"]),
                                         "/robot_tree"))
     ros["callbacks"]["/hrc/dialogue"](sent(msg.DialogueEvent(speaker="robot", kind="ask", text="may I?"),
                                            "/dialogue"))
+    view.take()
     assert view.issue.id == "robot-1" and len(view.dialogue) == 1
 
 

@@ -6,7 +6,8 @@ One line per node in tree order, indented by its depth in the tree file (`--tree
 parameter ~tree; default the package's config/tea_table.yaml), with its state in the colours of the
 paper's Fig. 5, its activation level and potential; under the trees the last Issue, its answer and
 the last /hrc/dialogue lines. Agents: `--agents`, or every /hrc/<agent>/tree_status topic published
-(looked up again every second). Callbacks only store the latest message; a 5 Hz timer redraws.
+(looked up again every second). Callbacks only put what arrives in an Inbox; a 5 Hz timer takes it
+and redraws.
 What it shows is checked as the other nodes check it (hrc_tree.ros.checks): a tree status from its
 agent's tree, stamped within /hrc/stamp_window of now; an Issue from a robot's tree, a Resolution
 from the dialogue, a dialogue line from the dialogue or a person's stand-in. What is dropped is
@@ -29,7 +30,7 @@ import rospy
 from hrc_tree import view
 from hrc_tree.files import default_config
 from hrc_tree.msg import DialogueEvent, Issue, Resolution, TreeStatus
-from hrc_tree.ros import checks, names
+from hrc_tree.ros import checks, names, plumbing
 from hrc_tree.task_file import load_tree
 from hrc_tree.tree import TreeError
 
@@ -64,7 +65,8 @@ def parse_args(argv: List[str]) -> argparse.Namespace:
 
 
 class TreeView:
-    """Subscriptions (store the latest message only) and the snapshot they make."""
+    """Subscriptions (callbacks only put what arrives in an Inbox) and the snapshot they make: each
+    snapshot first takes what came and keeps what passes the checks."""
 
     def __init__(self, agents: Optional[List[str]], node_depths: Dict[str, int], dialogue_lines: int,
                  any_sender: bool = False) -> None:
@@ -72,9 +74,10 @@ class TreeView:
         self.any_sender = any_sender
         self.inbound = checks.Inbound("tree_view")
         self.senders = {kind: checks.senders(kind) for kind in ("issue", "resolution", "dialogue")}
+        self.tree_senders: Dict[str, checks.Senders] = {}
         self.stamp_window = checks.stamp_window()
         self.node_depths = node_depths
-        self.lock = threading.Lock()
+        self.inbox = plumbing.Inbox()
         self.latest: Dict[str, Tuple[TreeStatus, float]] = {}
         self.watched: List[str] = []
         self.subscribers: List[rospy.Subscriber] = []
@@ -85,47 +88,46 @@ class TreeView:
         self.changed = threading.Event()
         for agent in agents or []:
             self.watch(agent)
-        rospy.Subscriber(names.ISSUE, Issue, self._store("issue", names.ISSUE), queue_size=10)
-        rospy.Subscriber(names.RESOLUTION, Resolution, self._store("resolution", names.RESOLUTION), queue_size=10)
-        rospy.Subscriber(names.DIALOGUE, DialogueEvent, self._dialogue_line, queue_size=20)
+        rospy.Subscriber(names.ISSUE, Issue, self._put("issue"), queue_size=10)
+        rospy.Subscriber(names.RESOLUTION, Resolution, self._put("resolution"), queue_size=10)
+        rospy.Subscriber(names.DIALOGUE, DialogueEvent, self._put("dialogue"), queue_size=20)
 
-    def _trusted(self, topic: str, msg: Any, allowed: List[str]) -> bool:
-        return self.any_sender or self.inbound.allowed(topic, msg, allowed)
-
-    def _dialogue_line(self, msg: DialogueEvent) -> None:
-        if self._trusted(names.DIALOGUE, msg, self.senders["dialogue"]):
-            self.dialogue.append(view.dialogue_text(msg.header.stamp.to_sec(), msg.speaker, msg.kind, msg.text))
-
-    def _store(self, what: str, topic: str) -> Any:
+    def _put(self, kind: str, agent: str = "") -> Any:
         def callback(msg: Any) -> None:
-            if not self._trusted(topic, msg, self.senders[what]):
-                return
-            old = getattr(self, what)
-            if what == "issue" and old is not None and old.id == msg.id:
-                return                    # an open issue published again: keep when it was raised
-            setattr(self, what, msg)
+            self.inbox.put((kind, agent, msg, rospy.get_time()))
+            self.changed.set()
         return callback
 
     def watch(self, agent: str) -> None:
         """Subscribe to one agent's tree status."""
         if agent in self.watched:
             return
-        topic = names.tree_status(agent)
-        allowed = checks.tree_status_senders([agent])[agent]     # (a ValueError for a bad parameter)
+        self.tree_senders[agent] = checks.tree_status_senders([agent])[agent]   # (ValueError: a bad parameter)
         self.watched.append(agent)
+        self.subscribers.append(rospy.Subscriber(names.tree_status(agent), TreeStatus, self._put("status", agent),
+                                                 queue_size=1))
 
-        def callback(msg: TreeStatus) -> None:
-            if not self.any_sender:
-                if not self.inbound.allowed(topic, msg, allowed):
-                    return
-                cause, reason = checks.tree_status_problem(msg, agent, rospy.get_time(), self.stamp_window)
-                if cause:
-                    self.inbound.drop(topic, msg, cause, reason)
-                    return
-            with self.lock:
-                self.latest[agent] = (msg, rospy.get_time())
-            self.changed.set()
-        self.subscribers.append(rospy.Subscriber(topic, TreeStatus, callback, queue_size=1))
+    def take(self) -> None:
+        """Keep what arrived since the last take and passes the checks (unless --any-sender)."""
+        for kind, agent, msg, received in self.inbox.take():
+            if kind == "status":
+                topic = names.tree_status(agent)
+                if not self.any_sender:
+                    if not self.inbound.allowed(topic, msg, self.tree_senders[agent]):
+                        continue
+                    cause, reason = checks.tree_status_problem(msg, agent, received, self.stamp_window)
+                    if cause:
+                        self.inbound.drop(topic, msg, cause, reason)
+                        continue
+                self.latest[agent] = (msg, received)
+                continue
+            topic = {"issue": names.ISSUE, "resolution": names.RESOLUTION, "dialogue": names.DIALOGUE}[kind]
+            if not self.any_sender and not self.inbound.allowed(topic, msg, self.senders[kind]):
+                continue
+            if kind == "dialogue":
+                self.dialogue.append(view.dialogue_text(msg.header.stamp.to_sec(), msg.speaker, msg.kind, msg.text))
+            elif not (kind == "issue" and self.issue is not None and self.issue.id == msg.id):
+                setattr(self, kind, msg)      # (an open issue published again: keep when it was raised)
 
     def discover(self) -> None:
         """Watch every agent whose /hrc/<agent>/tree_status is published now (unless --agents)."""
@@ -146,14 +148,14 @@ class TreeView:
 
     def missing(self) -> List[str]:
         """Watched agents with no status yet."""
-        with self.lock:
-            return [a for a in self.watched if a not in self.latest]
+        self.take()
+        return [a for a in self.watched if a not in self.latest]
 
     def snapshot(self, colour: bool, width: Optional[int]) -> str:
         """The current picture as text."""
+        self.take()
         now = rospy.get_time()
-        with self.lock:
-            latest = dict(self.latest)
+        latest = self.latest
         kinds = {a: m.kind for a, (m, _) in latest.items()}
         views = []
         for agent in view.agent_order(self.watched, kinds):
