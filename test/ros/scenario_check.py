@@ -304,8 +304,12 @@ class ScenarioCheck(unittest.TestCase):
                            ("/run_report", "/hrc/human/tree_status from %s: state 'BOGUS'" % me),
                            ("/robot_tree", "/hrc/human/tree_status from /forger: only /human_tree"),
                            ("/run_report", "/hrc/human/tree_status from /forger: only /human_tree"),
-                           ("/run_report", "/hrc/resolution from /forger:")):
-            self.assertTrue(any(name == node and what in text for name, text in drops),
+                           ("/run_report", "/hrc/resolution from /forger:"),
+                           ("/tree_view", "/hrc/human/tree_status from /forger: only /human_tree"),
+                           ("/tree_view", "/hrc/resolution from /forger: only /dialogue"),
+                           ("/tree_view", "/hrc/issue from /forger: only /robot_tree")):
+            self.assertTrue(any((name == node or name.startswith("/tree_view_") and node == "/tree_view")
+                                and what in text for name, text in drops),
                             "%s logged no drop of %r: %r (of %d lines from %s)" % (
                                 node, what, [t for n, t in drops if n == node], len(logs),
                                 sorted({n for n, _ in logs})))
