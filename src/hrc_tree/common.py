@@ -1,7 +1,7 @@
 """The package's shared enumerations: a node's state, a node's kind, an agent's kind, what an
-engine asks of its executor, and what a line of the dialogue is; and how far a message's stamp may lie
-from when it arrives. Each is a `str` enum, so that its members
-are the very strings that travel in messages and files ("DONE", "LEAF", "robot", "start") and compare equal to them."""
+engine asks of its executor, and what a line of the dialogue is. Each is a `str` enum, so that its members
+are the very strings that travel in messages and files ("DONE", "LEAF", "robot", "start") and compare equal to them.
+Also the one shared constant: how far a tree status's stamp may lie from when it arrives."""
 
 import enum
 

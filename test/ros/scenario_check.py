@@ -308,8 +308,7 @@ class ScenarioCheck(unittest.TestCase):
                            ("/tree_view", "/hrc/human/tree_status from /forger: only /human_tree"),
                            ("/tree_view", "/hrc/resolution from /forger: only /dialogue"),
                            ("/tree_view", "/hrc/issue from /forger: only /robot_tree")):
-            self.assertTrue(any((name == node or name.startswith("/tree_view_") and node == "/tree_view")
-                                and what in text for name, text in drops),
+            self.assertTrue(any(name == node and what in text for name, text in drops),
                             "%s logged no drop of %r: %r (of %d lines from %s)" % (
                                 node, what, [t for n, t in drops if n == node], len(logs),
                                 sorted({n for n, _ in logs})))

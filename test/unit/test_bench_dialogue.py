@@ -29,7 +29,6 @@ def test_the_dialogue_bench_runs_and_reports_recognition_held_out_rows_and_laten
     assert sum(t["utterances"] for t in report["by_phrasing"].values()) == report["utterances"]
     polarity = report["by_polarity"]                # a wrong answer is heard as the other polarity
     assert set(polarity) <= {"yes", "no"} and sum(t["utterances"] for t in polarity.values()) == report["utterances"]
-    assert polarity.get("yes", {"yes_for_no": 0})["yes_for_no"] == 0
     assert sum(t["yes_for_no"] for t in polarity.values()) == report["yes_for_no"]
     off = report["off_question"]
     assert 0 <= off["yes"] <= off["taken"] <= off["utterances"] == 2

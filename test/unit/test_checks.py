@@ -164,3 +164,21 @@ def test_a_tree_status_must_be_its_topics_agent_and_of_now_not_a_recording_playe
     assert checks.tree_status_problem(status, "human", 1000.0, window=30.0) == ("", "")
     cause, reason = checks.tree_status_problem(status, "human", 1000.0, window=2.5)
     assert cause == "stamp" and "more than 2.5 s" in reason
+
+
+def test_inbound_tree_status_checks_the_sender_then_the_content_and_logs_each_cause_once(warnings):
+    inbound = checks.Inbound("me")
+    allowed = checks.Senders(["/human_tree"], "/hrc/senders/tree_status/human")
+    status = sent(msg.TreeStatus(agent="human", kind="human"), "/human_tree")
+    status.header.stamp = rospy.Time.from_sec(1000.0)
+    assert inbound.tree_status("human", status, allowed, 1002.0, 10.0)
+    assert not inbound.tree_status("human", status, allowed, 1020.0, 10.0)          # stale
+    assert not inbound.tree_status("robot", status, allowed, 1000.0, 10.0)          # another agent's topic
+    forged = sent(msg.TreeStatus(agent="human", kind="human"), "/forger")
+    forged.header.stamp = rospy.Time.from_sec(1000.0)
+    for _ in range(3):
+        assert not inbound.tree_status("human", forged, allowed, 1000.0, 10.0)
+    assert inbound.total() == 5 and len(warnings) == 3
+    assert "/hrc/human/tree_status from /human_tree: stamped" in warnings[0]
+    assert "/hrc/robot/tree_status from /human_tree: it says it is agent 'human'" in warnings[1]
+    assert "from /forger: only /human_tree may publish it (parameter /hrc/senders/tree_status/human)" in warnings[2]

@@ -126,6 +126,18 @@ class Inbound:
             return False
         return True
 
+    def tree_status(self, agent: str, msg: Any, allowed: Sequence[str], now: float, window: float) -> bool:
+        """Whether a TreeStatus on `agent`'s topic is that agent's tree's, of now (received at `now`,
+        within `window` s: tree_status_problem); drops (and logs) it otherwise."""
+        topic = names.tree_status(agent)
+        if not self.allowed(topic, msg, allowed):
+            return False
+        cause, reason = tree_status_problem(msg, agent, now, window)
+        if cause:
+            self.drop(topic, msg, cause, reason)
+            return False
+        return True
+
     def total(self) -> int:
         """How many messages were dropped."""
         return sum(self.counts.values())

@@ -104,12 +104,8 @@ class RunReport:
         msg, agent = item
         topic = names.tree_status(agent)
         t = msg.header.stamp.to_sec()
-        if not self.inbound.allowed(topic, msg, self.tree_senders[agent]):
-            return
-        cause, reason = checks.tree_status_problem(msg, agent, rospy.get_time(), self.stamp_window)
-        if cause:                                    # (the run's time starts at the first status)
-            self.inbound.drop(topic, msg, cause, reason)
-            return
+        if not self.inbound.tree_status(agent, msg, self.tree_senders[agent], rospy.get_time(), self.stamp_window):
+            return                                   # (the run's time starts at the first status)
         unknown = sorted({node.state for node in msg.nodes} - set(State))
         if unknown:
             self.inbound.drop(topic, msg, "state", "state %r is none of %s" % (unknown[0], ", ".join(State)))

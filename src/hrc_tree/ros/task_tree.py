@@ -371,11 +371,7 @@ class TaskTreeNode:
         for what, item in items:
             if what == "peer":
                 msg, received, peer = item
-                if not self.inbound.allowed(names.tree_status(peer), msg, self.peer_senders[peer]):
-                    continue
-                cause, problem = checks.tree_status_problem(msg, peer, now, self.stamp_window)
-                if cause:
-                    self.inbound.drop(names.tree_status(peer), msg, cause, problem)
+                if not self.inbound.tree_status(peer, msg, self.peer_senders[peer], now, self.stamp_window):
                     continue
                 if abs(msg.header.stamp.to_sec() - now) < self.period / 2:
                     self.deferred.append((what, item))      # sent in this very tick: next tick

@@ -111,15 +111,9 @@ class TreeView:
         """Keep what arrived since the last take and passes the checks (unless --any-sender)."""
         for kind, agent, msg, received in self.inbox.take():
             if kind == "status":
-                topic = names.tree_status(agent)
-                if not self.any_sender:
-                    if not self.inbound.allowed(topic, msg, self.tree_senders[agent]):
-                        continue
-                    cause, reason = checks.tree_status_problem(msg, agent, received, self.stamp_window)
-                    if cause:
-                        self.inbound.drop(topic, msg, cause, reason)
-                        continue
-                self.latest[agent] = (msg, received)
+                if self.any_sender or self.inbound.tree_status(agent, msg, self.tree_senders[agent], received,
+                                                               self.stamp_window):
+                    self.latest[agent] = (msg, received)
                 continue
             topic = {"issue": names.ISSUE, "resolution": names.RESOLUTION, "dialogue": names.DIALOGUE}[kind]
             if not self.any_sender and not self.inbound.allowed(topic, msg, self.senders[kind]):
