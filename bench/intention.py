@@ -176,13 +176,16 @@ def reach_outcome(reach: persons.Reach, onset: float, window_end: float, times: 
 
 def oracle_posteriors(parts: Sequence[oracle.Part], noise: float, reach: persons.Reach, onset: float,
                       positions: np.ndarray, candidates: List[int], times: np.ndarray, seen: np.ndarray,
-                      missing: np.ndarray) -> np.ndarray:
-    """An oracle's posterior of each candidate at each tenth of one reach (parts: oracle.posterior)."""
+                      missing: np.ndarray, returns: bool = False) -> np.ndarray:
+    """An oracle's posterior of each candidate at each tenth of one reach (parts: oracle.posterior);
+    `returns`: it also weighs that the movement is a return to rest (persons.return_terms), at the
+    share of returns among the movements that begin where a carry ended."""
     T = reach.duration
     mask = (times >= onset) & (times <= onset + T + 1e-9) & ~missing
     rel = times[mask] - onset
     counts = [int(np.sum(rel <= f * T + 1e-9)) for f in TENTHS]
-    return oracle.posterior(parts, reach.start, positions, candidates, rel, seen[mask, :2], counts, noise)
+    null = (persons.return_terms(reach.start, rel), persons.RETURN_SHARE) if returns else None
+    return oracle.posterior(parts, reach.start, positions, candidates, rel, seen[mask, :2], counts, noise, null)
 
 
 def _oracle_tally() -> Dict[str, Any]:
@@ -237,6 +240,7 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
     wide = task.get("wide") and task["model"] in WIDE_MODELS
     if wide:                      # the wide-prior oracle: the model's shape, the issue's wide ranges
         oracles["wide"] = _oracle_tally()
+        oracles["wide_returns"] = _oracle_tally()      # the same, facing the returns to rest as well
         if task["model"] == "reach":            # one "person" whose uniform ranges span them
             wide_person = persons.wide_reach_person()
             wide_draws = model.draws(WIDE_QUADRATURE, None)
@@ -249,6 +253,7 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
             sides_person = persons.either_side(wide_person, np.random.default_rng(list(task["seed"]) + [9]))
         if task["model"] == "hesitant":         # the same crowd, not knowing whether a person pauses or
             oracles["wide_pauses"] = _oracle_tally()      # reaches in one movement (model (b)'s, as many)
+            oracles["wide_pauses_returns"] = _oracle_tally()
             smooth = persons.MODELS["lognormal"]
             smooth_rng = np.random.default_rng(list(task["seed"]) + [10])
             smooth_person = persons.stack([smooth.draw_person(smooth_rng, persons.wide_traits) for _ in range(size)])
@@ -267,11 +272,12 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
         for _ in range(task["sessions"]):
             session = persons.build_session(rng, model, person, positions, goals, task["reaches"])
             times, seen, missing = persons.observe(rng, session, person, rate)
-            windows = []
+            windows, after_carry = [], []
             placed_at = {c.target: c.begin for c in session.carries}
             for seg in session.segments:
                 if seg.reach is not None:
                     windows.append((seg.reach, seg.begin, placed_at[seg.reach.target]))
+                    after_carry.append(seg.after_carry)
             outside = np.ones(times.size, dtype=bool)             # neither reaching nor carrying
             for _, onset, end in windows:
                 outside &= ~((times >= onset) & (times < end))
@@ -294,6 +300,11 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
                     post = oracle_posteriors(parts, person["noise"], reach, onset, positions, candidates, times, seen,
                                              missing)
                     _add_oracle(oracles[key], post, j, number + i)
+                    if key + "_returns" in oracles:       # the same, not told that this movement is a reach
+                        if after_carry[i]:
+                            post = oracle_posteriors(parts, person["noise"], reach, onset, positions, candidates,
+                                                     times, seen, missing, returns=True)
+                        _add_oracle(oracles[key + "_returns"], post, j, number + i)
             for rule in rules:
                 trackers[rule].reset()
                 leader, started = run_tracker(trackers[rule], session, times, seen, missing, names)
@@ -325,7 +336,7 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
         "rules": {}}
     if wide:
         row["oracle_wide"] = _oracle_row(oracles["wide"], n)
-    for key in ("wide_sides", "wide_pauses"):
+    for key in ("wide_returns", "wide_sides", "wide_pauses", "wide_pauses_returns"):
         if key in oracles:
             row["oracle_" + key] = _oracle_row(oracles[key], n)
     for rule, t in tally.items():
@@ -515,8 +526,9 @@ def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name:
             "rule: Started, 1st, leading")
         lines += [head, "-" * len(head)]
         for model in wide_models:
-            for key, label in (("oracle_wide", labels[model]), ("oracle_wide_sides", "(c) either side"),
-                               ("oracle_wide_pauses", "(d) either pause")):
+            for key, label in (("oracle_wide", labels[model]), ("oracle_wide_returns", "  facing returns"),
+                               ("oracle_wide_sides", "(c) either side"), ("oracle_wide_pauses", "(d) either pause"),
+                               ("oracle_wide_pauses_returns", "  facing returns")):
                 for layout in layout_names:
                     chosen = [r for r in wide_rows if r["model"] == model and r["layout"] == layout and key in r]
                     if chosen:
@@ -525,7 +537,9 @@ def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name:
                      "with those priors on that row, for a person never measured; -: the model oracle decides in "
                      "none of them; (c) either side: the same crowd, each person's side of the way at random; "
                      "(d) either pause: the same crowd at half the prior, and at the other half as many persons of "
-                     "the lognormal model (b) with the same wide ranges, who reach in one movement)")
+                     "the lognormal model (b) with the same wide ranges, who reach in one movement; facing returns: "
+                     "the oracle above, not told whether a movement that begins where a carry ended is a reach or a "
+                     "return to rest, which half of them are)")
     minutes = sum(r["rest_minutes"] for r in rows)
     for rule in rules:
         spurious = sum(r["rules"][rule]["spurious"] for r in rows)

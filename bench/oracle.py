@@ -14,7 +14,7 @@ limits, so a rule's ratio to them is conservative. They use the table plane (x, 
 """
 
 import math
-from typing import Sequence, Tuple
+from typing import Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -104,19 +104,26 @@ Part = Tuple[Model, Person, Draws, float]    # a model, its quadrature (person, 
 
 
 def posterior(parts: Sequence[Part], start: np.ndarray, objects: np.ndarray, candidates: Sequence[int],
-              times: np.ndarray, y: np.ndarray, counts: Sequence[int], noise: float) -> np.ndarray:
+              times: np.ndarray, y: np.ndarray, counts: Sequence[int], noise: float,
+              null: Optional[Tuple[Terms, float]] = None) -> np.ndarray:
     """P(target = candidates[j] | the first counts[k] frames), as a (len(counts) × len(candidates))
     array; the candidates are equally likely beforehand. `times`: the frames' times since the onset.
     Each part is a model with its quadrature, one person (the person oracle) or one person per point
     (the model oracle, persons drawn from the model), and the log of its share: several parts are an
     observer who knows that a person follows one of those models, not which (each part's evidence is
     a mean over its points, so the shares weigh models, not points). `noise`: the frames' noise (m
-    per axis)."""
+    per axis). `null`: the terms of a movement for no object and its prior share; the candidates
+    then share the rest, and each row sums to 1 less the null's posterior."""
     per_part = np.array([[share + log_evidence(model.terms(person, draws, start, objects, candidates, target, times),
                                                y, noise, counts) for target in candidates]
                          for model, person, draws, share in parts])            # part × candidate × count
     top = per_part.max(axis=0, keepdims=True)
     logs = (top[0] + np.log(np.exp(per_part - top).sum(axis=0))).T
+    if null is not None:
+        terms, share = null
+        logs = np.concatenate([logs + math.log((1.0 - share) / len(candidates)),
+                               (log_evidence(terms, y, noise, counts) + math.log(share))[:, None]], axis=1)
     logs -= logs.max(axis=1, keepdims=True)
     p = np.exp(logs)
-    return p / p.sum(axis=1, keepdims=True)
+    p /= p.sum(axis=1, keepdims=True)
+    return p[:, :len(candidates)]

@@ -37,6 +37,8 @@ from hrc_tree.reach import ReachStyle, random_reach
 
 DURATION_RANGE = (0.6, 2.0)       # s: every person's reaches stay in it (the issue's wide prior)
 REST_BOX = ((0.40, 0.70), (-0.35, 0.35), (0.03, 0.20))   # where persons rest their hand
+RETURN_SECONDS = (0.6, 1.0)       # s: a return from a goal to a rest place
+RETURN_SHARE = 0.5                # of the movements that begin where a carry ended, the returns
 OBSTACLE_NEAR = 0.15              # m: an object this close beside the way is gone round (model c)
 Person = Dict[str, Any]           # name -> a number, or an array (one person per quadrature point)
 Draws = Dict[str, np.ndarray]     # standard draws of theta, one per quadrature point
@@ -563,6 +565,7 @@ class Segment:
     seconds: float
     at: Callable[[np.ndarray], np.ndarray]
     reach: Optional[Reach] = None
+    after_carry: bool = False     # a reach that begins where a carry ended (it could have been a return)
 
 
 @dataclass
@@ -629,13 +632,14 @@ def build_session(rng: np.random.Generator, model: Model, person: Person, object
 
     rest(rng.uniform(0.8, 1.6))
     for k in range(reaches):
-        if k > 0 and rng.random() < 0.5:
-            move(rest_place(rng), rng.uniform(0.6, 1.0))
+        returned = k > 0 and rng.random() < RETURN_SHARE
+        if returned:
+            move(rest_place(rng), rng.uniform(*RETURN_SECONDS))
             rest(rng.uniform(0.5, 1.2))
         target = int(rng.choice(available))
         first = model.first_of(rng, available, target)
         reach = model.draw(rng, person, here, objects, target, first)
-        session.segments.append(Segment(t, reach.duration, reach.positions, reach))
+        session.segments.append(Segment(t, reach.duration, reach.positions, reach, after_carry=k > 0 and not returned))
         t += reach.duration
         here = reach.end
         hold(rng.uniform(0.3, 0.8))
@@ -649,6 +653,28 @@ def build_session(rng: np.random.Generator, model: Model, person: Person, object
     rest(0.5)
     session.end = t
     return session
+
+
+def return_terms(start: np.ndarray, times: np.ndarray, cells: int = 10, durations: int = 8) -> Terms:
+    """The oracle's terms for the hypothesis that a movement from `start` is a return of
+    build_session (minimum-jerk, RETURN_SECONDS long, to a rest place uniform in REST_BOX): the
+    rest place (x, y) is beta, its uniform box a mixture of `cells` Gaussians a side, each as wide
+    as its cell (sd = width / sqrt(12)); the duration a quadrature of `durations` midpoints."""
+    low, high = np.array([REST_BOX[0][0], REST_BOX[1][0]]), np.array([REST_BOX[0][1], REST_BOX[1][1]])
+    width = (high - low) / cells
+    centres = [low[k] + width[k] * (np.arange(cells) + 0.5) for k in (0, 1)]
+    cx, cy = (g.ravel() for g in np.meshgrid(*centres, indexing="ij"))
+    T = RETURN_SECONDS[0] + (RETURN_SECONDS[1] - RETURN_SECONDS[0]) * (np.arange(durations) + 0.5) / durations
+    s = min_jerk(times[None, :] / T[:, None])                                         # durations × F
+    s = np.repeat(s, cx.size, axis=0)                                                 # J × F, J = durations × cells²
+    count = s.shape[0]
+    mu = start[None, None, :2] * (1.0 - s)[:, :, None]
+    phi = np.zeros(s.shape + (2, 2))
+    phi[:, :, 0, 0] = s
+    phi[:, :, 1, 1] = s
+    mean = np.tile(np.stack([cx, cy], axis=-1), (durations, 1))
+    sd = np.broadcast_to(width / math.sqrt(12.0), (count, 2))
+    return Terms(np.full(count, -math.log(count)), mu, phi, mean, sd)
 
 
 def observe(rng: np.random.Generator, session: Session, person: Person,

@@ -38,8 +38,11 @@ def test_the_intention_bench_runs_and_reports_speed_and_the_rules_beside_the_ora
         assert ("oracle_wide" in row) == (row["model"] != "reaim")      # the wide-prior bound of (a)-(d)
         assert ("oracle_wide_sides" in row) == (row["model"] == "via")   # and of (c), not knowing the side
         assert ("oracle_wide_pauses" in row) == (row["model"] == "hesitant")   # (d), not knowing the pause
+        assert ("oracle_wide_returns" in row) == ("oracle_wide" in row)      # and facing the returns to rest
+        assert ("oracle_wide_pauses_returns" in row) == ("oracle_wide_pauses" in row)
         oracles = [row[k] for k in ("oracle", "oracle_person", "oracle_wide", "oracle_wide_sides",
-                                    "oracle_wide_pauses") if k in row]
+                                    "oracle_wide_pauses", "oracle_wide_returns", "oracle_wide_pauses_returns")
+                   if k in row]
         for who in oracles + list(row["rules"].values()):
             shares = who.get("map") or who["lead"]
             assert len(shares) == 10 and all(0 <= v <= 1 for v in shares)
@@ -54,8 +57,73 @@ def test_the_intention_bench_runs_and_reports_speed_and_the_rules_beside_the_ora
     assert "the wide-prior oracle of (a), (b), (c), (d)" in text.stdout
     lines = text.stdout.splitlines()
     wide_table = lines[next(i for i, x in enumerate(lines) if x.startswith("the wide-prior oracle of")):]
-    for label in ("(a) hrc_tree.reach", "(b) lognormal", "(c) via point", "(c) either side", "(d) hesitation"):
+    for label in ("(a) hrc_tree.reach", "(b) lognormal", "(c) via point", "(c) either side", "(d) hesitation",
+                  "  facing returns"):
         assert any(x.startswith(label) and "wide/model" not in x for x in wide_table), label
+
+
+def test_a_reach_that_begins_where_a_carry_ended_is_marked_and_the_others_begin_at_a_rest():
+    """build_session marks the reaches that could have been returns: those that begin where the hand
+    let go of the last target (the segment before is a hold there); the others follow a rest."""
+    rng = np.random.default_rng(5)
+    model = persons.MODELS["lognormal"]
+    objects = np.array([[0.0, -0.2, 0.0], [0.2, 0.0, 0.0], [0.0, 0.2, 0.0], [-0.1, 0.0, 0.0]])
+    goals = objects + np.array([0.0, 0.3, 0.0])
+    marked = []
+    for _ in range(12):
+        session = persons.build_session(rng, model, model.draw_person(rng), objects, goals, 4)
+        for before, seg in zip(session.segments, session.segments[1:]):
+            if seg.reach is None:
+                continue
+            held = before.at(np.array([0.0, before.seconds * 0.5]))
+            marked.append(seg.after_carry)
+            assert np.allclose(held[0], held[1]) == seg.after_carry      # a hold is still; a rest fidgets
+            assert np.allclose(held[1], seg.reach.start) or not seg.after_carry
+    assert 10 < sum(marked) < 26 and len(marked) == 48      # 36 reaches after a carry, half without a return
+
+
+def test_the_oracle_facing_returns_tells_a_return_from_a_reach_and_its_terms_are_exact():
+    """A return from a goal to a rest place takes the posterior from every object by its end; a
+    reach from the same place to an object keeps it. One cell and one duration of the return's
+    terms give the dense Gaussian marginal likelihood; the cells' mixture has the box's mean and
+    spread."""
+    start = np.array([0.0, -0.35, 0.05])
+    objects = np.array([[-0.15, -0.2, 0.0], [0.2, -0.1, 0.0], [-0.15, 0.2, 0.0]])
+    times = np.arange(0.0, 0.8, 1 / 30)
+    rng = np.random.default_rng(6)
+    rest = np.array([0.55, 0.1])
+    back = start[:2] + persons.min_jerk(times / 0.8)[:, None] * (rest - start[:2])
+    model = persons.MODELS["lognormal"]
+    crowd = persons.stack([model.draw_person(rng, persons.wide_traits) for _ in range(256)])
+    parts = [(model, crowd, model.draws(256, rng), 0.0)]
+    counts = [6, 12, 18, 24]
+    null = (persons.return_terms(start, times), persons.RETURN_SHARE)
+    for path, is_return in ((back, True),
+                            (model.draw(rng, model.draw_person(rng), start, objects, 1).plane(times), False)):
+        y = path + rng.normal(0.0, 0.01, path.shape)
+        post = oracle.posterior(parts, start, objects, [0, 1, 2], times, y, counts, 0.01, null)
+        assert np.all(post.sum(axis=1) <= 1.0 + 1e-12)
+        if is_return:
+            assert post[-1].sum() < 0.01
+        else:
+            assert post[-1, 1] > 0.99 and post[-1].sum() > 0.99
+        unlikely = (null[0], 1e-300)
+        assert np.allclose(oracle.posterior(parts, start, objects, [0, 1, 2], times, y, counts, 0.01, unlikely),
+                           oracle.posterior(parts, start, objects, [0, 1, 2], times, y, counts, 0.01))
+    one = persons.return_terms(start, times, cells=1, durations=1)
+    y = back + rng.normal(0.0, 0.01, back.shape)
+    got = oracle.log_evidence(one, y, 0.01, [times.size])[0]
+    mu, phi = one.mu[0].reshape(-1), one.phi[0].reshape(-1, 2)
+    cov = 1e-4 * np.eye(mu.size) + phi @ np.diag(one.sd[0] ** 2) @ phi.T
+    r = y.reshape(-1) - mu - phi @ one.mean[0]
+    _, logdet = np.linalg.slogdet(cov)
+    assert got == pytest.approx(-0.5 * (r @ np.linalg.solve(cov, r) + logdet + mu.size * math.log(2 * math.pi)),
+                                rel=1e-9, abs=1e-6)
+    box = persons.return_terms(start, times)
+    (x0, x1), (y0, y1) = persons.REST_BOX[0], persons.REST_BOX[1]
+    assert box.mean.mean(axis=0) == pytest.approx([(x0 + x1) / 2, (y0 + y1) / 2])
+    spread = box.mean.var(axis=0) + (box.sd ** 2).mean(axis=0)
+    assert spread == pytest.approx([(x1 - x0) ** 2 / 12, (y1 - y0) ** 2 / 12])
 
 
 def test_a_via_point_of_the_other_side_passes_the_obstacle_on_its_other_side_or_bows_the_other_way():
