@@ -113,12 +113,7 @@ def test_the_oracle_facing_returns_tells_a_return_from_a_reach_and_its_terms_are
     one = persons.return_terms(start, times, cells=1, durations=1)
     y = back + rng.normal(0.0, 0.01, back.shape)
     got = oracle.log_evidence(one, y, 0.01, [times.size])[0]
-    mu, phi = one.mu[0].reshape(-1), one.phi[0].reshape(-1, 2)
-    cov = 1e-4 * np.eye(mu.size) + phi @ np.diag(one.sd[0] ** 2) @ phi.T
-    r = y.reshape(-1) - mu - phi @ one.mean[0]
-    _, logdet = np.linalg.slogdet(cov)
-    assert got == pytest.approx(-0.5 * (r @ np.linalg.solve(cov, r) + logdet + mu.size * math.log(2 * math.pi)),
-                                rel=1e-9, abs=1e-6)
+    assert got == pytest.approx(_dense_log_evidence(one, y, 0.01), rel=1e-9, abs=1e-6)
     box = persons.return_terms(start, times)
     (x0, x1), (y0, y1) = persons.REST_BOX[0], persons.REST_BOX[1]
     assert box.mean.mean(axis=0) == pytest.approx([(x0 + x1) / 2, (y0 + y1) / 2])
@@ -180,12 +175,17 @@ def test_the_oracle_is_the_exact_posterior_of_a_model_with_one_linear_parameter(
     y = rng.normal(0.0, 0.01, (times.size, 2)) + start[:2]
     terms = model.terms(person, draws, start, objects, [0, 1], 0, times)
     got = oracle.log_evidence(terms, y, 0.01, [times.size])[0]
+    assert got == pytest.approx(_dense_log_evidence(terms, y, 0.01), rel=1e-9, abs=1e-6)
+
+
+def _dense_log_evidence(terms, y, sigma):
+    """log p(y) of the first quadrature point of `terms` with beta integrated out, computed densely:
+    y ~ N(mu + Phi·mean, sigma²·I + Phi·diag(sd²)·Phiᵀ), by numpy's slogdet and solve."""
     mu, phi = terms.mu[0].reshape(-1), terms.phi[0].reshape(-1, terms.phi.shape[-1])
-    cov = 1e-4 * np.eye(mu.size) + phi @ np.diag(terms.sd[0] ** 2) @ phi.T
+    cov = sigma ** 2 * np.eye(mu.size) + phi @ np.diag(terms.sd[0] ** 2) @ phi.T
     r = y.reshape(-1) - mu - phi @ terms.mean[0]
     _, logdet = np.linalg.slogdet(cov)
-    want = -0.5 * (r @ np.linalg.solve(cov, r) + logdet + mu.size * math.log(2 * math.pi))
-    assert got == pytest.approx(want, rel=1e-9, abs=1e-6)
+    return -0.5 * (r @ np.linalg.solve(cov, r) + logdet + mu.size * math.log(2 * math.pi))
 
 
 def test_a_run_of_some_models_and_layouts_draws_the_same_persons_on_their_rows_as_a_wider_run():
