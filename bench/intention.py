@@ -27,7 +27,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")   # one core: before numpy is imported
 os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -423,6 +423,37 @@ def _wide_line(rows: List[Dict[str, Any]], chosen: List[Dict[str, Any]], model: 
                 100 * pooled(rows, model, layout, "lead", rule)[HALF]))
 
 
+def _reach_group(group: int) -> str:
+    """The label of a group of reach numbers: 0 is the person's first reach, g the reaches 2^(g-1)+1 to 2^g."""
+    if group < 2:
+        return "reach %d" % (group + 1)
+    return "reaches %d-%d" % (2 ** (group - 1) + 1, 2 ** group)
+
+
+def _decided_by_reach(key: str) -> Callable[[Dict[str, Any]], Optional[Dict[str, float]]]:
+    """For by_reach: oracle `key`'s deciding by half, by reach number, in a row (None where it did not run)."""
+    return lambda row: row.get(key, {}).get("by_reach_decided")
+
+
+def by_reach(rows: List[Dict[str, Any]], model: str, layout: str,
+             pick: Callable[[Dict[str, Any]], Optional[Dict[str, float]]]) -> Dict[int, float]:
+    """A share at half of the reach by group of the person's reach number (the person's reach k, from 0, is
+    in group k.bit_length(): the 1st, the 2nd, the 3rd-4th, the 5th-8th, ...), pooled over the rows of
+    `model` × `layout` (their rates); `pick(row)`: the share by reach number, as the JSON keeps it
+    (empty or None: not measured in that row)."""
+    sums: Dict[int, List[float]] = {}
+    for r in rows:
+        shares = pick(r) if r["model"] == model and r["layout"] == layout else None
+        if not shares:
+            continue
+        per = r["reaches"] / len(shares)        # every person makes as many reaches
+        for k, share in shares.items():
+            total = sums.setdefault(int(k).bit_length(), [0.0, 0.0])
+            total[0] += share * per
+            total[1] += per
+    return {g: total / count for g, (total, count) in sums.items()}
+
+
 def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name: str, args: Dict[str, Any]) -> str:
     """The figures as text."""
     lines = ["(1) hand detection, 640×480, one core, best of %d × %d frames (load average %.1f): "
@@ -497,19 +528,24 @@ def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name:
                     100 * pooled(rows, "reaim", layout, "first_started", rule),
                     100 * pooled(rows, "reaim", layout, "withdrawn", rule),
                     100 * pooled(rows, "reaim", layout, "wrong", rule)))
-    chosen = [r for r in rows if r["model"] in TARGET_MODELS]
-    if "bayes" in rules and chosen:
-        lines += ["", "learning (rule bayes, models (a)-(d), all layouts): at half of the reach, by the person's "
-                  "reach number: leading, Started; the model oracle and the person oracle (both know nothing learned)"]
-        numbers = sorted({int(k) for r in chosen for k in r["oracle"]["by_reach"]})
-        for k in numbers:
-            key = str(k)
-            have = [r for r in chosen if key in r["oracle"]["by_reach"]]
-            lines.append("  reach %d: leading %3.0f %%, Started %3.0f %%; oracles %3.0f %%, %3.0f %%" % (
-                k + 1, 100 * np.mean([r["rules"]["bayes"]["by_reach"][key]["lead"] for r in have]),
-                100 * np.mean([r["rules"]["bayes"]["by_reach"][key]["started"] for r in have]),
-                100 * np.mean([r["oracle"]["by_reach"][key] for r in have]),
-                100 * np.mean([r["oracle_person"]["by_reach"][key] for r in have])))
+    if "bayes" in rules and any(r["model"] in TARGET_MODELS for r in rows):
+        lines += ["", "learning (rule bayes): a Started on the target by half of the reach, by the person's reach "
+                  "number: rule / model oracle deciding / person oracle deciding / wide-prior oracle deciding (-: "
+                  "not run). The rule learns the person reach by reach; the oracles learn nothing: the person "
+                  "oracle knows the person, the model and wide-prior oracles a person never measured"]
+        numbers = sorted({int(k) for r in rows for k in r["rules"]["bayes"]["by_reach"]})
+        groups = sorted({k.bit_length() for k in numbers})
+        head = "%-21s %-9s | %s" % ("model", "layout", " | ".join("%-15s" % _reach_group(g) for g in groups))
+        lines += [head, "-" * len(head)]
+        picks: List[Callable[[Dict[str, Any]], Optional[Dict[str, float]]]] = [
+            lambda r: {k: v["started"] for k, v in r["rules"]["bayes"]["by_reach"].items()}]
+        picks += [_decided_by_reach(key) for key in ("oracle", "oracle_person", "oracle_wide")]
+        for model in [m for m in models if m in TARGET_MODELS]:
+            for layout in layout_names:
+                shares = [by_reach(rows, model, layout, pick) for pick in picks]
+                lines.append("%-21s %-9s | %s" % (labels[model], layout, " | ".join(
+                    "%-15s" % "/".join("%3.0f" % (100 * s[g]) if g in s else "  -" for s in shares)
+                    for g in groups)))
     wide_rows = [r for r in rows if "oracle_wide" in r]
     wide_models = [m for m in models if any(r["model"] == m for r in wide_rows)]
     if wide_rows:

@@ -60,6 +60,31 @@ def test_the_intention_bench_runs_and_reports_speed_and_the_rules_beside_the_ora
     for label in ("(a) hrc_tree.reach", "(b) lognormal", "(c) via point", "(c) either side", "(d) hesitation",
                   "  facing returns"):
         assert any(x.startswith(label) and "wide/model" not in x for x in wide_table), label
+    at = next(i for i, x in enumerate(lines) if x.startswith("learning (rule bayes)"))
+    assert [x.strip() for x in lines[at + 1].split("|")[1:]] == ["reach 1", "reach 2"]
+    learning = lines[at + 3:at + 15]        # (a)-(d) × 3 layouts: rule / model / person / wide oracle
+    for line in learning:
+        for cell in line.split("|")[1:]:
+            shares = [float(x) for x in cell.split("/")]
+            assert len(shares) == 4 and all(0 <= x <= 100 for x in shares), line
+    models = {x[:21].strip() for x in learning}
+    assert models == {"(a) hrc_tree.reach", "(b) lognormal profile", "(c) via point", "(d) hesitation"}
+
+
+def test_the_learning_table_pools_the_rates_and_groups_the_reach_numbers():
+    """by_reach: reach 1, reach 2, reaches 3-4 and 5-8 apart; the rows of other models or layouts left
+    out; a row that did not measure a share (an oracle not run) adds nothing."""
+    def row(model, layout, shares):
+        return {"model": model, "layout": layout, "reaches": 8 * 4, "shares": shares}
+    rows = [row("lognormal", "row", {str(k): 0.1 * k for k in range(8)}),
+            row("lognormal", "row", {str(k): 0.2 for k in range(8)}),
+            row("lognormal", "cluster", {str(k): 1.0 for k in range(8)}),
+            row("lognormal", "row", {})]
+    got = intention.by_reach(rows, "lognormal", "row", lambda r: r["shares"])
+    assert got == pytest.approx({0: 0.1, 1: 0.15, 2: (0.2 + 0.3 + 0.2 + 0.2) / 4,
+                                 3: (0.4 + 0.5 + 0.6 + 0.7 + 4 * 0.2) / 8})
+    assert [intention._reach_group(g) for g in range(4)] == ["reach 1", "reach 2", "reaches 3-4", "reaches 5-8"]
+    assert intention.by_reach(rows, "via", "row", lambda r: r["shares"]) == {}
 
 
 def test_a_reach_that_begins_where_a_carry_ended_is_marked_and_the_others_begin_at_a_rest():
