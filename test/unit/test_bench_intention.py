@@ -69,20 +69,30 @@ def test_the_intention_bench_runs_and_reports_speed_and_the_rules_beside_the_ora
             assert len(shares) == 4 and all(0 <= x <= 100 for x in shares), line
     models = {x[:21].strip() for x in learning}
     assert models == {"(a) hrc_tree.reach", "(b) lognormal profile", "(c) via point", "(d) hesitation"}
+    for line in learning:                   # each cell's columns in their order: the rule's, then the oracles'
+        model = next(m for m in persons.MODELS.values() if m.label == line[:21].strip()).name
+        layout = line[21:32].strip()
+        chosen = [r for r in rows if r["model"] == model and r["layout"] == layout]
+        for g, cell in enumerate(line.split("|")[1:]):
+            expected = [np.mean([r["rules"]["bayes"]["by_reach"][str(g)]["started"] for r in chosen])]
+            expected += [np.mean([r[key]["by_reach_decided"][str(g)] for r in chosen])
+                         for key in ("oracle", "oracle_person", "oracle_wide")]
+            assert [float(x) for x in cell.split("/")] == pytest.approx([100 * e for e in expected], abs=0.5), line
 
 
 def test_the_learning_table_pools_the_rates_and_groups_the_reach_numbers():
     """by_reach: reach 1, reach 2, reaches 3-4 and 5-8 apart; the rows of other models or layouts left
     out; a row that did not measure a share (an oracle not run) adds nothing."""
-    def row(model, layout, shares):
-        return {"model": model, "layout": layout, "reaches": 8 * 4, "shares": shares}
-    rows = [row("lognormal", "row", {str(k): 0.1 * k for k in range(8)}),
-            row("lognormal", "row", {str(k): 0.2 for k in range(8)}),
-            row("lognormal", "cluster", {str(k): 1.0 for k in range(8)}),
-            row("lognormal", "row", {})]
+    def row(model, layout, reaches, shares):
+        return {"model": model, "layout": layout, "reaches": reaches, "shares": shares}
+    rows = [row("lognormal", "row", 32, {str(k): 0.1 * k for k in range(8)}),    # 4 reaches per number
+            row("lognormal", "row", 16, {str(k): 0.2 for k in range(8)}),        # 2: weighs half as much
+            row("lognormal", "cluster", 32, {str(k): 1.0 for k in range(8)}),
+            row("lognormal", "row", 32, {})]
     got = intention.by_reach(rows, "lognormal", "row", lambda r: r["shares"])
-    assert got == pytest.approx({0: 0.1, 1: 0.15, 2: (0.2 + 0.3 + 0.2 + 0.2) / 4,
-                                 3: (0.4 + 0.5 + 0.6 + 0.7 + 4 * 0.2) / 8})
+    assert got == pytest.approx({0: (0.0 * 4 + 0.2 * 2) / 6, 1: (0.1 * 4 + 0.2 * 2) / 6,
+                                 2: ((0.2 + 0.3) * 4 + 0.2 * 2 * 2) / 12,
+                                 3: ((0.4 + 0.5 + 0.6 + 0.7) * 4 + 0.2 * 2 * 4) / 24})
     assert [intention._reach_group(g) for g in range(4)] == ["reach 1", "reach 2", "reaches 3-4", "reaches 5-8"]
     assert intention.by_reach(rows, "via", "row", lambda r: r["shares"]) == {}
 
