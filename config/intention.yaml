@@ -78,3 +78,8 @@ intention:                     # SimScore / Chance / Started / Done (hrc_tree.in
                                # half or three quarters of the way, then the rest); 0: none. 0.3: hesitant
                                # reaches led by their target 7-10 points more often at half, Started no
                                # earlier by half, later ones earlier; 1.8 times the computing (bench/README)
+  bayes_stop_pause: 0.0        # prior share of the hand's stops that may be a pause in the middle of the way
+                               # to the object the path heads for: such a stop names a nearer object there
+                               # only against that, or once still for 0.75 s; 0: at once. With bayes_pause
+                               # 0.3, 0.3 takes 0.25-1 point off wrong Started where pauses made them
+                               # (bench/README, "A stop on the way may be a pause")

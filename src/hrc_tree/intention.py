@@ -23,7 +23,10 @@ later frame at least ``min_displacement`` from H0 is *scored* by the rule:
   Started once it is ``bayes_odds`` times as likely as everything else together (no object
   included) for the margin (``margin_s``), or, when the hand comes to rest, if where it rests alone
   names an object with those odds (:meth:`BayesRule.stop_posterior`: a path no hypothesis follows,
-  such as a re-aim, still ends at its object). An object the hand takes (it leaves where it lay
+  such as a re-aim, still ends at its object). With ``bayes_stop_pause`` such a stop may also be
+  a pause in the middle of the way to the object the path headed for: it names a nearer object
+  there at once only against that, and without it once the hand has been still longer than a pause
+  (0.75 s). An object the hand takes (it leaves where it lay
   while the hand is at it) is Started whatever the rule said: the person carries it. While the hand
   has not been seen for ``hand_lost_after`` (a dark camera), nothing is taken: an object that moves
   then is taken only if the hand is seen with it again;
@@ -129,6 +132,7 @@ class IntentionConfig:
     bayes_two: float = 0.0             # rule bayes: prior share of reaches made of two submovements
     bayes_via_spread: float = 0.08     # m: rule bayes, spread of their intermediate point across the way
     bayes_pause: float = 0.0           # rule bayes: prior share of reaches whose progress pauses on the way
+    bayes_stop_pause: float = 0.0      # rule bayes: prior share of the hand's stops that pause on the way
 
     def __post_init__(self) -> None:
         if self.rule not in RULES:
@@ -462,6 +466,7 @@ class BayesRule:
     _PAUSE_SHARES = (0.25, 0.5, 0.75)         # the share of the way before a pause
     _PAUSE_DURATIONS = (0.3, 0.48, 0.75)      # s: each submovement's duration
     _PAUSE_STARTS = (0.8, 1.1, 1.5, 2.0)      # the second's start, × the first's duration
+    _PAUSE_WAY = (0.2, 0.8)                   # where a stop on the way may be a pause (share of it)
     cumulative = False  # the posterior already sums the evidence: Started goes by it alone
 
     def __init__(self, config: IntentionConfig, episode: Episode) -> None:
@@ -485,6 +490,7 @@ class BayesRule:
                                (math.log(share), np.asarray(mean, dtype=float) - self.origin,
                                 np.asarray(sd, dtype=float) ** -2)]
         self._log_null = math.log(config.bayes_null) if config.bayes_null > 0 else -math.inf
+        self._stop_pause = config.bayes_stop_pause
         self._log_object = math.log(max(1.0 - config.bayes_null, 1e-12))
         self._tables = velocity_profiles(config.bayes_profiles)
         self._noise_time = config.bayes_noise_time
@@ -699,11 +705,17 @@ class BayesRule:
         log_post = everything - float(_logsumexp(everything))
         return np.exp(log_post[:-1]), log_post[:-1], float(log_post[-1])
 
-    def stop_posterior(self, stop: np.ndarray, objects: np.ndarray, candidates: np.ndarray) -> np.ndarray:
+    def stop_posterior(self, stop: np.ndarray, objects: np.ndarray, candidates: np.ndarray,
+                       heading: Optional[np.ndarray] = None) -> np.ndarray:
         """P(object | where the hand came to rest) for each object (0 for non-candidates), whatever
         the path was: the stop against each object's stop prior (along and across the way from the
         rest), *no object* ending anywhere (``bayes_null_spread``). For a path no hypothesis follows
-        (a re-aim: first for one object, then another), where the hand stopped still tells."""
+        (a re-aim: first for one object, then another), where the hand stopped still tells.
+
+        With ``bayes_stop_pause`` > 0 and `heading` (the path's posterior of each object), the stop
+        may also be a pause on the way (that share of the stops, less *no object*'s): the hand rests
+        somewhere in the middle of the way (_PAUSE_WAY of it) to an object the path headed for, off
+        the straight way by the person's curve. A stop there names a nearer object less surely."""
         priors = self.priors
         (mean_a, sd_a), (mean_q, sd_q) = priors.stop_along, priors.stop_across
         noise2 = 1.0 / self._inv_noise2
@@ -725,9 +737,27 @@ class BayesRule:
             ends.append(log_share - float(np.sum((gap - end) ** 2 / (2 * var_e)))
                         - 0.5 * float(np.sum(np.log(2 * math.pi * var_e))))
         log_null = self._log_null + float(_logsumexp(np.array(ends)))
+        if self._stop_pause > 0 and heading is not None and float(np.sum(heading)) > 0:
+            log_p += math.log(1.0 - self._stop_pause)
+            log_null = float(np.logaddexp(log_null, self._log_object + math.log(self._stop_pause)
+                                          + self._log_pause_at(gap, u, n, length, heading, noise2)))
         top = max(float(log_p.max()), log_null)
         p = np.exp(log_p - top)
         return p / (p.sum() + math.exp(log_null - top))
+
+    def _log_pause_at(self, gap: np.ndarray, u: np.ndarray, n: np.ndarray, length: np.ndarray,
+                      heading: np.ndarray, noise2: float) -> float:
+        """log density of a pause at `gap` (off the rest) on the way to an object drawn from
+        `heading`: uniform along the middle of its way (_PAUSE_WAY), across it the curve's prior."""
+        low, high = self._PAUSE_WAY
+        share = (u @ gap) / length
+        along = np.where((share >= low) & (share <= high), 1.0 / ((high - low) * length), 0.0)
+        mean_c, sd_c = self.priors.curve
+        var_c = sd_c ** 2 + noise2
+        across = np.exp(-0.5 * ((n @ gap) - mean_c * np.sin(math.pi * share)) ** 2 / var_c) / math.sqrt(
+            2 * math.pi * var_c)
+        density = float(np.sum(heading / np.sum(heading) * along * across))
+        return math.log(density) if density > 0 else -math.inf
 
     def estimate(self, target: int) -> Optional[ReachEstimate]:
         """The reach's duration, stop, curve and profiles, given that object `target` (an index into
@@ -763,6 +793,7 @@ _SETTLE_S = 1.0         # s at rest that end an episode that named no object
 _RESTED_S = 0.5         # s still before a movement: where the hand was is a rest place (not a pause)
 _RESUME_S = 1.5         # s: a movement this soon after the last one moved resumes it (a hesitation)
 _RESUME_WEIGHT = 0.5    # the share of its prior a resumed movement takes from where the last was heading
+_PAUSE_S = 0.75         # s still (still_time included): longer than a pause on the way (bayes_stop_pause)
 
 
 class IntentionTracker:
@@ -812,6 +843,7 @@ class IntentionTracker:
         self._reaimed = False
         self._lesson: Optional[ReachEstimate] = None
         self._stop_seen: Optional[float] = None     # the stop (its start) already looked at
+        self._stop_final = False                    # and looked at again, past any pause (_PAUSE_S)
         self._heading: Optional[Tuple[float, np.ndarray]] = None   # (t, objects' posterior) while moving
         self._motion.reset()
         self._excluded: np.ndarray = np.zeros(len(self.names), dtype=bool)
@@ -955,6 +987,7 @@ class IntentionTracker:
         self._reaimed = self._claim >= 0           # a reach resumed after a question's pause: not learned
         self._lesson = None
         self._stop_seen = motion.still_since
+        self._stop_final = False
         self._phase = _MOVING
 
     def _learn_rest(self) -> None:
@@ -975,9 +1008,12 @@ class IntentionTracker:
         still = self._motion.still_for(t)
         claim = self._claim
         stopped = self._motion.still_since
-        if stopped != self._stop_seen:         # once per stop: where the hand rests may tell
-            self._stop_seen = stopped
-            at = self._stop_object()
+        first = stopped != self._stop_seen     # where the hand rests may tell: at once, unless it may be a
+        final = (not first and not self._stop_final and self.config.bayes_stop_pause > 0
+                 and still >= _PAUSE_S)        # pause on the way; then again once it is still too long for one
+        if first or final:
+            self._stop_seen, self._stop_final = stopped, final
+            at = self._stop_object(pause=first)
             if at >= 0 and at != claim:
                 self._reaimed = self._reaimed or claim >= 0
                 self._claim = at               # (a Started elsewhere is withdrawn: it moves here)
@@ -1007,15 +1043,16 @@ class IntentionTracker:
                                            for j, raised, heard in self._issues.values() if j == i])
         return t < until + self.config.withdraw_after
 
-    def _stop_object(self) -> int:
+    def _stop_object(self, pause: bool) -> int:
         """The object the hand came to rest at, if the rule tells it from the stop alone with the
-        odds a Started needs; else -1."""
+        odds a Started needs (with `pause`, the stop may also be a pause on the way to where the path
+        headed: BayesRule.stop_posterior); else -1."""
         if not isinstance(self._rule, BayesRule) or self._motion.rest is None:
             return -1
         candidates = ~(self._done | self._excluded | self._at_goal())
         if not candidates.any():
             return -1
-        p = self._rule.stop_posterior(self._motion.rest, self._pos, candidates)
+        p = self._rule.stop_posterior(self._motion.rest, self._pos, candidates, self._sim if pause else None)
         best = int(np.argmax(p))
         odds = self.config.bayes_odds
         return best if p[best] >= odds / (1.0 + odds) else -1
@@ -1210,6 +1247,7 @@ INTENTION_FIELDS: Dict[str, FieldParser] = {
     "bayes_two": in_range(0.0, 0.99),
     "bayes_via_spread": in_range(0.0, low_open=True),
     "bayes_pause": in_range(0.0, 0.99),
+    "bayes_stop_pause": in_range(0.0, 0.99),
 }
 
 

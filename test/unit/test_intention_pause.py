@@ -71,13 +71,48 @@ def test_the_pause_family_is_added_only_with_a_share():
     assert shares == pytest.approx([0.7, 0.3])
 
 
-def test_the_pause_share_loads_from_the_config_and_bad_ones_are_named(tmp_path):
+@pytest.mark.parametrize("key", ["bayes_pause", "bayes_stop_pause"])
+def test_the_pause_shares_load_from_the_config_and_bad_ones_are_named(tmp_path, key):
     path = tmp_path / "pause.yaml"
-    path.write_text("intention: {bayes_pause: 0.2}\n")
-    assert load_intention_config(str(path)).bayes_pause == 0.2
-    path.write_text("intention: {bayes_pause: 1.0}\n")
-    with pytest.raises(TreeError, match="intention/bayes_pause"):
-        load_intention_config(str(path))
+    path.write_text("intention: {%s: 0.2}\n" % key)
+    assert getattr(load_intention_config(str(path)), key) == 0.2
+    for bad in ("1.0", "-0.1"):
+        path.write_text("intention: {%s: %s}\n" % (key, bad))
+        with pytest.raises(TreeError, match="intention/%s" % key):
+            load_intention_config(str(path))
     path.write_text("intention: {bayes_pause: 0.5, bayes_two: 0.5}\n")
     with pytest.raises(TreeError, match="bayes_two and bayes_pause"):
         load_intention_config(str(path))
+
+
+def test_a_pause_at_a_nearer_object_on_the_way_is_not_taken_for_its_stop_with_bayes_stop_pause():
+    # the teapot lies halfway on the way from the rest to the cup: a reach for the cup that rests
+    # where a reach for the teapot would stop is named the teapot by where it rests, unless a stop may
+    # also be a pause on the way to the object the path headed for; a reach that ends there is
+    # named the teapot all the same
+    times, hands, _, _ = paused("cup", 0.4, first_s=0.35, gap=0.3, second_s=0.5)
+    assert run(IntentionConfig(), times, hands, 0.0)[1:] == ({"teapot", "cup"}, "cup")
+    assert run(IntentionConfig(bayes_stop_pause=0.3), times, hands, 0.0)[1:] == ({"cup"}, "cup")
+    times, hands, _, _ = paused("teapot", 1.0, first_s=0.6, gap=1.0, second_s=0.3)
+    assert run(IntentionConfig(bayes_stop_pause=0.3), times, hands, 0.0)[1:] == ({"teapot"}, "teapot")
+    # headed for the cup, the hand stays where the teapot is (a re-aim, or the person changed their
+    # mind): once it is still too long for a pause, the teapot is named there
+    times, hands, _, _ = paused("cup", 0.4, first_s=0.35, gap=3.0, second_s=0.5)
+    stays = times < 2.5
+    assert run(IntentionConfig(bayes_stop_pause=0.3), times[stays], hands[stays], 0.0)[1:] == ({"teapot"}, "teapot")
+
+
+def test_a_stop_on_the_way_to_the_object_headed_for_names_a_nearer_one_less_surely():
+    objects = np.array([o.start for o in TEA.values()], dtype=float)
+    every = np.ones(len(objects), dtype=bool)
+    at_teapot = objects[1] + GRASP
+    episode = Episode([], REST_AT, 0.0, 0.005, PersonModel().priors(*WIDE))
+    for_cup, for_teapot = np.eye(len(objects))[0], np.eye(len(objects))[1]
+    alone = BayesRule(IntentionConfig(), episode)
+    assert alone.stop_posterior(at_teapot, objects, every, for_cup) == pytest.approx(
+        alone.stop_posterior(at_teapot, objects, every))          # off: the path's heading is not used
+    assert alone.stop_posterior(at_teapot, objects, every)[1] > 20 / 21
+    rule = BayesRule(IntentionConfig(bayes_stop_pause=0.3), episode)
+    assert rule.stop_posterior(at_teapot, objects, every, for_cup)[1] < 0.9     # a pause on the way to the cup
+    assert rule.stop_posterior(at_teapot, objects, every, for_teapot)[1] > 20 / 21   # its own stop: no pause
+    assert rule.stop_posterior(at_teapot, objects, every, np.zeros(len(objects)))[1] > 20 / 21
