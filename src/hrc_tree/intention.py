@@ -145,6 +145,8 @@ class IntentionConfig:
                 raise ValueError("%s must be [shortest, longest] with 0 < shortest <= longest" % name)
         if not self.bayes_profiles or not all(0.05 <= p <= 0.95 for p in self.bayes_profiles):
             raise ValueError("bayes_profiles must be one or more velocity peaks in [0.05, 0.95]")
+        if not 0.0 <= self.bayes_stop_pause < 1.0:
+            raise ValueError("bayes_stop_pause must be in [0, 1), got %g" % self.bayes_stop_pause)
         if self.bayes_two + self.bayes_pause >= 0.99:
             raise ValueError("bayes_two and bayes_pause together must be below 0.99 (the rest is the share of "
                              "single reaches), got %g + %g" % (self.bayes_two, self.bayes_pause))
@@ -340,6 +342,11 @@ def _gauss3(a11: np.ndarray, a12: np.ndarray, a13: np.ndarray, a22: np.ndarray, 
     m2 = (c12 * b1 + c22 * b2 + c23 * b3) / det
     m3 = (c13 * b1 + c23 * b2 + c33 * b3) / det
     return b1 * m1 + b2 * m2 + b3 * m3, np.log(det), m2, m3
+
+
+def _log_normal(x: Any, mean: Any, var: Any) -> Any:
+    """log N(x; mean, var), elementwise."""
+    return -0.5 * (x - mean) ** 2 / var - 0.5 * np.log(2 * math.pi * var)
 
 
 def _logsumexp(values: np.ndarray, axis: int = 0) -> np.ndarray:
@@ -726,8 +733,7 @@ class BayesRule:
         off = stop[:2] - objects[:, :2]
         var_a, var_q = sd_a ** 2 + noise2, sd_q ** 2 + noise2
         along, across = np.einsum("ij,ij->i", off, u), np.einsum("ij,ij->i", off, n)
-        log_p = (-0.5 * (along - mean_a) ** 2 / var_a - 0.5 * math.log(2 * math.pi * var_a)
-                 - 0.5 * (across - mean_q) ** 2 / var_q - 0.5 * math.log(2 * math.pi * var_q))
+        log_p = _log_normal(along, mean_a, var_a) + _log_normal(across, mean_q, var_q)
         count = int(np.count_nonzero(candidates))
         log_p = np.where(candidates, log_p + self._log_object - math.log(max(count, 1)), -np.inf)
         gap = stop[:2] - self.origin
@@ -751,13 +757,13 @@ class BayesRule:
         `heading`: uniform along the middle of its way (_PAUSE_WAY), across it the curve's prior."""
         low, high = self._PAUSE_WAY
         share = (u @ gap) / length
-        along = np.where((share >= low) & (share <= high), 1.0 / ((high - low) * length), 0.0)
+        inside = (share >= low) & (share <= high) & (heading > 0)
+        if not inside.any():
+            return -math.inf
         mean_c, sd_c = self.priors.curve
-        var_c = sd_c ** 2 + noise2
-        across = np.exp(-0.5 * ((n @ gap) - mean_c * np.sin(math.pi * share)) ** 2 / var_c) / math.sqrt(
-            2 * math.pi * var_c)
-        density = float(np.sum(heading / np.sum(heading) * along * across))
-        return math.log(density) if density > 0 else -math.inf
+        log_each = (np.log(heading[inside] / np.sum(heading)) - np.log((high - low) * length[inside])
+                    + _log_normal((n @ gap)[inside], mean_c * np.sin(math.pi * share[inside]), sd_c ** 2 + noise2))
+        return float(_logsumexp(log_each))
 
     def estimate(self, target: int) -> Optional[ReachEstimate]:
         """The reach's duration, stop, curve and profiles, given that object `target` (an index into

@@ -80,6 +80,9 @@ def test_the_pause_shares_load_from_the_config_and_bad_ones_are_named(tmp_path, 
         path.write_text("intention: {%s: %s}\n" % (key, bad))
         with pytest.raises(TreeError, match="intention/%s" % key):
             load_intention_config(str(path))
+    if key == "bayes_stop_pause":               # built in code, not read from a file
+        with pytest.raises(ValueError, match=key):
+            IntentionConfig(bayes_stop_pause=1.0)
     path.write_text("intention: {bayes_pause: 0.5, bayes_two: 0.5}\n")
     with pytest.raises(TreeError, match="bayes_two and bayes_pause"):
         load_intention_config(str(path))
