@@ -27,7 +27,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 from pathlib import Path
-from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")   # one core: before numpy is imported
 os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -57,6 +57,9 @@ CONFIDENT = 0.95         # the oracle's posterior of the target that counts as s
 DECIDE = 0.98            # the oracle decides (its Started) once its posterior of an object is this high
 WIDE_QUADRATURE = 768    # points of the wide-prior oracle of (a) (model (a)'s shape, the issue's wide ranges)
 WIDE_MODELS = ("reach", "lognormal", "via", "hesitant")      # the models with a wide-prior oracle
+NULL_SHARES = (0.3, 0.1, 0.03)   # the prior shares of a movement for no object that the wide oracle faces
+RETURNS = "returns"              # oracle_posteriors: the null of the returns to rest
+Null = Union[str, Tuple[float, float]]    # RETURNS, or (spread, share) of a movement for no object
 SKIN = (120, 160, 220)   # BGR of the synthetic hand (HSV 9, 116, 220)
 RED = (0, 0, 200)        # BGR of Baxter's arm: skin for the HSV range, outside the workspace
 
@@ -176,16 +179,20 @@ def reach_outcome(reach: persons.Reach, onset: float, window_end: float, times: 
 
 def oracle_posteriors(parts: Sequence[oracle.Part], noise: float, reach: persons.Reach, onset: float,
                       positions: np.ndarray, candidates: List[int], times: np.ndarray, seen: np.ndarray,
-                      missing: np.ndarray, returns: bool = False) -> np.ndarray:
-    """An oracle's posterior of each candidate at each tenth of one reach (parts: oracle.posterior);
-    `returns`: it also weighs that the movement is a return to rest (persons.return_terms), at the
-    share of returns among the movements that begin where a carry ended."""
+                      missing: np.ndarray, nulls: Sequence[Optional[Null]] = (None,)) -> List[np.ndarray]:
+    """An oracle's posterior of each candidate at each tenth of one reach (parts: oracle.posterior),
+    one per null of `nulls`: None, told that the movement is a reach; RETURNS, it also weighs that the
+    movement is a return to rest (persons.return_terms), at the share of returns among the movements
+    that begin where a carry ended; (spread, share), a movement for no object as rule bayes has it
+    (persons.null_terms) at that prior share."""
     T = reach.duration
     mask = (times >= onset) & (times <= onset + T + 1e-9) & ~missing
     rel = times[mask] - onset
     counts = [int(np.sum(rel <= f * T + 1e-9)) for f in TENTHS]
-    null = (persons.return_terms(reach.start, rel), persons.RETURN_SHARE) if returns else None
-    return oracle.posterior(parts, reach.start, positions, candidates, rel, seen[mask, :2], counts, noise, null)
+    terms = [None if null is None else
+             (persons.return_terms(reach.start, rel), persons.RETURN_SHARE) if null == RETURNS else
+             (persons.null_terms(reach.start, rel, null[0]), null[1]) for null in nulls]
+    return oracle.posteriors(parts, reach.start, positions, candidates, rel, seen[mask, :2], counts, noise, terms)
 
 
 def _oracle_tally() -> Dict[str, Any]:
@@ -241,6 +248,8 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
     if wide:                      # the wide-prior oracle: the model's shape, the issue's wide ranges
         oracles["wide"] = _oracle_tally()
         oracles["wide_returns"] = _oracle_tally()      # the same, facing the returns to rest as well
+        for share in NULL_SHARES:                      # the same, facing movements for no object
+            oracles["wide_null%g" % share] = _oracle_tally()
         if task["model"] == "reach":            # one "person" whose uniform ranges span them
             wide_person = persons.wide_reach_person()
             wide_draws = model.draws(WIDE_QUADRATURE, None)
@@ -254,6 +263,8 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
         if task["model"] == "hesitant":         # the same crowd, not knowing whether a person pauses or
             oracles["wide_pauses"] = _oracle_tally()      # reaches in one movement (model (b)'s, as many)
             oracles["wide_pauses_returns"] = _oracle_tally()
+            for share in NULL_SHARES:
+                oracles["wide_pauses_null%g" % share] = _oracle_tally()
             smooth = persons.MODELS["lognormal"]
             smooth_rng = np.random.default_rng(list(task["seed"]) + [10])
             smooth_person = persons.stack([smooth.draw_person(smooth_rng, persons.wide_traits) for _ in range(size)])
@@ -297,14 +308,18 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
                     which.append(("wide_pauses", [(model, wide_person, wide_draws, math.log(0.5)),
                                                   (smooth, smooth_person, smooth_draws, math.log(0.5))]))
                 for key, parts in which:
-                    post = oracle_posteriors(parts, person["noise"], reach, onset, positions, candidates, times, seen,
-                                             missing)
-                    _add_oracle(oracles[key], post, j, number + i)
-                    if key + "_returns" in oracles:       # the same, not told that this movement is a reach
-                        if after_carry[i]:
-                            post = oracle_posteriors(parts, person["noise"], reach, onset, positions, candidates,
-                                                     times, seen, missing, returns=True)
-                        _add_oracle(oracles[key + "_returns"], post, j, number + i)
+                    keys, nulls = [key], [None]       # and the same, not told that this movement is a reach:
+                    if key + "_returns" in oracles:   # it may be a return to rest (those after a carry) or
+                        keys.append(key + "_returns")  # a movement for no object
+                        nulls.append(RETURNS if after_carry[i] else None)
+                    for share in NULL_SHARES:
+                        if "%s_null%g" % (key, share) in oracles:
+                            keys.append("%s_null%g" % (key, share))
+                            nulls.append((task["config"].bayes_null_spread, share))
+                    posts = oracle_posteriors(parts, person["noise"], reach, onset, positions, candidates, times,
+                                              seen, missing, nulls)
+                    for name, post in zip(keys, posts):
+                        _add_oracle(oracles[name], post, j, number + i)
             for rule in rules:
                 trackers[rule].reset()
                 leader, started = run_tracker(trackers[rule], session, times, seen, missing, names)
@@ -336,8 +351,8 @@ def run_row(task: Dict[str, Any]) -> Dict[str, Any]:
         "rules": {}}
     if wide:
         row["oracle_wide"] = _oracle_row(oracles["wide"], n)
-    for key in ("wide_returns", "wide_sides", "wide_pauses", "wide_pauses_returns"):
-        if key in oracles:
+    for key in oracles:
+        if key.startswith("wide_"):
             row["oracle_" + key] = _oracle_row(oracles[key], n)
     for rule, t in tally.items():
         row["rules"][rule] = {
@@ -562,9 +577,12 @@ def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name:
             "rule: Started, 1st, leading")
         lines += [head, "-" * len(head)]
         for model in wide_models:
-            for key, label in (("oracle_wide", labels[model]), ("oracle_wide_returns", "  facing returns"),
-                               ("oracle_wide_sides", "(c) either side"), ("oracle_wide_pauses", "(d) either pause"),
-                               ("oracle_wide_pauses_returns", "  facing returns")):
+            nulls = [("_null%g" % share, "  facing no obj. %g" % share) for share in NULL_SHARES]
+            for key, label in ([("oracle_wide", labels[model]), ("oracle_wide_returns", "  facing returns")]
+                               + [("oracle_wide" + k, text) for k, text in nulls]
+                               + [("oracle_wide_sides", "(c) either side"), ("oracle_wide_pauses", "(d) either pause"),
+                                  ("oracle_wide_pauses_returns", "  facing returns")]
+                               + [("oracle_wide_pauses" + k, text) for k, text in nulls]):
                 for layout in layout_names:
                     chosen = [r for r in wide_rows if r["model"] == model and r["layout"] == layout and key in r]
                     if chosen:
@@ -575,7 +593,9 @@ def format_report(hand: Dict[str, Any], rows: List[Dict[str, Any]], config_name:
                      "(d) either pause: the same crowd at half the prior, and at the other half as many persons of "
                      "the lognormal model (b) with the same wide ranges, who reach in one movement; facing returns: "
                      "the oracle above, not told whether a movement that begins where a carry ended is a reach or a "
-                     "return to rest, which half of them are)")
+                     "return to rest, which half of them are; facing no obj. P: the oracle above, not told that "
+                     "any movement is a reach: at prior share P it may be a movement for no object, as rule bayes's "
+                     "*no object*, to anywhere around its start (bayes_null_spread), minimum-jerk or lognormal)")
     minutes = sum(r["rest_minutes"] for r in rows)
     for rule in rules:
         spurious = sum(r["rules"][rule]["spurious"] for r in rows)
@@ -624,7 +644,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                         help="scale of the person oracle's quadrature")
     parser.add_argument("--wide-oracle", action="store_true",
                         help="also the wide-prior oracle on models (a)-(d): the model's shape, only the issue's wide "
-                        "ranges of the person")
+                        "ranges of the person; and the same facing returns to rest, and movements for no object")
     parser.add_argument("--no-oracle", action="store_true",
                         help="the rules' figures only, on the same persons and reaches (minutes, not the "
                         "oracles' half hour; their shares read 0 and the ratios '-')")

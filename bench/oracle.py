@@ -14,7 +14,7 @@ limits, so a rule's ratio to them is conservative. They use the table plane (x, 
 """
 
 import math
-from typing import Optional, Sequence, Tuple
+from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -114,16 +114,27 @@ def posterior(parts: Sequence[Part], start: np.ndarray, objects: np.ndarray, can
     a mean over its points, so the shares weigh models, not points). `noise`: the frames' noise (m
     per axis). `null`: the terms of a movement for no object and its prior share; the candidates
     then share the rest, and each row sums to 1 less the null's posterior."""
+    return posteriors(parts, start, objects, candidates, times, y, counts, noise, [null])[0]
+
+
+def posteriors(parts: Sequence[Part], start: np.ndarray, objects: np.ndarray, candidates: Sequence[int],
+               times: np.ndarray, y: np.ndarray, counts: Sequence[int], noise: float,
+               nulls: Sequence[Optional[Tuple[Terms, float]]]) -> List[np.ndarray]:
+    """posterior with each of `nulls` (None: none), the candidates' evidence computed once."""
     per_part = np.array([[share + log_evidence(model.terms(person, draws, start, objects, candidates, target, times),
                                                y, noise, counts) for target in candidates]
                          for model, person, draws, share in parts])            # part × candidate × count
     top = per_part.max(axis=0, keepdims=True)
     logs = (top[0] + np.log(np.exp(per_part - top).sum(axis=0))).T
-    if null is not None:
-        terms, share = null
-        logs = np.concatenate([logs + math.log((1.0 - share) / len(candidates)),
-                               (log_evidence(terms, y, noise, counts) + math.log(share))[:, None]], axis=1)
-    logs -= logs.max(axis=1, keepdims=True)
-    p = np.exp(logs)
-    p /= p.sum(axis=1, keepdims=True)
-    return p[:, :len(candidates)]
+    out = []
+    for null in nulls:
+        each = logs
+        if null is not None:
+            terms, share = null
+            each = np.concatenate([logs + math.log((1.0 - share) / len(candidates)),
+                                   (log_evidence(terms, y, noise, counts) + math.log(share))[:, None]], axis=1)
+        each = each - each.max(axis=1, keepdims=True)
+        p = np.exp(each)
+        p /= p.sum(axis=1, keepdims=True)
+        out.append(p[:, :len(candidates)])
+    return out

@@ -39,6 +39,7 @@ DURATION_RANGE = (0.6, 2.0)       # s: every person's reaches stay in it (the is
 REST_BOX = ((0.40, 0.70), (-0.35, 0.35), (0.03, 0.20))   # where persons rest their hand
 RETURN_SECONDS = (0.6, 1.0)       # s: a return from a goal to a rest place
 RETURN_SHARE = 0.5                # of the movements that begin where a carry ended, the returns
+NULL_SIGMAS = (0.25, 0.35, 0.45)  # the lognormal profiles of a movement for no object (null_terms)
 OBSTACLE_NEAR = 0.15              # m: an object this close beside the way is gone round (model c)
 Person = Dict[str, Any]           # name -> a number, or an array (one person per quadrature point)
 Draws = Dict[str, np.ndarray]     # standard draws of theta, one per quadrature point
@@ -348,6 +349,16 @@ def wide_reach_person() -> Person:
             "curve_max": 0.08, "spread": math.pi / 2}
 
 
+def lognormal_progress(T: np.ndarray, sigma: Any, times: np.ndarray) -> np.ndarray:
+    """The share of a lognormal movement (Plamondon) done at `times` (J×F), for durations T (J) and
+    log spreads sigma (a number or J): 99.5 % of it is done at T, all of it after."""
+    sigma = _col(sigma)
+    mu_log = np.log(T)[:, None] - 2.576 * sigma
+    t = np.maximum(times[None, :], 1e-6)
+    s = np.minimum(normal_cdf((np.log(t) - mu_log) / sigma) / 0.995, 1.0)
+    return np.where(times[None, :] >= T[:, None], 1.0, s)
+
+
 class LognormalModel(Model):
     """(b) a lognormal velocity profile: an early peak, a long deceleration."""
 
@@ -362,11 +373,7 @@ class LognormalModel(Model):
     def path(self, person, d, start, objects, target, first, times):
         obj = objects[target]
         T = durations(person, float(np.linalg.norm(obj[:2] - start[:2])), d["T"])
-        sigma = _col(person["sigma"])
-        mu_log = np.log(T)[:, None] - 2.576 * sigma        # 99.5 % of the movement done at T
-        t = np.maximum(times[None, :], 1e-6)
-        s = np.minimum(normal_cdf((np.log(t) - mu_log) / sigma) / 0.995, 1.0)
-        s = np.where(times[None, :] >= T[:, None], 1.0, s)
+        s = lognormal_progress(T, person["sigma"], times)
         mu, phi = _single(start, obj, s)
         return mu, phi, s, float(T[0])
 
@@ -664,17 +671,38 @@ def return_terms(start: np.ndarray, times: np.ndarray, cells: int = 10, duration
     width = (high - low) / cells
     centres = [low[k] + width[k] * (np.arange(cells) + 0.5) for k in (0, 1)]
     cx, cy = (g.ravel() for g in np.meshgrid(*centres, indexing="ij"))
-    T = RETURN_SECONDS[0] + (RETURN_SECONDS[1] - RETURN_SECONDS[0]) * (np.arange(durations) + 0.5) / durations
-    s = min_jerk(times[None, :] / T[:, None])                                         # durations × F
-    s = np.repeat(s, cx.size, axis=0)                                                 # J × F, J = durations × cells²
+    T = _midpoints(RETURN_SECONDS, durations)
+    s = np.repeat(min_jerk(times[None, :] / T[:, None]), cx.size, axis=0)          # J × F, J = durations × cells²
+    mean = np.tile(np.stack([cx, cy], axis=-1), (durations, 1))
+    return _movement_terms(start, s, mean, np.broadcast_to(width / math.sqrt(12.0), mean.shape))
+
+
+def null_terms(start: np.ndarray, times: np.ndarray, spread: float, durations: int = 8,
+               sigmas: Sequence[float] = NULL_SIGMAS) -> Terms:
+    """The oracle's terms for a movement for no object, as rule bayes's *no object* has it: from
+    `start` to a place anywhere around it (Gaussian, `spread` m per axis: beta), minimum-jerk or
+    lognormal (each of `sigmas`, model (b)'s range), its duration a quadrature of `durations`
+    midpoints of DURATION_RANGE, the issue's wide prior."""
+    T = _midpoints(DURATION_RANGE, durations)
+    s = np.concatenate([min_jerk(times[None, :] / T[:, None])]
+                       + [lognormal_progress(T, sigma, times) for sigma in sigmas])     # J × F
+    mean = np.tile(start[:2], (s.shape[0], 1))
+    return _movement_terms(start, s, mean, np.full(mean.shape, float(spread)))
+
+
+def _midpoints(span: Tuple[float, float], count: int) -> np.ndarray:
+    """`count` midpoints of equal parts of `span`: a quadrature of a uniform duration."""
+    return span[0] + (span[1] - span[0]) * (np.arange(count) + 0.5) / count
+
+
+def _movement_terms(start: np.ndarray, s: np.ndarray, mean: np.ndarray, sd: np.ndarray) -> Terms:
+    """Terms of a straight movement from `start` to beta, with progress s (J×F), beta ~ N(mean, sd)
+    (J×2 each), the J points equally likely."""
     count = s.shape[0]
-    mu = start[None, None, :2] * (1.0 - s)[:, :, None]
     phi = np.zeros(s.shape + (2, 2))
     phi[:, :, 0, 0] = s
     phi[:, :, 1, 1] = s
-    mean = np.tile(np.stack([cx, cy], axis=-1), (durations, 1))
-    sd = np.broadcast_to(width / math.sqrt(12.0), (count, 2))
-    return Terms(np.full(count, -math.log(count)), mu, phi, mean, sd)
+    return Terms(np.full(count, -math.log(count)), start[None, None, :2] * (1.0 - s)[:, :, None], phi, mean, sd)
 
 
 def observe(rng: np.random.Generator, session: Session, person: Person,

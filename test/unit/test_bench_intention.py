@@ -156,6 +156,42 @@ def test_the_oracle_facing_returns_tells_a_return_from_a_reach_and_its_terms_are
     assert spread == pytest.approx([(x1 - x0) ** 2 / 12, (y1 - y0) ** 2 / 12])
 
 
+def test_the_oracle_facing_no_object_yields_to_a_movement_for_none_and_its_terms_are_exact():
+    """A movement that ends where no object is (past one, on its way) takes the posterior from every
+    object once it slows there; a reach that stops 8 cm from its object keeps most of it, and holds
+    less of it on the way than the oracle told it is a reach (the price of facing no object), the
+    more so the larger the null's share. One profile and one
+    duration give the dense Gaussian marginal likelihood; the profiles are minimum-jerk and
+    lognormal, all of them ending at the place by the end of DURATION_RANGE."""
+    start = np.array([0.0, -0.35, 0.05])
+    objects = np.array([[-0.15, -0.2, 0.0], [0.2, -0.1, 0.0], [-0.15, 0.2, 0.0]])
+    times = np.arange(0.0, 1.2, 1 / 30)
+    rng = np.random.default_rng(8)
+    model = persons.MODELS["lognormal"]
+    crowd = persons.stack([model.draw_person(rng, persons.wide_traits) for _ in range(256)])
+    parts = [(model, crowd, model.draws(256, rng), 0.0)]
+    counts = [9, 18, 27, 36]
+    nowhere = np.array([0.35, -0.05])                     # 20 cm from the nearest object
+    aside = start[:2] + persons.min_jerk(times / 1.0)[:, None] * (nowhere - start[:2])
+    reach = model.draw(rng, model.draw_person(rng), start, objects, 1).plane(times)
+    for path, is_reach in ((aside, False), (reach, True)):
+        y = path + rng.normal(0.0, 0.01, path.shape)
+        nulls = [None] + [(persons.null_terms(start, times, 0.4), share) for share in (0.03, 0.3)]
+        told, low, high = oracle.posteriors(parts, start, objects, [0, 1, 2], times, y, counts, 0.01, nulls)
+        assert np.all(high.sum(axis=1) <= low.sum(axis=1) + 1e-12) and np.all(low.sum(axis=1) <= 1.0 + 1e-12)
+        if is_reach:
+            assert told[-1, 1] > 0.99 and high[-1, 1] > 0.85 and high[1, 1] < low[1, 1] < told[1, 1]
+        else:
+            assert told[-1].sum() == pytest.approx(1.0) and high[-1].sum() < 0.01
+    one = persons.null_terms(start, times, 0.4, durations=1, sigmas=())
+    y = aside + rng.normal(0.0, 0.01, aside.shape)
+    got = oracle.log_evidence(one, y, 0.01, [times.size])[0]
+    assert got == pytest.approx(_dense_log_evidence(one, y, 0.01), rel=1e-9, abs=1e-6)
+    terms = persons.null_terms(start, np.array([0.0, persons.DURATION_RANGE[1]]), 0.4)
+    assert terms.mu.shape[0] == 8 * (1 + len(persons.NULL_SIGMAS)) and np.allclose(terms.phi[:, -1], np.eye(2))
+    assert np.allclose(terms.mean, start[:2]) and np.allclose(terms.sd, 0.4)
+
+
 def test_a_via_point_of_the_other_side_passes_the_obstacle_on_its_other_side_or_bows_the_other_way():
     """Model (c)'s side: +1 (the persons drawn, who have none) round an object on the side of the
     straight way, −1 (in the side-agnostic oracle's crowd) round its other side, at the same
