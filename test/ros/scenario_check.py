@@ -14,6 +14,7 @@ each leaf by one agent, every object at its goal), `sim_alone` (no person: the r
 """
 
 import sys
+import time
 import unittest
 from typing import Dict, List, Tuple
 
@@ -61,8 +62,7 @@ class Recorder:
         self.issues: List[Issue] = []
         self.resolutions: List[Resolution] = []
         self.trees = checks.tree_status_senders(agents)      # the trees' own statuses, not junk or forgeries
-        for agent in agents:
-            rospy.Subscriber("/hrc/%s/tree_status" % agent, TreeStatus, self._status, queue_size=50)
+        self.status_subs = {agent: self._subscribe_status(agent) for agent in agents}
         rospy.Subscriber("/hrc/issue", Issue, self._issue, queue_size=200)
         self.answerers = rospy.get_param("~answerers", rospy.get_param("/hrc/senders/resolution", "/dialogue"))
         self.answerers = [self.answerers] if isinstance(self.answerers, str) else self.answerers
@@ -72,6 +72,23 @@ class Recorder:
         rospy.Subscriber("/hrc/resolution", Resolution, self._resolution, queue_size=200)
         self.poses: Dict[str, Tuple[float, float, float]] = {}
         rospy.Subscriber("/hrc/object_poses", ObjectPoses, self._poses, queue_size=5)
+
+    def _subscribe_status(self, agent: str) -> rospy.Subscriber:
+        return rospy.Subscriber("/hrc/%s/tree_status" % agent, TreeStatus, self._status, queue_size=50)
+
+    def reconnect(self) -> None:
+        """Subscribe again to a tree's status topic that this node is not connected to while the
+        master lists its tree as publishing it: rospy does not retry a connection whose first request
+        to the publisher failed, which happens under load (a tree's status is published again each
+        tick, so its states come back)."""
+        master = rosgraph.Master(rospy.get_name())
+        publishers = {topic: [n for n in nodes if n != rospy.get_name()]
+                      for topic, nodes in master.getSystemState()[0]}
+        for agent, sub in list(self.status_subs.items()):
+            if sub.get_num_connections() < len(publishers.get(sub.resolved_name, [])):
+                rospy.logwarn("scenario check: not connected to %s: subscribing again", sub.resolved_name)
+                sub.unregister()
+                self.status_subs[agent] = self._subscribe_status(agent)
 
     def _issue(self, msg: Issue) -> None:
         if msg._connection_header["callerid"] not in self.issuers:
@@ -128,8 +145,12 @@ class ScenarioCheck(unittest.TestCase):
 
     def wait_done(self, agents: List[str]) -> None:
         deadline = rospy.get_time() + self.timeout
+        checked = time.monotonic()
         while not rospy.is_shutdown() and not self.rec.finished(agents) and rospy.get_time() < deadline:
             rospy.sleep(0.1)                                   # a test's wait, not a control path
+            if time.monotonic() - checked > 5.0:
+                self.rec.reconnect()
+                checked = time.monotonic()
         self.assertTrue(self.rec.finished(agents), "roots not DONE within %.0f s: %r" % (
             self.timeout, {a: self.rec.states[a] for a in agents}))
         rospy.sleep(0.3)

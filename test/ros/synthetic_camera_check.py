@@ -22,6 +22,7 @@ is withdrawn withdraw_after later, not at once.
 import math
 import os
 import sys
+import time
 import unittest
 from typing import Callable, Dict, List, Optional, Tuple
 
@@ -141,10 +142,12 @@ class SyntheticCameraCheck(unittest.TestCase):
         rospy.sleep(1.0)                                  # let the nodes connect (a test's wait)
 
     def play(self, path, seconds: float, moved=None, until: Optional[Callable[[], bool]] = None,
-             each: Optional[Callable[[float], None]] = None) -> float:
+             each: Optional[Callable[[float], None]] = None, lockstep: bool = False) -> float:
         """Render and publish frames of the hand at path(t) for `seconds` at 30 Hz (or until until()
         is true), the objects at their starts but those moved(t) returns, each(t) called before
-        each frame; the start time. The last hand drawn is left in last_hand."""
+        each frame; the start time. The last hand drawn is left in last_hand. `lockstep`: each frame
+        waits (up to 1 s) for the node's statuses of the one before, so that until() sees what the
+        node made of the last hand drawn, however loaded the machine is."""
         camera, bridge, tree = self.camera, self.bridge, self.tree
         start = rospy.get_time()
         rate = rospy.Rate(30)
@@ -179,8 +182,17 @@ class SyntheticCameraCheck(unittest.TestCase):
             self.rgb_pub.publish(images[0])
             self.depth_pub.publish(images[1])
             self.info_pub.publish(images[2])
+            if lockstep:
+                self.wait_statuses(stamp.to_sec())
             rate.sleep()
         return start
+
+    def wait_statuses(self, stamp: float, timeout: float = 1.0) -> None:
+        """Wait until the node has published its statuses of the frame stamped `stamp` (a test's wait)."""
+        deadline = time.monotonic() + timeout
+        while not rospy.is_shutdown() and time.monotonic() < deadline and \
+                max([m.header.stamp.to_sec() for m in list(self.last.values())] or [0.0]) < stamp - 1e-6:
+            time.sleep(0.002)
 
     def human_state(self, leaf: str, since: float) -> List[str]:
         """The human model's states of `leaf` since `since`, without repeats."""
@@ -271,7 +283,7 @@ class SyntheticCameraCheck(unittest.TestCase):
         cup = np.array(self.tree.objects["cup"].start)
         begin = self.last_hand.copy()
         self.play(lambda t: back_and_reach_at(t, begin, cup), BACK_S + REST_S + REACH_S + 1.0,
-                  until=lambda: self.last["cup"].started)
+                  until=lambda: self.last["cup"].started, lockstep=True)
         self.assertTrue(self.last["cup"].started, "the cup was not Started again")
         frozen = self.last_hand.copy()
         print("(d) the hand stops %.2f m from the cup" % np.linalg.norm(frozen[:2] - cup[:2]))
