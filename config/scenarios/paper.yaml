@@ -7,7 +7,8 @@
 description: the paper's tea-table run
 steps:
   - object: cup
-    answer: "yes"
+    delay: 1.0          # the robot's tree chooses within a few ticks of starting: it goes first, the
+    answer: "yes"       # person a second later (with no delay, a loaded machine let the person win)
   - object: teapot
   - object: apple
     delay: 1.0
